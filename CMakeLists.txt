@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.18)
+project(ussr VERSION 0.1.0 LANGUAGES C CXX)
+
+option(USSR_BUILD_TESTS "Build the C++ tests (ctest)" ${PROJECT_IS_TOP_LEVEL})
+option(USSR_BUILD_PYTHON "Build the pybind11 extension ussr._core" OFF)
+option(USSR_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(USSR_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+include(cmake/warnings.cmake)
+
+# dependencies of the core: ODE (double precision, Debian libode-dev), Eigen, pugixml
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(pugixml REQUIRED)
+
+add_subdirectory(cpp/ussr)
+
+if(SKBUILD OR USSR_BUILD_PYTHON)
+  add_subdirectory(cpp/bindings)
+endif()
+
+if(USSR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()

@@ -1,0 +1,254 @@
+// SPDX-License-Identifier: MIT
+// ussr._core: thin pybind11 bindings; names equal the C++ names.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "ussr/config.h"
+#include "ussr/description.h"
+#include "ussr/diagnostics.h"
+#include "ussr/error.h"
+#include "ussr/lattice.h"
+#include "ussr/model.h"
+#include "ussr/module_types.h"
+#include "ussr/world.h"
+
+namespace py = pybind11;
+using namespace ussr;
+
+namespace {
+
+py::array_t<double> quat_to_array(const Eigen::Quaterniond& q) {
+  py::array_t<double> a(4);
+  auto r = a.mutable_unchecked<1>();
+  r(0) = q.w(), r(1) = q.x(), r(2) = q.y(), r(3) = q.z();
+  return a;
+}
+
+Eigen::Quaterniond array_to_quat(const Eigen::Vector4d& v) {
+  Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
+  USSR_THROW_UNLESS(std::abs(q.norm() - 1.0) < 1e-6, "rotation must be a unit quaternion (w, x, y, z), norm ", q.norm());
+  return q;
+}
+
+// a read-only numpy view of core-owned memory; the World (nurse) keeps the buffer (patient) alive
+py::array view(const py::object& owner, const double* data, py::ssize_t rows, py::ssize_t cols) {
+  std::vector<py::ssize_t> shape = cols > 0 ? std::vector<py::ssize_t>{rows, cols} : std::vector<py::ssize_t>{rows};
+  py::array a(py::dtype::of<double>(), shape, {}, data, owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "ussr core: ODE world, module models, descriptions (private; use the ussr package).";
+  m.attr("__version__") = USSR_VERSION;
+
+  // exceptions: ussr.Error and its subclasses
+  static py::handle error = py::exception<Error>(m, "Error").release();
+  static py::handle description_error = py::exception<DescriptionError>(m, "DescriptionError", error).release();
+  static py::handle physics_error = py::exception<PhysicsError>(m, "PhysicsError", error).release();
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const DescriptionError& e) {
+      py::object exc = py::reinterpret_borrow<py::object>(description_error)(e.what());
+      exc.attr("file") = e.file();
+      exc.attr("line") = e.line();
+      exc.attr("reason") = e.reason();
+      PyErr_SetObject(description_error.ptr(), exc.ptr());
+    } catch (const PhysicsError& e) {
+      PyErr_SetString(physics_error.ptr(), e.what());
+    } catch (const Error& e) {
+      PyErr_SetString(error.ptr(), e.what());
+    }
+  });
+
+  py::enum_<RigidMode>(m, "RigidMode").value("merge", RigidMode::merge).value("fixed_joint", RigidMode::fixed_joint);
+  py::enum_<CollisionShape>(m, "CollisionShape").value("convex", CollisionShape::convex).value("mesh", CollisionShape::mesh);
+  py::enum_<Direction>(m, "Direction")
+      .value("shortest", Direction::shortest)
+      .value("positive", Direction::positive)
+      .value("negative", Direction::negative);
+  py::enum_<JointMode>(m, "JointMode")
+      .value("hold", JointMode::hold)
+      .value("position", JointMode::position)
+      .value("velocity", JointMode::velocity);
+  py::enum_<ConnectorState>(m, "ConnectorState")
+      .value("idle", ConnectorState::idle)
+      .value("connecting", ConnectorState::connecting)
+      .value("connected", ConnectorState::connected)
+      .value("disconnecting", ConnectorState::disconnecting);
+
+  py::class_<Material>(m, "Material")
+      .def(py::init<>())
+      .def_readwrite("name", &Material::name)
+      .def_readwrite("friction", &Material::friction)
+      .def_readwrite("bounce", &Material::bounce);
+  m.def("material_by_name", &material_by_name, py::arg("name"));
+  m.def("material_names", &material_names);
+
+  py::class_<WorldConfig>(m, "WorldConfig")
+      .def(py::init<>())
+      .def_readwrite("dt", &WorldConfig::dt)
+      .def_readwrite("solver_iterations", &WorldConfig::solver_iterations)
+      .def_readwrite("erp", &WorldConfig::erp)
+      .def_readwrite("cfm", &WorldConfig::cfm)
+      .def_readwrite("gravity", &WorldConfig::gravity)
+      .def_readwrite("ground", &WorldConfig::ground)
+      .def_readwrite("module_friction", &WorldConfig::module_friction)
+      .def_readwrite("linear_damping", &WorldConfig::linear_damping)
+      .def_readwrite("angular_damping", &WorldConfig::angular_damping)
+      .def_readwrite("max_contacts", &WorldConfig::max_contacts)
+      .def_readwrite("rigid", &WorldConfig::rigid)
+      .def_readwrite("shape", &WorldConfig::shape);
+
+  py::class_<Pose>(m, "Pose")
+      .def(py::init<>())
+      .def(py::init([](const Eigen::Vector3d& pos, const Eigen::Vector4d& rot) {
+             return Pose{pos, array_to_quat(rot)};
+           }),
+           py::arg("pos"), py::arg("rot"))
+      .def_readwrite("pos", &Pose::pos)
+      .def_property(
+          "rot", [](const Pose& p) { return quat_to_array(p.rot); },
+          [](Pose& p, const Eigen::Vector4d& v) { p.rot = array_to_quat(v); })
+      .def("__repr__", [](const Pose& p) {
+        return cat("Pose(pos=[", p.pos.x(), ", ", p.pos.y(), ", ", p.pos.z(), "], rot=[", p.rot.w(), ", ", p.rot.x(),
+                   ", ", p.rot.y(), ", ", p.rot.z(), "])");
+      });
+
+  py::class_<SourceRef>(m, "SourceRef").def_readonly("file", &SourceRef::file).def_readonly("line", &SourceRef::line);
+
+  py::class_<ModuleDef>(m, "ModuleDef")
+      .def(py::init<>())
+      .def_readwrite("name", &ModuleDef::name)
+      .def_readwrite("type", &ModuleDef::type)
+      .def_readwrite("legacy_type", &ModuleDef::legacy_type)
+      .def_readwrite("robot", &ModuleDef::robot)
+      .def_readwrite("pose", &ModuleDef::pose)
+      .def_readwrite("joint_angle", &ModuleDef::joint_angle)
+      .def_readwrite("labels", &ModuleDef::labels)
+      .def_readwrite("behaviour", &ModuleDef::behaviour)
+      .def_readwrite("pin", &ModuleDef::pin)
+      .def_readonly("where", &ModuleDef::where);
+
+  py::class_<ConnectionDef>(m, "ConnectionDef")
+      .def(py::init([](int a, int ca, int b, int cb) { return ConnectionDef{a, ca, b, cb, {}}; }), py::arg("a"),
+           py::arg("ca"), py::arg("b"), py::arg("cb"))
+      .def_readwrite("a", &ConnectionDef::a)
+      .def_readwrite("ca", &ConnectionDef::ca)
+      .def_readwrite("b", &ConnectionDef::b)
+      .def_readwrite("cb", &ConnectionDef::cb);
+
+  py::class_<Model>(m, "Model")
+      .def(py::init<>())
+      .def_readwrite("world", &Model::world)
+      .def_readwrite("modules", &Model::modules)
+      .def_readwrite("connections", &Model::connections)
+      .def_readwrite("infer_connections", &Model::infer_connections)
+      .def_readwrite("duration", &Model::duration)
+      .def_readwrite("seed", &Model::seed)
+      .def_readwrite("source", &Model::source)
+      .def("find_module", &Model::find_module, py::arg("name"));
+  m.def("validate", &validate, py::arg("model"));
+  m.def("load_description", &load_description, py::arg("path"));
+  m.def("parse_description", &parse_description, py::arg("text"), py::arg("name") = "<string>",
+        py::arg("base_dir") = ".");
+
+  m.def("known_module_types", &known_module_types);
+  m.def("atron_orientation", [](const std::string& n) { return quat_to_array(atron_orientation(n)); }, py::arg("name"));
+  m.def("atron_orientation_names", &atron_orientation_names);
+  m.def("atron_cell_orientation", &atron_cell_orientation, py::arg("cell"));
+  m.def("atron_cell_position", &atron_cell_position, py::arg("cell"));
+  m.attr("ATRON_UNIT") = kAtronUnit;
+
+  py::class_<WorldStats>(m, "WorldStats")
+      .def_readonly("steps", &WorldStats::steps)
+      .def_readonly("bodies", &WorldStats::bodies)
+      .def_readonly("joints", &WorldStats::joints)
+      .def_readonly("contacts", &WorldStats::contacts)
+      .def_readonly("contacts_total", &WorldStats::contacts_total)
+      .def_readonly("ode_messages", &WorldStats::ode_messages)
+      .def_readonly("connects", &WorldStats::connects)
+      .def_readonly("disconnects", &WorldStats::disconnects)
+      .def_readonly("connect_failures", &WorldStats::connect_failures)
+      .def_readonly("reclusters", &WorldStats::reclusters);
+
+  py::class_<Connection>(m, "Connection")
+      .def_readonly("module_a", &Connection::module_a)
+      .def_readonly("connector_a", &Connection::connector_a)
+      .def_readonly("module_b", &Connection::module_b)
+      .def_readonly("connector_b", &Connection::connector_b)
+      .def("__repr__", [](const Connection& c) {
+        return cat("Connection(", c.module_a, ":", c.connector_a, " - ", c.module_b, ":", c.connector_b, ")");
+      });
+
+  py::class_<World>(m, "World")
+      .def(py::init<const Model&, std::uint64_t>(), py::arg("model"), py::arg("seed") = 0)
+      .def_property_readonly("model", &World::model)
+      .def("reset", &World::reset, py::arg("seed"))
+      .def("step", &World::step, py::arg("n") = 1, py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("time", &World::time)
+      .def_property_readonly("dt", &World::dt)
+      .def_property_readonly("seed", &World::seed)
+      .def_property_readonly("usable", &World::usable)
+      .def("stats", &World::stats)
+      .def("num_modules", &World::num_modules)
+      .def("module_index", &World::module_index, py::arg("name"))
+      .def("module_name", &World::module_name, py::arg("m"))
+      .def("num_parts", &World::num_parts, py::arg("m"))
+      .def("module_pose", &World::module_pose, py::arg("m"))
+      .def("part_pose", &World::part_pose, py::arg("m"), py::arg("p"))
+      .def("module_velocity", &World::module_velocity, py::arg("m"))
+      .def("center_of_mass", &World::center_of_mass)
+      .def("total_mass", &World::total_mass)
+      .def("num_joints", &World::num_joints, py::arg("m"))
+      .def("joint_angle", &World::joint_angle, py::arg("m"), py::arg("j") = 0)
+      .def("joint_speed", &World::joint_speed, py::arg("m"), py::arg("j") = 0)
+      .def("joint_mode", &World::joint_mode, py::arg("m"), py::arg("j") = 0)
+      .def("is_rotating", &World::is_rotating, py::arg("m"), py::arg("j") = 0)
+      .def("rotate_to", &World::rotate_to, py::arg("m"), py::arg("angle"), py::arg("dir") = Direction::shortest,
+           py::arg("j") = 0)
+      .def("rotate_continuous", &World::rotate_continuous, py::arg("m"), py::arg("speed"), py::arg("j") = 0)
+      .def("stop", &World::stop, py::arg("m"), py::arg("j") = 0)
+      .def("tilt", &World::tilt, py::arg("m"))
+      .def("num_connectors", &World::num_connectors, py::arg("m"))
+      .def("is_male", &World::is_male, py::arg("m"), py::arg("c"))
+      .def("connector_state", &World::connector_state, py::arg("m"), py::arg("c"))
+      .def("is_connected", &World::is_connected, py::arg("m"), py::arg("c"))
+      .def("is_other_connector_nearby", &World::is_other_connector_nearby, py::arg("m"), py::arg("c"))
+      .def("connect", &World::connect, py::arg("m"), py::arg("c"))
+      .def("disconnect", &World::disconnect, py::arg("m"), py::arg("c"))
+      .def("connections", &World::connections)
+      .def("connector_position", &World::connector_position, py::arg("m"), py::arg("c"))
+      .def("set_behaviour", &World::set_behaviour, py::arg("m"), py::arg("spec"))
+      .def("state_hash", &World::state_hash)
+      .def("num_parts_total", &World::num_parts_total)
+      .def("num_joints_total", &World::num_joints_total)
+      .def_property_readonly("part_positions",
+                             [](py::object self) {
+                               World& w = self.cast<World&>();
+                               return view(self, w.part_positions(), w.num_parts_total(), 3);
+                             })
+      .def_property_readonly("part_quaternions",
+                             [](py::object self) {
+                               World& w = self.cast<World&>();
+                               return view(self, w.part_quaternions(), w.num_parts_total(), 4);
+                             })
+      .def_property_readonly("module_positions",
+                             [](py::object self) {
+                               World& w = self.cast<World&>();
+                               return view(self, w.module_positions(), w.num_modules(), 3);
+                             })
+      .def_property_readonly("joint_angles", [](py::object self) {
+        World& w = self.cast<World&>();
+        return view(self, w.joint_angles(), w.num_joints_total(), 0);
+      });
+
+  m.def("_bare_ode_us_per_step", &bare_ode_us_per_step, py::arg("world"), py::arg("steps"),
+        py::call_guard<py::gil_scoped_release>());
+  m.def("_ode_error_self_test", &ode_error_self_test);
+}

@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: MIT
+add_library(ussr_core STATIC
+  src/error.cpp
+  src/ode_guard.cpp
+  src/module_types.cpp
+  src/module_spec.cpp
+  src/lattice.cpp
+  src/model.cpp
+  src/xml_util.cpp
+  src/description.cpp
+  src/legacy.cpp
+  src/world.cpp
+  src/behaviour.cpp
+  src/bench_bare.cpp
+)
+add_library(ussr::core ALIAS ussr_core)
+target_include_directories(ussr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ussr_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ODE pugixml::pugixml)
+ussr_set_warnings(ussr_core)

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// The immutable description of a simulation: world settings, modules, explicit connections.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ussr/config.h"
+
+namespace ussr {
+
+/// A rigid transform: position [m] and unit quaternion.
+struct Pose {
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rot = Eigen::Quaterniond::Identity();
+};
+
+/// Where something was declared in a description file, for error messages.
+struct SourceRef {
+  std::string file;
+  int line = 0;
+};
+
+/// One module of a robot as described (not its runtime state).
+struct ModuleDef {
+  std::string name;              ///< Unique within the model.
+  std::string type = "ATRON";    ///< Module type string, e.g. "ATRON realistic".
+  bool legacy_type = false;      ///< Type string came from a USSR file (plain "ATRON" = USSR default motor).
+  std::string robot;             ///< Name of the robot block it belongs to.
+  Pose pose;                     ///< Module centre in world coordinates.
+  double joint_angle = 0.0;      ///< Initial centre-joint angle [rad].
+  std::vector<std::string> labels;
+  std::string behaviour;         ///< Built-in behaviour spec ("" = idle), e.g. "spin 1".
+  std::string pin;               ///< "" or the part fixed to the world: "north" or "south".
+  SourceRef where;
+};
+
+/// An explicit rigid connection between connector ca of module a and connector cb of module b.
+struct ConnectionDef {
+  int a = -1, ca = -1, b = -1, cb = -1;
+  SourceRef where;
+};
+
+/// Everything needed to build a world; plain data, cheap to copy.
+struct Model {
+  WorldConfig world;
+  std::vector<ModuleDef> modules;
+  std::vector<ConnectionDef> connections;  ///< Explicit connections (made at start).
+  bool infer_connections = true;           ///< Also connect coincident male/female connectors.
+  double duration = 10.0;                  ///< Default run length [s].
+  std::uint64_t seed = 0;                  ///< Default seed.
+  std::string source;                      ///< File the model came from ("" if built in code).
+
+  /// Index of the module with this name, or -1.
+  int find_module(const std::string& name) const;
+};
+
+/// Check a model for consistency (types, unique names, overlaps, connections, pins).
+/// Throws DescriptionError pointing at the offending declaration.
+void validate(const Model& model);
+
+}  // namespace ussr

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// Module types and the parameters of their physical models.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace ussr {
+
+/// Module families the core can build.
+enum class ModuleKind { atron };
+
+/// Motor and connector parameters of an ATRON centre joint and its connectors.
+struct AtronParams {
+  double mass = 0.85;          ///< Whole module [kg] (hardware figure; USSR used 0.80).
+  double radius = 0.055;       ///< Hemisphere radius [m] (110 mm diameter).
+  double pole_height = 0.055;  ///< Distance from the equator plane to each pole [m].
+  double max_speed = 6.283185307179586 / 6.0;  ///< Joint speed cap [rad/s] (6 s per turn).
+  double max_torque = 3.0;     ///< Motor torque cap (ODE FMax) [N m].
+  double brake_torque = 15.0;  ///< Torque used when braking towards a lower speed [N m].
+  double brake_tolerance = 0.05;  ///< Overspeed before braking engages, fraction of max_speed [-].
+  double kp = 150.0;           ///< Position gain [speed fraction per turn of error] (USSR 50; see docs/decisions.md).
+  double hold_threshold = 0.001;  ///< Position error counted as reached [turns].
+  double connect_time = 3.0;      ///< Alignment period before a latch closes [s].
+  double disconnect_time = 2.0;   ///< Delay before a latch opens [s].
+  double connect_distance = 0.03; ///< Max distance of a mating connector [m].
+  double align_force = 10.0;      ///< Alignment force per point pair [N].
+  double align_capture = 0.02;    ///< Distance within which alignment pulls [m].
+  double align_tolerance = 0.01;  ///< Point distance counted as aligned [m].
+  double ring_scale = 1.0;        ///< Radius scale of the north half (rubberRing: 1.05) [-].
+  double south_scale = 1.0;       ///< Radius scale of the south half (rubberRing: 0.95) [-].
+  double friction_scale = 1.0;    ///< Ground friction multiplier (smooth: glass) [-].
+};
+
+/// A parsed module type string such as "ATRON realistic rubberRing".
+struct ModuleType {
+  ModuleKind kind = ModuleKind::atron;
+  std::string text;                 ///< The type string as written.
+  std::vector<std::string> words;   ///< Variant words after the family name.
+  AtronParams atron;                ///< Parameters after applying the variant words.
+  bool radio = false;               ///< Has a radio (channel 8).
+  bool half_duplex = false;         ///< IR receivers refuse packets while sending.
+};
+
+/// Parse a type string; throws std::invalid_argument listing the known types and words.
+/// With legacy = true a plain "ATRON" means USSR's unrealistic default motor (500 N m, 4 rad/s).
+ModuleType parse_module_type(const std::string& text, bool legacy = false);
+
+/// Family names and variant words accepted by parse_module_type, for help texts.
+std::vector<std::string> known_module_types();
+
+/// ATRON lattice unit [m]; neighbour centres are unit * sqrt(2) apart.
+constexpr double kAtronUnit = 0.08;
+
+}  // namespace ussr

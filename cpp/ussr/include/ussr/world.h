@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+// A running simulation: ODE bodies built from a Model, stepped with a fixed dt.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ussr/model.h"
+
+namespace ussr {
+
+/// Which way a position command turns the joint.
+enum class Direction { shortest, positive, negative };
+
+/// Control mode of a joint motor.
+enum class JointMode {
+  hold,      ///< Zero speed with the motor's torque cap (stopped and braked).
+  position,  ///< Moving to a target angle, then holding it.
+  velocity,  ///< Continuous rotation at a commanded speed.
+};
+
+/// Latch state of a connector.
+enum class ConnectorState { idle, connecting, connected, disconnecting };
+
+/// A rigid connection between two connectors.
+struct Connection {
+  int module_a = -1, connector_a = -1, module_b = -1, connector_b = -1;
+};
+
+/// Counters kept by the world (warnings are counted, not printed).
+struct WorldStats {
+  std::int64_t steps = 0;          ///< Physics steps since reset.
+  int bodies = 0;                  ///< ODE bodies now (clusters of rigidly connected parts).
+  int joints = 0;                  ///< ODE hinge, fixed and pin joints now.
+  int contacts = 0;                ///< Contact joints in the last step.
+  std::int64_t contacts_total = 0; ///< Contact joints since reset.
+  std::int64_t ode_messages = 0;   ///< ODE warnings (dMessage) since reset.
+  int connects = 0;                ///< Latches closed since reset (initial ones not counted).
+  int disconnects = 0;             ///< Latches opened since reset.
+  int connect_failures = 0;        ///< Connect attempts that ended unaligned.
+  int reclusters = 0;              ///< Times the rigid clusters were rebuilt.
+};
+
+/// The simulated world. Not copyable; one World steps at a time per process.
+class World {
+ public:
+  /// Build the world of a model (validated first) and reset it with this seed.
+  explicit World(const Model& model, std::uint64_t seed = 0);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// The model the world was built from.
+  const Model& model() const;
+  /// Rebuild the initial state and reseed ODE's random generator.
+  void reset(std::uint64_t seed);
+  /// Advance n physics steps of dt; throws PhysicsError and marks the world unusable on failure.
+  void step(int n = 1);
+  /// Simulated time since reset [s].
+  double time() const;
+  /// Physics step [s].
+  double dt() const;
+  /// Seed of the last reset.
+  std::uint64_t seed() const;
+  /// False once a step has thrown.
+  bool usable() const;
+  /// Counters since reset.
+  WorldStats stats() const;
+
+  /// Number of modules.
+  int num_modules() const;
+  /// Index of the module with this name; throws std::out_of_range if absent.
+  int module_index(const std::string& name) const;
+  /// Name of module m.
+  const std::string& module_name(int m) const;
+  /// Number of rigid parts of module m (ATRON: 2).
+  int num_parts(int m) const;
+  /// Pose of module m: its centre and the orientation of part 0 [m].
+  Pose module_pose(int m) const;
+  /// World pose of part p of module m.
+  Pose part_pose(int m, int p) const;
+  /// Linear velocity of module m's centre [m/s].
+  Eigen::Vector3d module_velocity(int m) const;
+  /// Mass-weighted centre of all parts [m].
+  Eigen::Vector3d center_of_mass() const;
+  /// Total mass of all modules [kg].
+  double total_mass() const;
+
+  /// Number of joints of module m (ATRON: 1).
+  int num_joints(int m) const;
+  /// Joint angle of the child part relative to the parent about the joint axis [rad], in (-pi, pi].
+  double joint_angle(int m, int j = 0) const;
+  /// Joint speed [rad/s].
+  double joint_speed(int m, int j = 0) const;
+  /// Current control mode of a joint.
+  JointMode joint_mode(int m, int j = 0) const;
+  /// True while a position or velocity command is being carried out.
+  bool is_rotating(int m, int j = 0) const;
+  /// Move the joint to an angle [rad] (any value, wrapped), then hold it.
+  void rotate_to(int m, double angle, Direction dir = Direction::shortest, int j = 0);
+  /// Rotate continuously at a fraction of the maximum speed, in [-1, 1].
+  void rotate_continuous(int m, double speed, int j = 0);
+  /// Stop and hold the joint where it is.
+  void stop(int m, int j = 0);
+  /// Tilt of module m: angle of each axis of the tilt part above the horizontal [deg], in [-90, 90].
+  Eigen::Vector3d tilt(int m) const;
+
+  /// Number of connectors of module m (ATRON: 8).
+  int num_connectors(int m) const;
+  /// True for male (active) connectors.
+  bool is_male(int m, int c) const;
+  /// Latch state of a connector.
+  ConnectorState connector_state(int m, int c) const;
+  /// True while the connector is latched.
+  bool is_connected(int m, int c) const;
+  /// True if connected or a compatible connector of another module is within reach.
+  bool is_other_connector_nearby(int m, int c) const;
+  /// Start closing a male latch (alignment for connect_time); false if female, busy or nobody in reach.
+  bool connect(int m, int c);
+  /// Start opening a male latch (released after disconnect_time); false if female or not connected.
+  bool disconnect(int m, int c);
+  /// The latched connections now.
+  std::vector<Connection> connections() const;
+  /// World position of a connector [m].
+  Eigen::Vector3d connector_position(int m, int c) const;
+
+  /// Replace module m's built-in behaviour ("" = none; see docs/description-format.md).
+  void set_behaviour(int m, const std::string& spec);
+
+  /// FNV-1a hash of time and every part's pose and velocity bits.
+  std::uint64_t state_hash() const;
+
+  /// Flat state arrays, refreshed after every step() call; views stay valid for the World's life.
+  /// Part rows are in module order, parts of a module consecutive.
+  int num_parts_total() const;
+  const double* part_positions() const;  ///< [parts x 3] [m]
+  const double* part_quaternions() const;///< [parts x 4] (w, x, y, z)
+  const double* module_positions() const;///< [modules x 3] [m]
+  int num_joints_total() const;
+  const double* joint_angles() const;    ///< [joints] [rad]
+
+  struct Impl;
+  /// Internal: the implementation, for the bare-ODE benchmark only.
+  Impl* impl_for_bench() { return impl_.get(); }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ussr

@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: MIT
+// The ussr XML description format (docs/description-format.md).
+#include "ussr/description.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "legacy.h"
+#include "ussr/lattice.h"
+#include "ussr/module_types.h"
+#include "xml_util.h"
+
+namespace ussr {
+
+namespace {
+
+// the attributes each element accepts; anything else is an error
+void check_attributes(const XmlSource& src, const pugi::xml_node& n, std::initializer_list<const char*> allowed) {
+  for (auto a : n.attributes()) {
+    bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* s) { return std::string(s) == a.name(); });
+    if (!ok) {
+      std::string list;
+      for (const char* s : allowed) list += (list.empty() ? "" : ", ") + std::string(s);
+      src.fail(n, cat("<", n.name(), ">: unknown attribute '", a.name(), "' (allowed: ", list, ")"));
+    }
+  }
+}
+
+bool has_attr(const pugi::xml_node& n, const char* name) { return !n.attribute(name).empty(); }
+std::string attr(const pugi::xml_node& n, const char* name) { return n.attribute(name).value(); }
+double num_attr(const XmlSource& src, const pugi::xml_node& n, const char* name) {
+  return parse_number(src, n, cat("<", n.name(), "> ", name), attr(n, name));
+}
+
+void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w) {
+  check_attributes(src, n, {"dt", "gravity", "erp", "cfm", "solver_iterations", "ground", "friction",
+                            "module_friction", "linear_damping", "angular_damping", "max_contacts", "rigid",
+                            "collision"});
+  if (has_attr(n, "dt")) w.dt = num_attr(src, n, "dt");
+  if (has_attr(n, "gravity")) w.gravity = num_attr(src, n, "gravity");
+  if (has_attr(n, "erp")) w.erp = num_attr(src, n, "erp");
+  if (has_attr(n, "cfm")) w.cfm = num_attr(src, n, "cfm");
+  if (has_attr(n, "solver_iterations")) w.solver_iterations = static_cast<int>(num_attr(src, n, "solver_iterations"));
+  if (has_attr(n, "ground")) {
+    try {
+      w.ground = material_by_name(attr(n, "ground"));
+    } catch (const std::invalid_argument& e) {
+      src.fail(n, e.what());
+    }
+  }
+  if (has_attr(n, "friction")) w.ground.friction = num_attr(src, n, "friction");
+  if (has_attr(n, "module_friction")) w.module_friction = num_attr(src, n, "module_friction");
+  if (has_attr(n, "linear_damping")) w.linear_damping = num_attr(src, n, "linear_damping");
+  if (has_attr(n, "angular_damping")) w.angular_damping = num_attr(src, n, "angular_damping");
+  if (has_attr(n, "max_contacts")) w.max_contacts = static_cast<int>(num_attr(src, n, "max_contacts"));
+  if (has_attr(n, "rigid")) {
+    std::string r = attr(n, "rigid");
+    if (r == "merge") w.rigid = RigidMode::merge;
+    else if (r == "fixed_joint") w.rigid = RigidMode::fixed_joint;
+    else src.fail(n, cat("<world> rigid: expected merge or fixed_joint, got '", r, "'"));
+  }
+  if (has_attr(n, "collision")) {
+    std::string c = attr(n, "collision");
+    if (c == "convex") w.shape = CollisionShape::convex;
+    else if (c == "mesh") w.shape = CollisionShape::mesh;
+    else src.fail(n, cat("<world> collision: expected convex or mesh, got '", c, "'"));
+  }
+}
+
+std::pair<int, int> parse_endpoint(const XmlSource& src, const pugi::xml_node& n, const char* which,
+                                   const Model& model) {
+  std::string v = attr(n, which);
+  size_t colon = v.rfind(':');
+  if (colon == std::string::npos)
+    src.fail(n, cat("<connection> ", which, ": expected MODULE:CONNECTOR, got '", v, "'"));
+  int m = model.find_module(v.substr(0, colon));
+  if (m < 0) src.fail(n, cat("<connection> ", which, ": no module named '", v.substr(0, colon), "'"));
+  double c = parse_number(src, n, cat("<connection> ", which, " connector"), v.substr(colon + 1));
+  if (c != std::floor(c)) src.fail(n, cat("<connection> ", which, ": connector must be an integer, got '", v, "'"));
+  return {m, static_cast<int>(c)};
+}
+
+void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
+  check_attributes(src, rn, {"name", "offset", "rest", "infer_connections"});
+  std::string robot = has_attr(rn, "name") ? attr(rn, "name") : cat("robot", src.line(rn));
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  if (has_attr(rn, "offset")) {
+    auto v = parse_numbers(src, rn, "<robot> offset", attr(rn, "offset"), 3);
+    offset = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  if (has_attr(rn, "infer_connections"))
+    model.infer_connections = parse_bool(src, rn, "<robot> infer_connections", attr(rn, "infer_connections"));
+  const size_t first = model.modules.size();
+  bool all_cells = true;
+  for (auto n : rn.children()) {
+    if (n.type() != pugi::node_element) continue;
+    std::string tag = n.name();
+    if (tag == "module") {
+      check_attributes(src, n, {"name", "type", "cell", "position", "orientation", "rotation", "joint_deg",
+                                "behaviour", "labels", "pin"});
+      ModuleDef m;
+      m.robot = robot;
+      m.where = SourceRef{src.name, src.line(n)};
+      m.name = has_attr(n, "name") ? attr(n, "name") : cat(robot, ".", model.modules.size() - first);
+      if (has_attr(n, "type")) m.type = attr(n, "type");
+      try {
+        parse_module_type(m.type);
+      } catch (const std::invalid_argument& e) {
+        src.fail(n, cat("module '", m.name, "': ", e.what()));
+      }
+      if (has_attr(n, "cell") == has_attr(n, "position"))
+        src.fail(n, cat("module '", m.name, "': give exactly one of cell=\"I J K\" or position=\"X Y Z\""));
+      std::string orientation = attr(n, "orientation");
+      if (has_attr(n, "cell")) {
+        auto v = parse_numbers(src, n, "<module> cell", attr(n, "cell"), 3);
+        std::array<int, 3> cell{};
+        for (int k = 0; k < 3; ++k) {
+          if (v[k] != std::floor(v[k])) src.fail(n, cat("module '", m.name, "': cell coordinates must be integers"));
+          cell[k] = static_cast<int>(v[k]);
+        }
+        try {
+          std::string def = atron_cell_orientation(cell);
+          if (orientation.empty()) orientation = def;
+          if (atron_orientation_axis(orientation) != atron_cell_axis(cell))
+            src.fail(n, cat("module '", m.name, "': orientation ", orientation, " does not fit cell (", cell[0], " ",
+                            cell[1], " ", cell[2], "), whose axis is ", "xyz"[atron_cell_axis(cell)], " (use ", def,
+                            " or its opposite)"));
+        } catch (const std::invalid_argument& e) {
+          src.fail(n, cat("module '", m.name, "': ", e.what()));
+        }
+        m.pose.pos = atron_cell_position(cell);
+      } else {
+        all_cells = false;
+        auto v = parse_numbers(src, n, "<module> position", attr(n, "position"), 3);
+        m.pose.pos = Eigen::Vector3d(v[0], v[1], v[2]);
+      }
+      if (has_attr(n, "rotation")) {
+        if (!orientation.empty()) src.fail(n, cat("module '", m.name, "': give orientation or rotation, not both"));
+        auto q = parse_numbers(src, n, "<module> rotation (w x y z)", attr(n, "rotation"), 4);
+        Eigen::Quaterniond r(q[0], q[1], q[2], q[3]);
+        if (std::abs(r.norm() - 1.0) > 1e-3) src.fail(n, cat("module '", m.name, "': rotation is not a unit quaternion"));
+        m.pose.rot = r.normalized();
+      } else if (!orientation.empty()) {
+        try {
+          m.pose.rot = atron_orientation(orientation);
+        } catch (const std::invalid_argument& e) {
+          src.fail(n, cat("module '", m.name, "': ", e.what()));
+        }
+      }
+      m.pose.pos += offset;
+      if (has_attr(n, "joint_deg")) m.joint_angle = num_attr(src, n, "joint_deg") * M_PI / 180.0;
+      m.behaviour = attr(n, "behaviour");
+      m.pin = attr(n, "pin");
+      std::istringstream labels(attr(n, "labels"));
+      for (std::string l; labels >> l;) m.labels.push_back(l);
+      if (model.find_module(m.name) >= 0)
+        src.fail(n, cat("duplicate module name '", m.name, "'"));
+      model.modules.push_back(m);
+    } else if (tag == "connection") {
+      check_attributes(src, n, {"from", "to"});
+      if (!has_attr(n, "from") || !has_attr(n, "to"))
+        src.fail(n, "<connection> needs from=\"MODULE:CONNECTOR\" and to=\"MODULE:CONNECTOR\"");
+      auto a = parse_endpoint(src, n, "from", model);
+      auto b = parse_endpoint(src, n, "to", model);
+      model.connections.push_back(ConnectionDef{a.first, a.second, b.first, b.second, {src.name, src.line(n)}});
+    } else {
+      src.fail(n, cat("unknown element <", tag, "> in <robot> (expected <module> or <connection>)"));
+    }
+  }
+  if (model.modules.size() == first) src.fail(rn, cat("robot '", robot, "' has no modules"));
+  // rest on the ground: lowest module centre one radius (plus 1 mm) above z = 0
+  std::string rest = has_attr(rn, "rest") ? attr(rn, "rest") : (all_cells ? "ground" : "none");
+  if (rest != "ground" && rest != "none") src.fail(rn, cat("<robot> rest: expected ground or none, got '", rest, "'"));
+  if (rest == "ground") {
+    double lift = 1e9;
+    for (size_t i = first; i < model.modules.size(); ++i) {
+      const ModuleDef& m = model.modules[i];
+      double r = parse_module_type(m.type).atron.radius;
+      lift = std::min(lift, m.pose.pos.z() - r);
+    }
+    for (size_t i = first; i < model.modules.size(); ++i) model.modules[i].pose.pos.z() += 0.001 - lift;
+  }
+}
+
+Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
+  Model model;
+  model.source = src.name;
+  check_attributes(src, root, {"version", "name"});
+  if (has_attr(root, "version") && attr(root, "version") != "1")
+    src.fail(root, cat("unsupported description version '", attr(root, "version"), "' (this ussr reads version 1)"));
+  bool have_world = false, have_run = false;
+  for (auto n : root.children()) {
+    if (n.type() != pugi::node_element) continue;
+    std::string tag = n.name();
+    if (tag == "world") {
+      if (have_world) src.fail(n, "more than one <world>");
+      have_world = true;
+      read_world(src, n, model.world);
+    } else if (tag == "run") {
+      if (have_run) src.fail(n, "more than one <run>");
+      have_run = true;
+      check_attributes(src, n, {"duration", "seed"});
+      if (has_attr(n, "duration")) model.duration = num_attr(src, n, "duration");
+      if (has_attr(n, "seed")) {
+        double s = num_attr(src, n, "seed");
+        if (s < 0 || s != std::floor(s)) src.fail(n, "<run> seed: expected a non-negative integer");
+        model.seed = static_cast<std::uint64_t>(s);
+      }
+    } else if (tag == "robot") {
+      read_robot(src, n, model);
+    } else {
+      src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <world>, <run> or <robot>)"));
+    }
+  }
+  if (model.modules.empty()) src.fail(root, "the description has no <robot> with modules");
+  return model;
+}
+
+}  // namespace
+
+Model parse_description(const std::string& text, const std::string& name, const std::string& base_dir) {
+  XmlSource src{name, base_dir, &text};
+  pugi::xml_document doc = parse_xml(src);
+  pugi::xml_node root = doc.document_element();
+  if (!root) throw DescriptionError(name, 0, "empty document");
+  std::string tag = root.name();
+  Model model;
+  if (tag == "ussr") model = read_ussr(src, root);
+  else if (tag == "MODULES") model = read_legacy_modules(src, root);
+  else if (tag == "SIMULATION") model = read_legacy_simulation(src, root);
+  else src.fail(root, cat("unknown root element <", tag, "> (expected <ussr>, or a USSR <MODULES> or <SIMULATION> file)"));
+  validate(model);
+  return model;
+}
+
+Model load_description(const std::string& path) {
+  std::string text = read_file(path);
+  size_t slash = path.find_last_of('/');
+  std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  return parse_description(text, path, dir);
+}
+
+}  // namespace ussr

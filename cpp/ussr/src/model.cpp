@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+#include "ussr/model.h"
+
+#include <cmath>
+#include <set>
+
+#include "behaviour.h"
+#include "module_spec.h"
+#include "ussr/error.h"
+
+namespace ussr {
+
+int Model::find_module(const std::string& name) const {
+  for (size_t i = 0; i < modules.size(); ++i)
+    if (modules[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+
+std::string file_of(const Model& model, const SourceRef& where) {
+  if (!where.file.empty()) return where.file;
+  return model.source.empty() ? "<model>" : model.source;
+}
+
+[[noreturn]] void fail(const Model& model, const SourceRef& where, const std::string& what) {
+  throw DescriptionError(file_of(model, where), where.line, what);
+}
+
+// connector position in the world from the description alone (joint 0 at its initial angle)
+Eigen::Vector3d connector_at(const ModuleDef& def, const ModuleSpec& spec, int c) {
+  const ConnectorSpec& cs = spec.connectors[c];
+  Eigen::Vector3d local = cs.pos;
+  for (size_t j = 0; j < spec.joints.size(); ++j) {
+    const JointSpec& js = spec.joints[j];
+    if (js.child == cs.part) {
+      double a = j == 0 ? def.joint_angle : 0.0;
+      local = js.anchor + Eigen::AngleAxisd(a, js.axis) * (local - js.anchor);
+    }
+  }
+  return def.pose.pos + def.pose.rot * local;
+}
+
+void check_world(const Model& model) {
+  const WorldConfig& w = model.world;
+  SourceRef top{model.source, 0};
+  auto need = [&](bool ok, const std::string& what) {
+    if (!ok) fail(model, top, what);
+  };
+  need(w.dt > 0 && w.dt <= 0.05, cat("world dt must be in (0, 0.05] s, got ", w.dt));
+  need(std::isfinite(w.gravity), "world gravity must be finite");
+  need(w.erp >= 0 && w.erp <= 1, cat("world erp must be in [0, 1], got ", w.erp));
+  need(w.cfm >= 0 && w.cfm < 1, cat("world cfm must be in [0, 1), got ", w.cfm));
+  need(w.solver_iterations >= 1 && w.solver_iterations <= 1000,
+       cat("world solver_iterations must be in [1, 1000], got ", w.solver_iterations));
+  need(w.ground.friction >= 0, cat("ground friction must be non-negative, got ", w.ground.friction));
+  need(w.module_friction >= 0, cat("module friction must be non-negative, got ", w.module_friction));
+  need(w.linear_damping >= 0 && w.linear_damping < 1, cat("linear_damping must be in [0, 1), got ", w.linear_damping));
+  need(w.angular_damping >= 0 && w.angular_damping < 1,
+       cat("angular_damping must be in [0, 1), got ", w.angular_damping));
+  need(w.max_contacts >= 1 && w.max_contacts <= 16, cat("max_contacts must be in [1, 16], got ", w.max_contacts));
+  need(model.duration > 0 && std::isfinite(model.duration), cat("run duration must be positive, got ", model.duration));
+}
+
+}  // namespace
+
+void validate(const Model& model) {
+  check_world(model);
+  if (model.modules.empty()) fail(model, SourceRef{model.source, 0}, "the model has no modules");
+  std::vector<ModuleSpec> specs;
+  std::set<std::string> names;
+  for (const ModuleDef& m : model.modules) {
+    if (m.name.empty()) fail(model, m.where, "a module has an empty name");
+    if (!names.insert(m.name).second) fail(model, m.where, cat("duplicate module name '", m.name, "'"));
+    try {
+      specs.push_back(build_module_spec(parse_module_type(m.type, m.legacy_type)));
+      parse_behaviour(m.behaviour);
+    } catch (const std::invalid_argument& e) {
+      fail(model, m.where, cat("module '", m.name, "': ", e.what()));
+    }
+    if (!m.pin.empty() && m.pin != "north" && m.pin != "south")
+      fail(model, m.where, cat("module '", m.name, "': pin must be north or south, got '", m.pin, "'"));
+    if (!m.pose.pos.allFinite() || !m.pose.rot.coeffs().allFinite())
+      fail(model, m.where, cat("module '", m.name, "': pose is not finite"));
+    if (!std::isfinite(m.joint_angle)) fail(model, m.where, cat("module '", m.name, "': joint angle is not finite"));
+  }
+  // modules whose centres are closer than the type allows overlap
+  for (size_t a = 0; a < model.modules.size(); ++a)
+    for (size_t b = a + 1; b < model.modules.size(); ++b) {
+      double d = (model.modules[a].pose.pos - model.modules[b].pose.pos).norm();
+      double min_d = std::min(specs[a].min_centre_distance, specs[b].min_centre_distance);
+      if (d < min_d)
+        fail(model, model.modules[b].where,
+             cat("module '", model.modules[b].name, "' overlaps module '", model.modules[a].name, "'",
+                 model.modules[a].where.line ? cat(" (line ", model.modules[a].where.line, ")") : std::string(),
+                 ": centres ", d, " m apart, at least ", min_d, " m needed"));
+    }
+  // explicit connections: valid connectors, male to female, free, and touching
+  std::set<std::pair<int, int>> used;
+  for (const ConnectionDef& c : model.connections) {
+    const int nm = static_cast<int>(model.modules.size());
+    if (c.a < 0 || c.a >= nm || c.b < 0 || c.b >= nm) fail(model, c.where, "connection names an unknown module");
+    if (c.a == c.b) fail(model, c.where, "a module cannot connect to itself");
+    const int na = static_cast<int>(specs[c.a].connectors.size()), nb = static_cast<int>(specs[c.b].connectors.size());
+    if (c.ca < 0 || c.ca >= na) fail(model, c.where, cat("connector ", c.ca, " out of range [0, ", na, ")"));
+    if (c.cb < 0 || c.cb >= nb) fail(model, c.where, cat("connector ", c.cb, " out of range [0, ", nb, ")"));
+    if (specs[c.a].connectors[c.ca].male == specs[c.b].connectors[c.cb].male)
+      fail(model, c.where, cat("connection ", model.modules[c.a].name, ":", c.ca, " - ", model.modules[c.b].name, ":",
+                               c.cb, " joins two ", specs[c.a].connectors[c.ca].male ? "male" : "female",
+                               " connectors; only male-female pairs latch"));
+    if (!used.insert({c.a, c.ca}).second || !used.insert({c.b, c.cb}).second)
+      fail(model, c.where, "a connector appears in two connections");
+    double d = (connector_at(model.modules[c.a], specs[c.a], c.ca) - connector_at(model.modules[c.b], specs[c.b], c.cb)).norm();
+    if (d > 0.01)
+      fail(model, c.where, cat("connectors ", model.modules[c.a].name, ":", c.ca, " and ", model.modules[c.b].name, ":",
+                               c.cb, " are ", d, " m apart; they must touch (< 0.01 m) to connect"));
+  }
+}
+
+}  // namespace ussr

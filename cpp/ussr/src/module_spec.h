@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// Internal: the geometry, mass and devices of one module type, in the module frame.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "ussr/model.h"
+#include "ussr/module_types.h"
+
+namespace ussr {
+
+/// A convex polyhedron; faces list vertex indices counter-clockwise seen from outside.
+struct ShapeSpec {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::vector<int>> faces;
+};
+
+/// One rigid part; its frame coincides with the module frame when every joint is at 0.
+struct PartSpec {
+  std::string name;
+  double mass = 0;                 // [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass in the part frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about com, part axes [kg m^2]
+  ShapeSpec shape;
+  double friction_scale = 1.0;
+};
+
+/// A motorised revolute joint between a parent part (at home) and a child part.
+struct JointSpec {
+  int parent = 0, child = 1;
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  // module frame [m]
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // module frame, unit
+  Eigen::Vector3d ref = Eigen::Vector3d::UnitX();    // unit vector normal to axis, for the angle
+  bool limited = false;
+  double lo = 0, hi = 0;  // [rad] when limited
+  double max_speed = 1, max_torque = 1, brake_torque = 1, brake_tolerance = 0.05;  // [rad/s], [N m]
+  double kp = 50, hold_threshold = 0.001;  // [speed fraction per turn], [turns]
+};
+
+/// A connector: a point on a part with an outward normal and a sex.
+struct ConnectorSpec {
+  int part = 0;
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();     // module frame [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); // module frame, unit, outward
+  bool male = false;
+};
+
+/// Everything the world needs to instantiate a module of one type.
+struct ModuleSpec {
+  ModuleType type;
+  std::vector<PartSpec> parts;
+  std::vector<JointSpec> joints;
+  std::vector<ConnectorSpec> connectors;
+  int tilt_part = 0;                 // part carrying the tilt sensor
+  double min_centre_distance = 0.1;  // closer module centres overlap [m]
+  double connect_time = 3, disconnect_time = 2, connect_distance = 0.03;
+  double align_force = 10, align_capture = 0.02, align_tolerance = 0.01;
+};
+
+/// Build the spec of a parsed module type.
+ModuleSpec build_module_spec(const ModuleType& type);
+
+}  // namespace ussr

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+// Internal: the runtime state behind ussr::World (ODE handles live only here and in world.cpp).
+#pragma once
+#include <ode/ode.h>
+
+#include <utility>
+#include <vector>
+
+#include "behaviour.h"
+#include "module_spec.h"
+#include "ode_guard.h"
+#include "ussr/world.h"
+
+namespace ussr {
+
+/// One rigid part at run time.
+struct PartRt {
+  int module = 0, index = 0;  // owner module and part index within it
+  int cluster = -1;           // body it belongs to
+  Pose offset;                // part frame in the cluster body frame
+  Pose world;                 // part frame in the world, refreshed after each step
+  Eigen::Vector3d vel = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();  // captured before reclustering
+  dGeomID geom = nullptr;
+  dTriMeshDataID mesh = nullptr;
+  std::vector<double> points, planes;  // storage ODE's convex keeps pointers to
+  std::vector<unsigned> polygons;
+  std::vector<int> triangles;
+};
+
+/// Parts rigidly joined into one ODE body.
+struct Cluster {
+  dBodyID body = nullptr;
+  std::vector<int> parts;
+};
+
+struct JointRt {
+  JointMode mode = JointMode::hold;
+  double target = 0;  // [rad], position mode
+  double speed = 0;   // fraction of max speed, velocity mode
+  Direction dir = Direction::shortest;
+  bool active = false;
+  int hinge = -1;  // index in hinges, -1 if the two parts share a body
+};
+
+struct ConnectorRt {
+  ConnectorState state = ConnectorState::idle;
+  double deadline = 0;  // [s] end of connecting / disconnecting
+  std::pair<int, int> partner{-1, -1};
+};
+
+struct ModuleRt {
+  ModuleSpec spec;
+  int first_part = 0;
+  std::vector<JointRt> joints;
+  std::vector<ConnectorRt> connectors;
+  Behaviour behaviour;
+};
+
+/// A latched connection; joint is set only when the two parts are separate bodies.
+struct Link {
+  int a, ca, b, cb;  // male side first
+  dJointID joint;
+};
+
+struct HingeRt {
+  dJointID joint;
+  int module, joint_index;
+};
+
+struct PinRt {
+  int part;
+  dJointID joint;
+};
+
+struct World::Impl {
+  explicit Impl(const Model& m);
+  ~Impl();
+
+  OdeLibrary ode;  // first member: ODE stays initialised while the world exists
+  Model model;
+  std::uint64_t seed = 0;
+  unsigned long rand_state = 0;
+  double time = 0;
+  bool broken = false;
+  WorldStats stats;
+
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contacts = nullptr;
+  dGeomID ground = nullptr;
+
+  std::vector<ModuleRt> modules;
+  std::vector<PartRt> parts;
+  std::vector<Cluster> clusters;
+  std::vector<Link> links;
+  std::vector<HingeRt> hinges;
+  std::vector<PinRt> pins;
+  std::vector<char> adjacency;  // modules x modules: latched neighbours
+
+  std::vector<double> view_part_pos, view_part_quat, view_module_pos, view_joint_angle;
+
+  void build(std::uint64_t seed);
+  void destroy();
+  void make_geom(PartRt& part);
+  void add_link(int a, int ca, int b, int cb);
+  void remove_link(int m, int c);
+  void infer_links();
+  void update_adjacency();
+  void capture_part_state();
+  void recluster();
+  Cluster make_cluster(const std::vector<int>& members);
+  void rebuild_joints();
+
+  Pose part_world(int p) const;
+  double joint_angle(int m, int j) const;
+  double joint_speed(int m, int j) const;
+  Eigen::Vector3d connector_world(int m, int c) const;
+  Eigen::Vector3d connector_normal_world(int m, int c) const;
+  std::pair<int, int> nearest_partner(int m, int c) const;
+  void alignment_points(int m, int c, int o, int k, Eigen::Vector3d (&a)[2], Eigen::Vector3d (&b)[2]) const;
+  bool aligned(int m, int c, int o, int k) const;
+  void apply_alignment(int m, int c);
+
+  void refresh_poses();
+  void refresh_views();
+  void apply_behaviours(World& w);
+  void apply_motors();
+  void update_connectors();
+  void step_once(World& w);
+  static void near_callback(void* data, dGeomID g1, dGeomID g2);
+};
+
+}  // namespace ussr

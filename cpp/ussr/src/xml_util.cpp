@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#include "xml_util.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace ussr {
+
+int XmlSource::line_of(ptrdiff_t offset) const {
+  if (!text || offset < 0) return 0;
+  size_t end = std::min(static_cast<size_t>(offset), text->size());
+  return 1 + static_cast<int>(std::count(text->begin(), text->begin() + static_cast<ptrdiff_t>(end), '\n'));
+}
+
+double parse_number(const XmlSource& src, const pugi::xml_node& n, const std::string& what, const std::string& text) {
+  const char* s = text.c_str();
+  while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r') ++s;
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(s, &end);
+  while (end && (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r')) ++end;
+  if (end == s || !end || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    src.fail(n, cat(what, ": expected a number, got '", text, "'"));
+  return v;
+}
+
+std::vector<double> parse_numbers(const XmlSource& src, const pugi::xml_node& n, const std::string& what,
+                                  const std::string& text, size_t count) {
+  std::string t = text;
+  std::replace(t.begin(), t.end(), ',', ' ');
+  std::istringstream in(t);
+  std::vector<double> out;
+  for (std::string tok; in >> tok;) out.push_back(parse_number(src, n, what, tok));
+  if (out.size() != count)
+    src.fail(n, cat(what, ": expected ", count, " numbers, got '", text, "'"));
+  return out;
+}
+
+bool parse_bool(const XmlSource& src, const pugi::xml_node& n, const std::string& what, const std::string& text) {
+  std::string t;
+  for (char c : text)
+    if (!std::isspace(static_cast<unsigned char>(c))) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (t == "true" || t == "1" || t == "yes") return true;
+  if (t == "false" || t == "0" || t == "no") return false;
+  src.fail(n, cat(what, ": expected true or false, got '", text, "'"));
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DescriptionError(path, 0, "cannot open file (missing or unreadable)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+pugi::xml_document parse_xml(const XmlSource& src) {
+  pugi::xml_document doc;
+  pugi::xml_parse_result r = doc.load_buffer(src.text->data(), src.text->size(), pugi::parse_default | pugi::parse_ws_pcdata_single);
+  if (!r) throw DescriptionError(src.name, src.line_of(r.offset), cat("not well-formed XML: ", r.description()));
+  return doc;
+}
+
+}  // namespace ussr

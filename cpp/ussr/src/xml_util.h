@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// Internal: helpers shared by the XML readers (line numbers, strict number parsing).
+#pragma once
+#include <pugixml.hpp>
+
+#include <string>
+#include <vector>
+
+#include "ussr/error.h"
+
+namespace ussr {
+
+/// A document being read: its name for errors and its text for offset-to-line mapping.
+struct XmlSource {
+  std::string name;
+  std::string base_dir;
+  const std::string* text = nullptr;
+
+  int line_of(ptrdiff_t offset) const;
+  int line(const pugi::xml_node& n) const { return line_of(n.offset_debug()); }
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what) const {
+    throw DescriptionError(name, line(n), what);
+  }
+};
+
+/// Parse the whole string as a double or fail with the element's line.
+double parse_number(const XmlSource& src, const pugi::xml_node& n, const std::string& what, const std::string& text);
+
+/// Parse exactly count whitespace or comma separated numbers.
+std::vector<double> parse_numbers(const XmlSource& src, const pugi::xml_node& n, const std::string& what,
+                                  const std::string& text, size_t count);
+
+/// Parse true/false.
+bool parse_bool(const XmlSource& src, const pugi::xml_node& n, const std::string& what, const std::string& text);
+
+/// Read a file into a string or throw DescriptionError.
+std::string read_file(const std::string& path);
+
+/// Parse XML text or throw DescriptionError with the line of the syntax error.
+pugi::xml_document parse_xml(const XmlSource& src);
+
+}  // namespace ussr

@@ -1,0 +1,46 @@
+# SPDX-License-Identifier: MIT
+"""ussr: the Unified Simulator for Self-Reconfigurable Robots.
+
+The C++ core (ODE physics, ATRON model, descriptions) lives in the private
+extension ``ussr._core``; this package re-exports the parts users need and adds
+the Pythonic layer (``Simulation``, bundled robots, the command line).
+"""
+
+from ._core import (
+    ATRON_UNIT,
+    CollisionShape,
+    Connection,
+    ConnectionDef,
+    ConnectorState,
+    Direction,
+    JointMode,
+    Material,
+    Model,
+    ModuleDef,
+    Pose,
+    RigidMode,
+    World,
+    WorldConfig,
+    WorldStats,
+    __version__,
+    atron_cell_orientation,
+    atron_cell_position,
+    atron_orientation,
+    atron_orientation_names,
+    known_module_types,
+    material_names,
+    parse_description,
+    validate,
+)
+from .errors import DescriptionError, Error, PhysicsError
+from .robots import bundled_robots, find_description, load
+from .sim import ModuleHandle, Simulation
+
+__all__ = [
+    "ATRON_UNIT", "CollisionShape", "Connection", "ConnectionDef", "ConnectorState", "DescriptionError",
+    "Direction", "Error", "JointMode", "Material", "Model", "ModuleDef", "ModuleHandle", "PhysicsError",
+    "Pose", "RigidMode", "Simulation", "World", "WorldConfig", "WorldStats", "__version__",
+    "atron_cell_orientation", "atron_cell_position", "atron_orientation", "atron_orientation_names",
+    "bundled_robots", "find_description", "known_module_types", "load", "material_names",
+    "parse_description", "validate",
+]

@@ -1,0 +1,146 @@
+# SPDX-License-Identifier: MIT
+"""Command line: ``ussr`` (a command group) and ``ussr-run`` (= ``ussr run``)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import time
+from typing import Optional, Sequence
+
+from . import _core
+from .errors import Error
+from .robots import bundled_robots, find_description
+from .sim import Simulation
+
+
+def _progress_bar(enabled: bool):
+    """A one-line progress bar on stderr, drawn only on a terminal."""
+    if not enabled:
+        return None
+
+    def draw(t: float, end: float) -> None:
+        frac = 1.0 if end <= 0 else min(1.0, t / end)
+        bar = "#" * int(frac * 30)
+        sys.stderr.write(f"\r[{bar:<30}] {frac * 100:5.1f}%  t = {t:7.2f} / {end:.2f} s")
+        if frac >= 1.0:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+    return draw
+
+
+def run_description(description: str, duration: Optional[float], seed: Optional[int],
+                    progress: bool) -> dict:
+    """Run a description headless and return the summary as a dict."""
+    path = find_description(description)
+    sim = Simulation(path, seed=seed)
+    end = sim.model.duration if duration is None else duration
+    if end <= 0:
+        raise ValueError(f"--duration must be positive, got {end}")
+    com0 = sim.center_of_mass
+    # a progress bar only for runs expected to take more than a few seconds of wall time
+    show = progress and sys.stderr.isatty() and end > 30.0
+    t0 = time.perf_counter()
+    sim.run(end, progress=_progress_bar(show))
+    wall = time.perf_counter() - t0
+    com1 = sim.center_of_mass
+    disp = float(((com1[:2] - com0[:2]) ** 2).sum() ** 0.5)
+    stats = sim.world.stats()
+    return {
+        "description": str(path),
+        "modules": len(sim.modules),
+        "seed": sim.seed,
+        "dt": sim.dt,
+        "steps": stats.steps,
+        "sim_time": sim.time,
+        "wall_time": wall,
+        "realtime_factor": sim.time / wall if wall > 0 else float("inf"),
+        "center_of_mass": {"start": [float(v) for v in com0], "end": [float(v) for v in com1]},
+        "displacement": disp,
+        "velocity": disp / sim.time if sim.time > 0 else 0.0,
+        "bodies": stats.bodies,
+        "contacts_total": stats.contacts_total,
+        "ode_messages": stats.ode_messages,
+        "state_hash": f"{sim.state_hash():016x}",
+        "machine": f"{platform.node()} {platform.machine()} python {platform.python_version()}",
+        "ussr_version": _core.__version__,
+    }
+
+
+def _print_summary(s: dict) -> None:
+    a, b = s["center_of_mass"]["start"], s["center_of_mass"]["end"]
+    fmt = lambda v: "(" + ", ".join(f"{x:.3f}" for x in v) + ")"  # noqa: E731
+    print(f"{s['description']}: {s['modules']} modules, seed {s['seed']}")
+    print(f"  simulated {s['sim_time']:.2f} s in {s['wall_time']:.2f} s wall "
+          f"({s['realtime_factor']:.1f}x real time, {s['steps']} steps of {s['dt'] * 1000:.1f} ms)")
+    print(f"  centre of mass {fmt(a)} -> {fmt(b)} m")
+    print(f"  moved {s['displacement'] * 100:.1f} cm horizontally ({s['velocity'] * 100:.2f} cm/s)")
+
+
+def _add_run_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("description", help="description file (.xml), or the name of a bundled robot")
+    p.add_argument("--duration", type=float, default=None, help="simulated seconds (default: the description's)")
+    p.add_argument("--seed", type=int, default=None, help="random seed (default: the description's)")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    summary = run_description(args.description, args.duration, args.seed, progress=not args.quiet)
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        _print_summary(summary)
+    return 0
+
+
+def _cmd_robots(args: argparse.Namespace) -> int:
+    robots = bundled_robots()
+    for name, path in robots.items():
+        model = _core.load_description(str(path))
+        print(f"{name:<16} {len(model.modules):3d} modules  {path.name}")
+    return 0
+
+
+def _guarded(prog: str, fn, args: argparse.Namespace) -> int:
+    # the CLI turns every expected failure into one line and a non-zero exit code
+    try:
+        return fn(args)
+    except Error as e:
+        print(f"{prog}: error: {e}", file=sys.stderr)
+        return 2
+    except (ValueError, IndexError, OSError) as e:
+        print(f"{prog}: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Entry point of ``ussr``."""
+    parser = argparse.ArgumentParser(prog="ussr", description="Unified Simulator for Self-Reconfigurable Robots")
+    parser.add_argument("--version", action="version", version=f"ussr {_core.__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+    p_run = sub.add_parser("run", help="run a description headless and print a summary")
+    _add_run_arguments(p_run)
+    p_run.set_defaults(fn=_cmd_run)
+    p_robots = sub.add_parser("robots", help="list the bundled robots")
+    p_robots.set_defaults(fn=_cmd_robots)
+    args = parser.parse_args(argv)
+    return _guarded("ussr", args.fn, args)
+
+
+def run_main(argv: Optional[Sequence[str]] = None) -> int:
+    """Entry point of ``ussr-run``."""
+    parser = argparse.ArgumentParser(prog="ussr-run", description="Run a robot description headless.")
+    _add_run_arguments(parser)
+    args = parser.parse_args(argv)
+    return _guarded("ussr-run", _cmd_run, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
