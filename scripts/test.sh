@@ -1,0 +1,12 @@
+#!/bin/sh
+# SPDX-License-Identifier: MIT
+# Set up what is missing, then run the whole test suite: C++ tests (ctest) and Python tests (pytest).
+set -eu
+cd "$(dirname "$0")/.."
+sh scripts/setup.sh
+
+cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DUSSR_BUILD_TESTS=ON -DUSSR_WARNINGS_AS_ERRORS=ON >/dev/null
+cmake --build build/cpp
+ctest --test-dir build/cpp --output-on-failure
+
+.venv/bin/python -m pytest "$@"
