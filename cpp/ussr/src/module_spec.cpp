@@ -73,7 +73,7 @@ ModuleSpec atron_spec(const ModuleType& type) {
   JointSpec j;
   j.parent = 0, j.child = 1;
   j.max_speed = a.max_speed, j.max_torque = a.max_torque, j.brake_torque = a.brake_torque;
-  j.brake_tolerance = a.brake_tolerance, j.kp = a.kp, j.hold_threshold = a.hold_threshold;
+  j.brake_tolerance = a.brake_tolerance, j.kp = a.kp, j.hold_threshold = a.hold_threshold, j.hold_gain = a.hold_gain;
   s.joints.push_back(j);
   // connectors 0-3 north, 4-7 south at 45 degrees latitude, azimuth 45 + k*90; even = male
   const double c = 0.04;  // half the lattice unit: connectors of neighbours coincide

@@ -37,6 +37,7 @@ struct JointSpec {
   double lo = 0, hi = 0;  // [rad] when limited
   double max_speed = 1, max_torque = 1, brake_torque = 1, brake_tolerance = 0.05;  // [rad/s], [N m]
   double kp = 50, hold_threshold = 0.001;  // [speed fraction per turn], [turns]
+  double hold_gain = 20;  // holding servo [rad/s per rad]
 };
 
 /// A connector: a point on a part with an outward normal and a sex.

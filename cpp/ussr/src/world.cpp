@@ -327,8 +327,6 @@ void World::Impl::rebuild_joints() {
   hinges.clear();
   for (auto& l : links)
     if (l.joint) dJointDestroy(l.joint), l.joint = nullptr;
-  for (auto& p : pins)
-    if (p.joint) dJointDestroy(p.joint), p.joint = nullptr;
   // module joints as ODE hinges with velocity motors (none if both parts share a body)
   for (size_t m = 0; m < modules.size(); ++m) {
     ModuleRt& mod = modules[m];
@@ -363,13 +361,10 @@ void World::Impl::rebuild_joints() {
     dJointSetFixed(l.joint);
   }
   // pinned parts hold their cluster to the static environment
-  for (auto& p : pins) {
-    p.joint = dJointCreateFixed(world, nullptr);
-    dJointAttach(p.joint, clusters[parts[p.part].cluster].body, nullptr);
-    dJointSetFixed(p.joint);
-  }
+  // (kinematic: infinite mass, so no solver rows are spent on holding it)
+  for (auto& p : pins) dBodySetKinematic(clusters[parts[p.part].cluster].body);
   stats.bodies = static_cast<int>(clusters.size());
-  stats.joints = static_cast<int>(hinges.size() + pins.size());
+  stats.joints = static_cast<int>(hinges.size());
   for (const auto& l : links) stats.joints += l.joint ? 1 : 0;
 }
 
@@ -495,10 +490,11 @@ void World::Impl::apply_motors() {
     JointRt& jr = mod.joints[h.joint_index];
     double desired = 0;
     bool hold = true;
+    double angle = joint_angle(h.module, h.joint_index);
     if (jr.mode == JointMode::velocity) {
       desired = jr.speed * js.max_speed, hold = false;
     } else if (jr.mode == JointMode::position) {
-      double err = wrap_pi(jr.target - joint_angle(h.module, h.joint_index));
+      double err = wrap_pi(jr.target - angle);
       // a forced direction applies until the joint is within 36 degrees of the target
       if (jr.dir == Direction::positive && err < 0 && err < -0.2 * M_PI) err += 2 * M_PI;
       if (jr.dir == Direction::negative && err > 0 && err > 0.2 * M_PI) err -= 2 * M_PI;
@@ -510,7 +506,10 @@ void World::Impl::apply_motors() {
       }
     }
     double vel = 0, fmax = js.max_torque;
-    if (!hold) {
+    if (hold) {
+      // holding servos back to the held angle, so load that the iterative solver lets slip is recovered
+      vel = std::clamp(js.hold_gain * wrap_pi(jr.target - angle), -js.max_speed, js.max_speed);
+    } else {
       // braking rule (USSR): running faster than wanted, or the wrong way, brakes to zero speed
       double cur = joint_speed(h.module, h.joint_index);
       double tol = js.brake_tolerance * js.max_speed;
@@ -776,7 +775,7 @@ void World::rotate_continuous(int m, double speed, int j) {
 void World::stop(int m, int j) {
   USSR_CHECK_INDEX(j, num_joints(m), "joint");
   JointRt& jr = impl_->modules[m].joints[j];
-  jr.mode = JointMode::hold, jr.active = false, jr.speed = 0;
+  jr.mode = JointMode::hold, jr.active = false, jr.speed = 0, jr.target = impl_->joint_angle(m, j);
 }
 
 Eigen::Vector3d World::tilt(int m) const {

@@ -17,7 +17,7 @@ Eigen::Quaterniond atron_orientation(const std::string& name);
 /// Names accepted by atron_orientation.
 std::vector<std::string> atron_orientation_names();
 
-/// The default orientation of a lattice cell (EW on x sites, DU on z sites, NS on y sites).
+/// The default orientation of a lattice cell (EW on x sites, UD on z sites, NS on y sites).
 /// Throws std::invalid_argument if the cell is not an ATRON lattice site.
 std::string atron_cell_orientation(const std::array<int, 3>& cell);
 

@@ -20,6 +20,7 @@ struct AtronParams {
   double brake_tolerance = 0.05;  ///< Overspeed before braking engages, fraction of max_speed [-].
   double kp = 150.0;           ///< Position gain [speed fraction per turn of error] (USSR 50; see docs/decisions.md).
   double hold_threshold = 0.001;  ///< Position error counted as reached [turns].
+  double hold_gain = 20.0;        ///< Servo gain while holding an angle [rad/s per rad of error].
   double connect_time = 3.0;      ///< Alignment period before a latch closes [s].
   double disconnect_time = 2.0;   ///< Delay before a latch opens [s].
   double connect_distance = 0.03; ///< Max distance of a mating connector [m].

@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: MIT
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+
+@pytest.fixture
+def data_dir() -> Path:
+    return DATA
+
+
+def run_cli(*args: str, cwd=None) -> subprocess.CompletedProcess:
+    """Run the installed CLI (python -m ussr.cli) in a subprocess."""
+    env = dict(os.environ, PYTHONWARNINGS="error")
+    return subprocess.run([sys.executable, "-m", "ussr.cli", *args], capture_output=True, text=True,
+                          cwd=cwd, env=env, timeout=300)
+
+
+def robot_xml(modules: str, world: str = "", robot: str = "", run: str = "") -> str:
+    return (f'<ussr version="1"><world {world}/>{run}<robot {robot}>{modules}</robot></ussr>')

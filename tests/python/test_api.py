@@ -1,0 +1,109 @@
+# SPDX-License-Identifier: MIT
+"""The Pythonic surface: Simulation, module handles, numpy views, exceptions."""
+
+import math
+
+import numpy as np
+import pytest
+
+import ussr
+from conftest import robot_xml
+
+
+def test_exception_hierarchy():
+    assert issubclass(ussr.DescriptionError, ussr.Error)
+    assert issubclass(ussr.PhysicsError, ussr.Error)
+    assert issubclass(ussr.Error, Exception)
+
+
+def test_description_error_carries_file_and_line():
+    with pytest.raises(ussr.DescriptionError) as info:
+        ussr.parse_description("<ussr>\n<robot>\n<module cell='0 0 q'/>\n</robot></ussr>", "x.xml")
+    assert info.value.file == "x.xml"
+    assert info.value.line == 3
+    assert "expected a number" in info.value.reason
+
+
+def test_ode_error_becomes_python_exception():
+    with pytest.raises(ussr.PhysicsError, match="Bad argument"):
+        ussr._core._ode_error_self_test()
+
+
+def test_simulation_steps_and_resets():
+    sim = ussr.Simulation("two-wheeler.xml", seed=3)
+    assert len(sim.modules) == 3
+    assert sim.seed == 3
+    sim.run(1.0)
+    assert sim.time == pytest.approx(1.0)
+    moved = sim.center_of_mass.copy()
+    sim.reset()
+    assert sim.time == 0.0
+    assert not np.allclose(sim.center_of_mass, moved)
+
+
+def test_state_arrays_are_read_only_views_refreshed_by_step():
+    sim = ussr.Simulation("quadruped.xml")
+    pos = sim.part_positions
+    assert pos.shape == (16, 3)
+    assert sim.part_quaternions.shape == (16, 4)
+    assert sim.module_positions.shape == (8, 3)
+    assert sim.joint_angles.shape == (8,)
+    assert not pos.flags.writeable
+    with pytest.raises(ValueError):
+        pos[0, 0] = 1.0
+    # the same memory, updated in place by step
+    assert np.shares_memory(pos, sim.part_positions)
+    before = pos.copy()
+    sim.step(200)
+    assert not np.array_equal(before, pos)
+    np.testing.assert_allclose(sim.module_positions[0], sim.modules[0].position)
+    # the view keeps its world alive
+    view = ussr.Simulation("snake.xml").world.part_positions
+    assert view.shape == (8, 3) and np.isfinite(view).all()
+
+
+def test_module_handle_commands():
+    sim = ussr.Simulation(ussr.parse_description(robot_xml('<module name="m" cell="0 0 0"/>', world='gravity="0"')))
+    m = sim.module("m")
+    m.rotate_to(math.pi / 2)
+    assert m.is_rotating
+    sim.run(2.5)
+    assert not m.is_rotating
+    assert m.joint_angle == pytest.approx(math.pi / 2, abs=0.01)
+    m.rotate_continuous(-1)
+    sim.run(0.5)
+    assert m.joint_speed == pytest.approx(-2 * math.pi / 6, rel=0.02)
+    m.stop()
+    sim.run(0.5)
+    assert abs(m.joint_speed) < 1e-3
+    with pytest.raises(ValueError):
+        m.rotate_to(0.0, direction="sideways")
+    with pytest.raises(ValueError):
+        m.rotate_continuous(2.0)
+    with pytest.raises(IndexError):
+        sim.module("nobody")
+    with pytest.raises(IndexError):
+        sim.world.joint_angle(5)
+
+
+def test_tilt_of_a_level_module():
+    sim = ussr.Simulation(ussr.parse_description(robot_xml('<module cell="1 0 1" orientation="DU"/>',
+                                                           robot='rest="ground"')))
+    sim.run(0.5)
+    tx, ty, tz = sim.modules[0].tilt
+    assert abs(tx) < 1 and abs(ty) < 1 and tz == pytest.approx(90, abs=1)
+
+
+def test_model_built_in_python():
+    model = ussr.Model()
+    for i, cell in enumerate([(0, 0, 0), (1, 1, 0)]):
+        m = ussr.ModuleDef()
+        m.name = f"m{i}"
+        m.pose = ussr.Pose(ussr.atron_cell_position(cell) + np.array([0, 0, 0.056]),
+                           ussr.atron_orientation(ussr.atron_cell_orientation(cell)))
+        model.modules = [*model.modules, m]
+    sim = ussr.Simulation(model)
+    assert len(sim.world.connections()) == 1
+    bad = ussr.Model()
+    with pytest.raises(ussr.DescriptionError, match="no modules"):
+        ussr.validate(bad)
