@@ -248,7 +248,7 @@ PYBIND11_MODULE(_core, m) {
         return view(self, w.joint_angles(), w.num_joints_total(), 0);
       });
 
-  m.def("_bare_ode_us_per_step", &bare_ode_us_per_step, py::arg("world"), py::arg("steps"),
+  m.def("_bare_ode_us_per_step", &bare_ode_us_per_step, py::arg("world"), py::arg("steps"), py::arg("same_contacts") = true,
         py::call_guard<py::gil_scoped_release>());
   m.def("_ode_error_self_test", &ode_error_self_test);
 }
