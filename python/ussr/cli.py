@@ -16,12 +16,15 @@ from .robots import bundled_robots, find_description
 from .sim import Simulation
 
 
-def _progress_bar(enabled: bool):
-    """A one-line progress bar on stderr, drawn only on a terminal."""
+def _progress_bar(enabled: bool, after: float = 2.0):
+    """A one-line progress bar on stderr, drawn once a run has taken more than `after` wall seconds."""
     if not enabled:
         return None
+    start = time.perf_counter()
 
     def draw(t: float, end: float) -> None:
+        if time.perf_counter() - start < after:
+            return
         frac = 1.0 if end <= 0 else min(1.0, t / end)
         bar = "#" * int(frac * 30)
         sys.stderr.write(f"\r[{bar:<30}] {frac * 100:5.1f}%  t = {t:7.2f} / {end:.2f} s")
@@ -41,10 +44,8 @@ def run_description(description: str, duration: Optional[float], seed: Optional[
     if end <= 0:
         raise ValueError(f"--duration must be positive, got {end}")
     com0 = sim.center_of_mass
-    # a progress bar only for runs expected to take more than a few seconds of wall time
-    show = progress and sys.stderr.isatty() and end > 30.0
     t0 = time.perf_counter()
-    sim.run(end, progress=_progress_bar(show))
+    sim.run(end, progress=_progress_bar(progress and sys.stderr.isatty()))
     wall = time.perf_counter() - t0
     com1 = sim.center_of_mass
     disp = float(((com1[:2] - com0[:2]) ** 2).sum() ** 0.5)

@@ -107,3 +107,12 @@ def test_model_built_in_python():
     bad = ussr.Model()
     with pytest.raises(ussr.DescriptionError, match="no modules"):
         ussr.validate(bad)
+
+
+def test_type_stub_covers_the_extension():
+    from pathlib import Path
+
+    stub = (Path(ussr.__file__).parent / "_core.pyi").read_text()
+    public = [n for n in dir(ussr._core) if not n.startswith("_")]
+    missing = [n for n in public if f"'{n}'" not in stub]
+    assert not missing, f"_core.pyi is stale (regenerate with pybind11-stubgen ussr._core): {missing}"
