@@ -26,6 +26,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(pugixml REQUIRED)
 
+add_subdirectory(cpp/controllers)
 add_subdirectory(cpp/ussr)
 
 if(SKBUILD OR USSR_BUILD_PYTHON)
@@ -35,4 +36,5 @@ endif()
 if(USSR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+  add_subdirectory(tests/controllers)
 endif()

@@ -1,0 +1,101 @@
+/* SPDX-License-Identifier: MIT */
+/* The controller wire protocol: every opcode, the direction it travels, and portable C99
+ * encode/decode. Shared by the controller SDK and the simulator; nothing else is shared.
+ * Frames are [u16 length][u8 opcode][payload], little-endian, length counting opcode + payload. */
+#ifndef USSR_PROTOCOL_H
+#define USSR_PROTOCOL_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- version and limits ------------------------------------------------------------------ */
+
+#define USSR_PROTOCOL_VERSION 1    /* bumped on any incompatible change */
+#define USSR_MAX_FRAME 192         /* largest frame, opcode and payload [bytes] */
+#define USSR_MAX_PACKET 128        /* largest IR or radio packet payload [bytes] */
+
+/* ---- opcodes (C = controller, S = simulator) ----------------------------------------------- */
+
+typedef enum {
+  USSR_OP_HELLO = 0x01,            /* C->S: u16 version, u16 module id */
+  USSR_OP_WELCOME = 0x02,          /* S->C: u16 version, u16 module id, u32 seed, u8 family, u8 connectors */
+  USSR_OP_REFUSE = 0x03,           /* S->C: u8 reason length, reason text; the simulator then closes */
+  USSR_OP_TICK = 0x10,             /* S->C: u32 time [ms], then the sensor block of the family */
+  USSR_OP_PACKET = 0x11,           /* S->C: u8 channel, u8 size, size bytes (an inbound message) */
+  USSR_OP_SLEEP = 0x20,            /* C->S: u32 wake time [ms]; ends the controller's turn */
+  USSR_OP_ROTATE_TO = 0x21,        /* C->S: u8 joint, f32 angle [rad], i8 direction (0 shortest, 1 +, -1 -) */
+  USSR_OP_ROTATE_CONTINUOUS = 0x22,/* C->S: u8 joint, f32 speed [fraction of max, -1..1] */
+  USSR_OP_STOP = 0x23,             /* C->S: u8 joint */
+  USSR_OP_CONNECT = 0x24,          /* C->S: u8 connector */
+  USSR_OP_DISCONNECT = 0x25,       /* C->S: u8 connector */
+  USSR_OP_SEND = 0x26,             /* C->S: u8 channel (connector, or 255 radio), u8 size, size bytes */
+  USSR_OP_LOG = 0x27,              /* C->S: u8 length, text */
+  USSR_OP_BYE = 0x30               /* both: the sender is leaving */
+} UssrOpcode;
+
+/* ---- status codes ------------------------------------------------------------------------ */
+
+typedef enum {
+  USSR_OK = 0,          /* success */
+  USSR_E_SPACE = -1,    /* the buffer is too small for the value or frame */
+  USSR_E_SHORT = -2,    /* the input ended inside a value or frame */
+  USSR_E_FRAME = -3     /* a frame length is zero or above USSR_MAX_FRAME */
+} UssrStatus;
+
+/* ---- cursors over byte buffers ------------------------------------------------------------ */
+
+/** A write or read position in a caller-owned buffer; status sticks at the first error. */
+typedef struct {
+  uint8_t* data;   /* buffer start */
+  uint16_t size;   /* buffer capacity [bytes] */
+  uint16_t pos;    /* next byte to write or read */
+  int8_t status;   /* USSR_OK or the first UssrStatus error */
+} UssrCursor;
+
+/** Make a cursor over size bytes at data, positioned at 0. */
+UssrCursor ussr_cursor(uint8_t* data, uint16_t size);
+
+/** Append an unsigned 8-bit value. */
+void ussr_put_u8(UssrCursor* c, uint8_t v);
+/** Append an unsigned 16-bit value, little-endian. */
+void ussr_put_u16(UssrCursor* c, uint16_t v);
+/** Append an unsigned 32-bit value, little-endian. */
+void ussr_put_u32(UssrCursor* c, uint32_t v);
+/** Append a signed 8-bit value. */
+void ussr_put_i8(UssrCursor* c, int8_t v);
+/** Append a 32-bit IEEE-754 float, little-endian. */
+void ussr_put_f32(UssrCursor* c, float v);
+/** Append n raw bytes. */
+void ussr_put_bytes(UssrCursor* c, const uint8_t* p, uint16_t n);
+
+/** Read an unsigned 8-bit value (0 after an error). */
+uint8_t ussr_get_u8(UssrCursor* c);
+/** Read an unsigned 16-bit little-endian value (0 after an error). */
+uint16_t ussr_get_u16(UssrCursor* c);
+/** Read an unsigned 32-bit little-endian value (0 after an error). */
+uint32_t ussr_get_u32(UssrCursor* c);
+/** Read a signed 8-bit value (0 after an error). */
+int8_t ussr_get_i8(UssrCursor* c);
+/** Read a 32-bit little-endian IEEE-754 float (0 after an error). */
+float ussr_get_f32(UssrCursor* c);
+/** Copy n raw bytes into p. */
+void ussr_get_bytes(UssrCursor* c, uint8_t* p, uint16_t n);
+
+/* ---- frames ------------------------------------------------------------------------------ */
+
+/** Start a frame with this opcode; returns the position of its length field for ussr_frame_end. */
+uint16_t ussr_frame_begin(UssrCursor* c, UssrOpcode op);
+/** Close the frame begun at start by filling in its length; returns the cursor status. */
+int8_t ussr_frame_end(UssrCursor* c, uint16_t start);
+/** Find the frame at the start of n received bytes: sets *length (opcode + payload) and returns
+ *  USSR_OK if it is complete, USSR_E_SHORT if more bytes are needed, USSR_E_FRAME if invalid. */
+int8_t ussr_frame_peek(const uint8_t* data, uint16_t n, uint16_t* length);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* USSR_PROTOCOL_H */
