@@ -113,7 +113,7 @@ void World::Impl::build(std::uint64_t s) {
     mod.joints.resize(spec.joints.size());
     for (size_t j = 0; j < spec.joints.size(); ++j) mod.joints[j].target = wrap_pi(j == 0 ? def.joint_angle : 0.0);
     mod.connectors.resize(spec.connectors.size());
-    if (def.pin == "north" || def.pin == "south") pins.push_back(PinRt{mod.first_part + (def.pin == "north" ? 0 : 1), nullptr});
+    if (def.pin == "north" || def.pin == "south") pins.push_back(PinRt{mod.first_part + (def.pin == "north" ? 0 : 1)});
   }
   for (auto& p : parts) make_geom(p);
   adjacency.assign(static_cast<size_t>(nm) * nm, 0);
@@ -405,8 +405,8 @@ void World::Impl::refresh_poses() {
   for (size_t p = 0; p < parts.size(); ++p) parts[p].world = part_world(static_cast<int>(p));
 }
 
+// part poses are current (refreshed by every physics step and by build)
 void World::Impl::refresh_views() {
-  refresh_poses();
   const size_t np = parts.size();
   view_part_pos.resize(np * 3);
   view_part_quat.resize(np * 4);

@@ -68,8 +68,7 @@ struct HingeRt {
 };
 
 struct PinRt {
-  int part;
-  dJointID joint;
+  int part;  // its cluster's body is made kinematic
 };
 
 struct World::Impl {
