@@ -16,25 +16,58 @@ extern "C" {
 #define USSR_PROTOCOL_VERSION 1    /* bumped on any incompatible change */
 #define USSR_MAX_FRAME 192         /* largest frame, opcode and payload [bytes] */
 #define USSR_MAX_PACKET 128        /* largest IR or radio packet payload [bytes] */
+#define USSR_MAX_NAME 31           /* longest module name in WELCOME [bytes] */
+#define USSR_MAX_ARGS 127          /* longest controller argument string in WELCOME [bytes] */
+#define USSR_MAX_LOG 160           /* longest LOG text [bytes] */
+#define USSR_ANY_MODULE 0xFFFF     /* HELLO module id: take the first module nobody has claimed */
+#define USSR_CHANNEL_RADIO 0xFF    /* channel number of the radio broadcast (IR channels = connectors) */
 
-/* ---- opcodes (C = controller, S = simulator) ----------------------------------------------- */
+/* ---- opcodes (C = controller, S = simulator) -----------------------------------------------
+ * Session: C connects and sends HELLO; S answers WELCOME (or REFUSE and closes). Then turns:
+ * S sends TICK followed by the TICK's count of PACKET frames; C answers with any number of
+ * command frames ended by exactly one SLEEP. Commands take effect at the next physics step;
+ * the TICK's sensors are those of the last step. S sends BYE when the run ends; C may send BYE
+ * instead of SLEEP to leave (its module goes limp). */
 
 typedef enum {
-  USSR_OP_HELLO = 0x01,            /* C->S: u16 version, u16 module id */
-  USSR_OP_WELCOME = 0x02,          /* S->C: u16 version, u16 module id, u32 seed, u8 family, u8 connectors */
+  USSR_OP_HELLO = 0x01,            /* C->S: u16 version, u16 module id (or USSR_ANY_MODULE) */
+  USSR_OP_WELCOME = 0x02,          /* S->C: u16 version, u16 module id, u16 module count, u32 seed,
+                                      u32 time [ms], u8 family, u8 connectors, u8 joints,
+                                      u8 name length, name, u8 args length, args */
   USSR_OP_REFUSE = 0x03,           /* S->C: u8 reason length, reason text; the simulator then closes */
-  USSR_OP_TICK = 0x10,             /* S->C: u32 time [ms], then the sensor block of the family */
+  USSR_OP_TICK = 0x10,             /* S->C: u32 time [ms], u8 packets that follow, u8 sensor length,
+                                      sensor block of the family (below) */
   USSR_OP_PACKET = 0x11,           /* S->C: u8 channel, u8 size, size bytes (an inbound message) */
-  USSR_OP_SLEEP = 0x20,            /* C->S: u32 wake time [ms]; ends the controller's turn */
+  USSR_OP_SLEEP = 0x20,            /* C->S: u32 wake time [ms] (<= now: next step), u8 flags
+                                      (USSR_SLEEP_*); ends the controller's turn */
   USSR_OP_ROTATE_TO = 0x21,        /* C->S: u8 joint, f32 angle [rad], i8 direction (0 shortest, 1 +, -1 -) */
   USSR_OP_ROTATE_CONTINUOUS = 0x22,/* C->S: u8 joint, f32 speed [fraction of max, -1..1] */
-  USSR_OP_STOP = 0x23,             /* C->S: u8 joint */
+  USSR_OP_STOP = 0x23,             /* C->S: u8 joint; stop and hold */
   USSR_OP_CONNECT = 0x24,          /* C->S: u8 connector */
   USSR_OP_DISCONNECT = 0x25,       /* C->S: u8 connector */
-  USSR_OP_SEND = 0x26,             /* C->S: u8 channel (connector, or 255 radio), u8 size, size bytes */
+  USSR_OP_SEND = 0x26,             /* C->S: u8 channel (connector, or USSR_CHANNEL_RADIO), u8 size, bytes */
   USSR_OP_LOG = 0x27,              /* C->S: u8 length, text */
-  USSR_OP_BYE = 0x30               /* both: the sender is leaving */
+  USSR_OP_SENSE = 0x28,            /* C->S: u8 optional sensors to include in TICK (USSR_SENSE_*) */
+  USSR_OP_BYE = 0x30               /* both: the sender is leaving; no payload */
 } UssrOpcode;
+
+/* SLEEP flags */
+#define USSR_SLEEP_WAKE_ON_PACKET 0x01  /* wake before the deadline when a packet arrives */
+#define USSR_SLEEP_WAKE_ON_IDLE 0x02    /* wake before the deadline once no joint turns and no latch moves */
+
+/* SENSE bits */
+#define USSR_SENSE_PROXIMITY 0x01       /* append one proximity byte per connector to the sensor block */
+
+/* module families (WELCOME) */
+#define USSR_FAMILY_ATRON 1
+
+/* ATRON sensor block of TICK, in this order:
+ *   f32 angle [rad, (-pi, pi]], f32 speed [rad/s], u8 flags (USSR_ATRON_ROTATING),
+ *   u8 connected mask, u8 latch-moving mask (connecting or disconnecting),
+ *   u8 nearby mask (another connector within reach), i8 tilt x, i8 tilt y, i8 tilt z [deg],
+ *   then, if USSR_SENSE_PROXIMITY is on, u8 proximity per connector (0 nothing .. 255 touching). */
+#define USSR_ATRON_SENSOR_BYTES 17      /* the block without proximity [bytes] */
+#define USSR_ATRON_ROTATING 0x01
 
 /* ---- status codes ------------------------------------------------------------------------ */
 
