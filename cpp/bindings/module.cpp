@@ -5,12 +5,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "ussr/comm.h"
 #include "ussr/config.h"
 #include "ussr/description.h"
 #include "ussr/diagnostics.h"
 #include "ussr/error.h"
 #include "ussr/lattice.h"
 #include "ussr/model.h"
+#include "ussr/host.h"
 #include "ussr/module_types.h"
 #include "ussr/world.h"
 
@@ -50,6 +52,7 @@ PYBIND11_MODULE(_core, m) {
   static py::handle error = py::exception<Error>(m, "Error").release();
   static py::handle description_error = py::exception<DescriptionError>(m, "DescriptionError", error).release();
   static py::handle physics_error = py::exception<PhysicsError>(m, "PhysicsError", error).release();
+  static py::handle controller_error = py::exception<ControllerError>(m, "ControllerError", error).release();
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -61,6 +64,8 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetObject(description_error.ptr(), exc.ptr());
     } catch (const PhysicsError& e) {
       PyErr_SetString(physics_error.ptr(), e.what());
+    } catch (const ControllerError& e) {
+      PyErr_SetString(controller_error.ptr(), e.what());
     } catch (const Error& e) {
       PyErr_SetString(error.ptr(), e.what());
     }
@@ -75,7 +80,8 @@ PYBIND11_MODULE(_core, m) {
   py::enum_<JointMode>(m, "JointMode")
       .value("hold", JointMode::hold)
       .value("position", JointMode::position)
-      .value("velocity", JointMode::velocity);
+      .value("velocity", JointMode::velocity)
+      .value("off", JointMode::off);
   py::enum_<ConnectorState>(m, "ConnectorState")
       .value("idle", ConnectorState::idle)
       .value("connecting", ConnectorState::connecting)
@@ -105,6 +111,18 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("rigid", &WorldConfig::rigid)
       .def_readwrite("shape", &WorldConfig::shape);
 
+  py::class_<CommConfig>(m, "CommConfig")
+      .def(py::init<>())
+      .def_readwrite("ir_range", &CommConfig::ir_range)
+      .def_readwrite("ir_cone_deg", &CommConfig::ir_cone_deg)
+      .def_readwrite("baud", &CommConfig::baud)
+      .def_readwrite("bits_per_byte", &CommConfig::bits_per_byte)
+      .def_readwrite("tx_queue_bytes", &CommConfig::tx_queue_bytes)
+      .def_readwrite("rx_packets", &CommConfig::rx_packets)
+      .def_readwrite("ir_loss", &CommConfig::ir_loss)
+      .def_readwrite("radio_loss", &CommConfig::radio_loss)
+      .def_readwrite("radio", &CommConfig::radio);
+
   py::class_<Pose>(m, "Pose")
       .def(py::init<>())
       .def(py::init([](const Eigen::Vector3d& pos, const Eigen::Vector4d& rot) {
@@ -133,6 +151,9 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("labels", &ModuleDef::labels)
       .def_readwrite("behaviour", &ModuleDef::behaviour)
       .def_readwrite("pin", &ModuleDef::pin)
+      .def_readwrite("controller", &ModuleDef::controller)
+      .def_readwrite("controller_args", &ModuleDef::controller_args)
+      .def_readwrite("ir_loss", &ModuleDef::ir_loss)
       .def_readonly("where", &ModuleDef::where);
 
   py::class_<ConnectionDef>(m, "ConnectionDef")
@@ -146,6 +167,7 @@ PYBIND11_MODULE(_core, m) {
   py::class_<Model>(m, "Model")
       .def(py::init<>())
       .def_readwrite("world", &Model::world)
+      .def_readwrite("comm", &Model::comm)
       .def_readwrite("modules", &Model::modules)
       .def_readwrite("connections", &Model::connections)
       .def_readwrite("infer_connections", &Model::infer_connections)
@@ -214,6 +236,7 @@ PYBIND11_MODULE(_core, m) {
            py::arg("j") = 0)
       .def("rotate_continuous", &World::rotate_continuous, py::arg("m"), py::arg("speed"), py::arg("j") = 0)
       .def("stop", &World::stop, py::arg("m"), py::arg("j") = 0)
+      .def("power_off", &World::power_off, py::arg("m"))
       .def("tilt", &World::tilt, py::arg("m"))
       .def("num_connectors", &World::num_connectors, py::arg("m"))
       .def("is_male", &World::is_male, py::arg("m"), py::arg("c"))
@@ -224,6 +247,8 @@ PYBIND11_MODULE(_core, m) {
       .def("disconnect", &World::disconnect, py::arg("m"), py::arg("c"))
       .def("connections", &World::connections)
       .def("connector_position", &World::connector_position, py::arg("m"), py::arg("c"))
+      .def("connector_normal", &World::connector_normal, py::arg("m"), py::arg("c"))
+      .def("proximity", &World::proximity, py::arg("m"), py::arg("c"), py::arg("range") = 0.3)
       .def("set_behaviour", &World::set_behaviour, py::arg("m"), py::arg("spec"))
       .def("state_hash", &World::state_hash)
       .def("num_parts_total", &World::num_parts_total)
@@ -247,6 +272,73 @@ PYBIND11_MODULE(_core, m) {
         World& w = self.cast<World&>();
         return view(self, w.joint_angles(), w.num_joints_total(), 0);
       });
+
+  py::class_<Packet>(m, "Packet")
+      .def_readonly("channel", &Packet::channel)
+      .def_readonly("sender", &Packet::from)
+      .def_readonly("time", &Packet::time)
+      .def_property_readonly("data", [](const Packet& p) { return py::bytes(reinterpret_cast<const char*>(p.data.data()), p.data.size()); });
+  py::class_<CommCounters>(m, "CommCounters")
+      .def_readonly("sent", &CommCounters::sent)
+      .def_readonly("received", &CommCounters::received)
+      .def_readonly("dropped", &CommCounters::dropped)
+      .def("__repr__", [](const CommCounters& c) {
+        return cat("CommCounters(sent=", c.sent, ", received=", c.received, ", dropped=", c.dropped, ")");
+      });
+  m.attr("RADIO_CHANNEL") = kRadioChannel;
+  auto to_bytes = [](const py::bytes& b) {
+    std::string s = b;
+    return std::vector<std::uint8_t>(s.begin(), s.end());
+  };
+  // the Comm belongs to its World (nurse keeps patient alive)
+  py::class_<Comm>(m, "Comm")
+      .def(py::init<const World&, std::uint64_t>(), py::arg("world"), py::arg("seed") = 0, py::keep_alive<1, 2>())
+      .def("send", [to_bytes](Comm& c, int mod, int ch, const py::bytes& d) { return c.send(mod, ch, to_bytes(d)); },
+           py::arg("m"), py::arg("channel"), py::arg("data"))
+      .def("broadcast", [to_bytes](Comm& c, const py::bytes& d) { c.broadcast(to_bytes(d)); }, py::arg("data"))
+      .def("advance", &Comm::advance)
+      .def("next_delivery", &Comm::next_delivery)
+      .def("has_packets", &Comm::has_packets, py::arg("m"))
+      .def("take", &Comm::take, py::arg("m"))
+      .def("counters", &Comm::counters, py::arg("m"));
+
+  py::class_<HostConfig>(m, "HostConfig")
+      .def(py::init<>())
+      .def_readwrite("endpoint", &HostConfig::endpoint)
+      .def_readwrite("turn_timeout", &HostConfig::turn_timeout)
+      .def_readwrite("strict", &HostConfig::strict)
+      .def_readwrite("proximity_range", &HostConfig::proximity_range);
+  py::enum_<HostEventKind>(m, "HostEventKind")
+      .value("log", HostEventKind::log)
+      .value("connected", HostEventKind::connected)
+      .value("exited", HostEventKind::exited)
+      .value("hung", HostEventKind::hung)
+      .value("protocol", HostEventKind::protocol)
+      .value("refused", HostEventKind::refused);
+  py::class_<HostEvent>(m, "HostEvent")
+      .def_readonly("time", &HostEvent::time)
+      .def_readonly("module", &HostEvent::module)
+      .def_readonly("kind", &HostEvent::kind)
+      .def_readonly("text", &HostEvent::text)
+      .def_property_readonly("fault", &HostEvent::fault)
+      .def("__repr__", [](const HostEvent& e) { return cat("HostEvent(t=", e.time, ", module=", e.module, ", ", e.text, ")"); });
+  py::class_<ControllerHost>(m, "ControllerHost")
+      .def(py::init<World&, const HostConfig&, std::uint64_t>(), py::arg("world"), py::arg("config"), py::arg("seed"),
+           py::keep_alive<1, 2>())
+      .def_property_readonly("endpoint", &ControllerHost::endpoint)
+      .def("launch", &ControllerHost::launch, py::arg("m"), py::arg("argv"), py::arg("args") = "")
+      .def("expect", &ControllerHost::expect, py::arg("m"), py::arg("args") = "")
+      .def("wait_hellos", &ControllerHost::wait_hellos, py::arg("timeout"), py::call_guard<py::gil_scoped_release>())
+      .def("missing", &ControllerHost::missing)
+      .def("run_until", &ControllerHost::run_until, py::arg("t"), py::call_guard<py::gil_scoped_release>())
+      .def("broadcast", [to_bytes](ControllerHost& h, const py::bytes& d) { h.broadcast(to_bytes(d)); }, py::arg("data"))
+      .def("take_events", &ControllerHost::take_events)
+      .def("alive", &ControllerHost::alive, py::arg("m"))
+      .def("has_controller", &ControllerHost::has_controller, py::arg("m"))
+      .def("pid", &ControllerHost::pid, py::arg("m"))
+      .def("turns", &ControllerHost::turns, py::arg("m"))
+      .def("counters", [](ControllerHost& h, int mod) { return h.comm().counters(mod); }, py::arg("m"))
+      .def("shutdown", &ControllerHost::shutdown, py::call_guard<py::gil_scoped_release>());
 
   m.def("_bare_ode_us_per_step", &bare_ode_us_per_step, py::arg("world"), py::arg("steps"), py::arg("same_contacts") = true,
         py::call_guard<py::gil_scoped_release>());

@@ -9,10 +9,14 @@ the Pythonic layer (``Simulation``, bundled robots, the command line).
 from ._core import (
     ATRON_UNIT,
     CollisionShape,
+    CommConfig,
+    CommCounters,
     Connection,
     ConnectionDef,
     ConnectorState,
     Direction,
+    HostEvent,
+    HostEventKind,
     JointMode,
     Material,
     Model,
@@ -32,13 +36,13 @@ from ._core import (
     parse_description,
     validate,
 )
-from .errors import DescriptionError, Error, PhysicsError
+from .errors import ControllerError, DescriptionError, Error, PhysicsError
 from .robots import bundled_robots, find_description, load
 from .sim import ModuleHandle, Simulation
 
 __all__ = [
-    "ATRON_UNIT", "CollisionShape", "Connection", "ConnectionDef", "ConnectorState", "DescriptionError",
-    "Direction", "Error", "JointMode", "Material", "Model", "ModuleDef", "ModuleHandle", "PhysicsError",
+    "ATRON_UNIT", "CollisionShape", "CommConfig", "CommCounters", "Connection", "ConnectionDef",
+    "ConnectorState", "ControllerError", "DescriptionError", "Direction", "Error", "HostEvent", "HostEventKind", "JointMode", "Material", "Model", "ModuleDef", "ModuleHandle", "PhysicsError",
     "Pose", "RigidMode", "Simulation", "World", "WorldConfig", "WorldStats", "__version__",
     "atron_cell_orientation", "atron_cell_position", "atron_orientation", "atron_orientation_names",
     "bundled_robots", "find_description", "known_module_types", "load", "material_names",

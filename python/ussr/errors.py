@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: MIT
 """The exception hierarchy: ``Error`` and its subclasses, raised by the core and by Python code."""
 
-from ._core import DescriptionError, Error, PhysicsError
+from ._core import ControllerError, DescriptionError, Error, PhysicsError
 
-__all__ = ["Error", "DescriptionError", "PhysicsError", "description_error"]
+__all__ = ["Error", "ControllerError", "DescriptionError", "PhysicsError", "description_error"]
 
 
 def description_error(file: str, line: int, reason: str) -> DescriptionError:

@@ -4,11 +4,19 @@
 from __future__ import annotations
 
 import os
-from typing import Callable, Optional, Union
+import shutil
+import sys
+import tempfile
+import weakref
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, List, Optional, Union
 
 import numpy as np
 
 from . import _core
+from .controllers import resolve_controller
+from .errors import ControllerError, description_error
 from .robots import load
 
 Description = Union[str, "os.PathLike[str]", _core.Model]
@@ -20,10 +28,12 @@ _DIRECTIONS = {"shortest": _core.Direction.shortest, "positive": _core.Direction
 class ModuleHandle:
     """One module of a running simulation, addressed by index (stable for the simulation's life)."""
 
-    def __init__(self, world: _core.World, index: int):
+    def __init__(self, world: _core.World, index: int, sim: "Simulation"):
         self._world = world
+        self._sim = weakref.proxy(sim)
         self.index = index
         self.name = world.module_name(index)
+        self.controller = world.model.modules[index].controller
 
     def __repr__(self) -> str:
         return f"ModuleHandle({self.index}, {self.name!r})"
@@ -85,26 +95,177 @@ class ModuleHandle:
     def connector_state(self, connector: int) -> _core.ConnectorState:
         return self._world.connector_state(self.index, connector)
 
+    @property
+    def controller_alive(self) -> bool:
+        """True while the module's controller process is connected and answering."""
+        host = self._sim.host
+        return host is not None and host.alive(self.index)
+
+    @property
+    def counters(self) -> Optional[_core.CommCounters]:
+        """Packets sent, received and dropped by this module (None without controllers)."""
+        host = self._sim.host
+        return None if host is None else host.counters(self.index)
+
+
+@dataclass
+class _Periodic:
+    period: float
+    fn: Callable[["Simulation"], None]
+    next: float
+
 
 class Simulation:
     """A world built from a description (file, bundled robot name or Model), stepped in simulated time.
 
+    Modules whose description names a controller get one controller process each, run in lockstep
+    with the physics over a socket (Unix by default). Use it as a context manager, or call close(),
+    so the processes and the socket are cleaned up.
+
+    Args:
+        description: a description file, a bundled robot name, or a Model.
+        seed: run seed (default: the description's); controllers get seeds derived from it.
+        controllers: start the described controllers (False: ignore them).
+        extern: do not start controllers; wait for externally started ones to connect.
+        strict: a controller fault (exit, crash, hang, bad packet) raises ControllerError.
+        endpoint: "unix:/path" or "tcp:HOST:PORT" (default: a fresh Unix socket in a temp directory).
+        turn_timeout: wall seconds a controller may take for one turn before it is killed as hung.
+        hello_timeout: wall seconds to wait for every controller to connect.
+        on_event: called with every controller event (logs, faults) as it is collected.
+
     Example:
-        >>> with Simulation("quadruped.xml", seed=1) as sim:
+        >>> with Simulation("two-wheeler", seed=1) as sim:
         ...     sim.run(5.0)
         ...     print(sim.center_of_mass)
     """
 
-    def __init__(self, description: Description, seed: Optional[int] = None):
+    def __init__(self, description: Description, seed: Optional[int] = None, *, controllers: bool = True,
+                 extern: bool = False, strict: bool = False, endpoint: Optional[str] = None,
+                 turn_timeout: float = 5.0, hello_timeout: Optional[float] = None,
+                 on_event: Optional[Callable[[_core.HostEvent], None]] = None):
         self.model = description if isinstance(description, _core.Model) else load(description)
         self.world = _core.World(self.model, self.model.seed if seed is None else int(seed))
-        self.modules = [ModuleHandle(self.world, i) for i in range(self.world.num_modules())]
+        self.modules = [ModuleHandle(self.world, i, self) for i in range(self.world.num_modules())]
+        self.host: Optional[_core.ControllerHost] = None
+        self.events: List[_core.HostEvent] = []
+        self._on_event = on_event
+        self._periodic: List[_Periodic] = []
+        self._tmpdir: Optional[str] = None
+        self._finalizer = None
+        wanted = [m for m in self.modules if m.controller] if controllers else []
+        if wanted:
+            self._start_controllers(wanted, extern, strict, endpoint, turn_timeout,
+                                    hello_timeout if hello_timeout is not None else (300.0 if extern else 10.0))
+
+    # ---- controllers ----------------------------------------------------------------------
+
+    def _start_controllers(self, wanted, extern, strict, endpoint, turn_timeout, hello_timeout) -> None:
+        if turn_timeout <= 0:
+            raise ValueError(f"turn_timeout must be positive, got {turn_timeout}")
+        programs = {}
+        if not extern:
+            base = os.path.dirname(self.model.source) or "."
+            for m in wanted:
+                try:
+                    programs[m.index] = resolve_controller(m.controller, base)
+                except ControllerError as e:
+                    where = self.model.modules[m.index].where
+                    raise description_error(where.file or self.model.source, where.line,
+                                            f"module '{m.name}': {e}") from None
+        if endpoint is None:
+            self._tmpdir = tempfile.mkdtemp(prefix="ussr-")
+            endpoint = "unix:" + os.path.join(self._tmpdir, "sim.sock")
+        cfg = _core.HostConfig()
+        cfg.endpoint, cfg.turn_timeout, cfg.strict = endpoint, float(turn_timeout), bool(strict)
+        try:
+            self.host = _core.ControllerHost(self.world, cfg, self.world.seed)
+        except BaseException:
+            self._remove_tmpdir()
+            raise
+        # clean up even if the user forgets close(): processes, socket, temp directory
+        self._finalizer = weakref.finalize(self, Simulation._cleanup, self.host, self._tmpdir)
+        try:
+            for m in wanted:
+                args = self.model.modules[m.index].controller_args
+                if extern:
+                    self.host.expect(m.index, args)
+                else:
+                    self.host.launch(m.index, [str(programs[m.index])], args)
+            if extern:
+                names = ", ".join(f"{m.index}={m.name}" for m in wanted)
+                print(f"ussr: waiting for {len(wanted)} external controllers on {self.host.endpoint} "
+                      f"(set USSR_SOCKET={self.host.endpoint} and USSR_MODULE to one of {names})",
+                      file=sys.stderr, flush=True)
+            # wait in slices so Ctrl-C is noticed
+            waited = 0.0
+            while not self.host.wait_hellos(0.1):
+                waited += 0.1
+                self._collect_events()
+                if waited >= hello_timeout:
+                    missing = ", ".join(self.modules[i].name for i in self.host.missing())
+                    raise ControllerError(f"controllers of {missing} did not connect to {self.host.endpoint} "
+                                          f"within {hello_timeout:g} s")
+            self._collect_events()
+        except BaseException:
+            self.close()
+            raise
+
+    @staticmethod
+    def _cleanup(host: Optional[_core.ControllerHost], tmpdir: Optional[str]) -> None:
+        if host is not None:
+            host.shutdown()
+        if tmpdir is not None:
+            shutil.rmtree(tmpdir, ignore_errors=True)
+
+    def _remove_tmpdir(self) -> None:
+        if self._tmpdir is not None:
+            shutil.rmtree(self._tmpdir, ignore_errors=True)
+            self._tmpdir = None
+
+    def _collect_events(self) -> None:
+        if self.host is None:
+            return
+        for e in self.host.take_events():
+            self.events.append(e)
+            if self._on_event is not None:
+                self._on_event(e)
+
+    def close(self) -> None:
+        """Stop the controller processes and remove the socket (idempotent)."""
+        if self._finalizer is not None:
+            self._finalizer()
+            self._finalizer = None
+        self._remove_tmpdir()
+
+    @property
+    def logs(self) -> List[_core.HostEvent]:
+        """The controllers' log lines so far."""
+        return [e for e in self.events if e.kind == _core.HostEventKind.log]
+
+    @property
+    def faults(self) -> List[_core.HostEvent]:
+        """Controller faults so far (exits, crashes, hangs, bad packets)."""
+        return [e for e in self.events if e.fault]
+
+    def broadcast(self, data: bytes) -> None:
+        """Send a radio packet (1 to 128 bytes) from the supervisor to every module's controller."""
+        if self.host is None:
+            raise ControllerError("this simulation has no controllers to broadcast to")
+        self.host.broadcast(bytes(data))
+
+    def every(self, period: float, fn: Callable[["Simulation"], None]) -> None:
+        """Call fn(sim) every period [s] of simulated time from now on, between physics steps."""
+        if not period > 0:
+            raise ValueError(f"period must be positive, got {period}")
+        self._periodic.append(_Periodic(float(period), fn, self.time + float(period)))
+
+    # ---- lifetime and stepping ------------------------------------------------------------
 
     def __enter__(self) -> "Simulation":
         return self
 
     def __exit__(self, *exc) -> None:
-        return None
+        self.close()
 
     def __repr__(self) -> str:
         return f"Simulation({len(self.modules)} modules, t={self.time:.3f} s)"
@@ -126,22 +287,40 @@ class Simulation:
         """The module with this name; raises IndexError if there is none."""
         return self.modules[self.world.module_index(name)]
 
+    def _advance_to(self, t: float) -> None:
+        if self.host is not None:
+            self.host.run_until(t)
+            self._collect_events()
+        else:
+            n = int(round((t - self.time) / self.dt))
+            if n > 0:
+                self.world.step(n)
+
     def step(self, n: int = 1) -> None:
-        """Advance n physics steps."""
-        self.world.step(n)
+        """Advance n physics steps (with the controllers, if any)."""
+        if n < 0:
+            raise ValueError(f"step count must be non-negative, got {n}")
+        self.run(n * self.dt)
 
     def run(self, duration: float, progress: Optional[Callable[[float, float], None]] = None,
             chunk: float = 0.5) -> None:
-        """Advance by duration [s] of simulated time, calling progress(t, end) after each chunk [s]."""
+        """Advance by duration [s] of simulated time, calling progress(t, end) after each chunk [s]
+        and the every() callbacks at their times."""
         if duration < 0:
             raise ValueError(f"duration must be non-negative, got {duration}")
-        steps = int(round(duration / self.dt))
-        per_chunk = max(1, int(round(chunk / self.dt)))
-        end = self.time + steps * self.dt
-        while steps > 0:
-            n = min(per_chunk, steps)
-            self.world.step(n)
-            steps -= n
+        dt = self.dt
+        end = self.time + round(duration / dt) * dt
+        while self.time < end - 0.5 * dt:
+            target = min(end, self.time + chunk)
+            for p in self._periodic:
+                target = min(target, p.next)
+            # targets on the step grid, at least one step ahead
+            target = max(self.time + dt, round(target / dt) * dt)
+            self._advance_to(target)
+            for p in self._periodic:
+                if p.next <= self.time + 0.5 * dt:
+                    p.next += p.period
+                    p.fn(self)
             if progress is not None:
                 progress(self.time, end)
 

@@ -69,6 +69,34 @@ void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w) {
   }
 }
 
+void read_comm(const XmlSource& src, const pugi::xml_node& n, CommConfig& c) {
+  check_attributes(src, n, {"ir_range", "ir_cone", "baud", "bits_per_byte", "tx_queue", "rx_packets", "ir_loss",
+                            "radio_loss", "radio"});
+  auto integer = [&](const char* name) {
+    double v = num_attr(src, n, name);
+    if (v != std::floor(v)) src.fail(n, cat("<comm> ", name, ": expected an integer, got '", attr(n, name), "'"));
+    return static_cast<int>(v);
+  };
+  if (has_attr(n, "ir_range")) c.ir_range = num_attr(src, n, "ir_range");
+  if (has_attr(n, "ir_cone")) c.ir_cone_deg = num_attr(src, n, "ir_cone");
+  if (has_attr(n, "baud")) c.baud = num_attr(src, n, "baud");
+  if (has_attr(n, "bits_per_byte")) c.bits_per_byte = integer("bits_per_byte");
+  if (has_attr(n, "tx_queue")) c.tx_queue_bytes = integer("tx_queue");
+  if (has_attr(n, "rx_packets")) c.rx_packets = integer("rx_packets");
+  if (has_attr(n, "ir_loss")) c.ir_loss = num_attr(src, n, "ir_loss");
+  if (has_attr(n, "radio_loss")) c.radio_loss = num_attr(src, n, "radio_loss");
+  if (has_attr(n, "radio")) c.radio = parse_bool(src, n, "<comm> radio", attr(n, "radio"));
+}
+
+// controller="PROGRAM key=value ...": the first word names the program, the rest are its arguments
+void split_controller(const std::string& spec, std::string& program, std::string& args) {
+  std::istringstream in(spec);
+  in >> program;
+  std::string word;
+  args.clear();
+  while (in >> word) args += (args.empty() ? "" : " ") + word;
+}
+
 std::pair<int, int> parse_endpoint(const XmlSource& src, const pugi::xml_node& n, const char* which,
                                    const Model& model) {
   std::string v = attr(n, which);
@@ -83,7 +111,8 @@ std::pair<int, int> parse_endpoint(const XmlSource& src, const pugi::xml_node& n
 }
 
 void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
-  check_attributes(src, rn, {"name", "offset", "rest", "infer_connections"});
+  check_attributes(src, rn, {"name", "offset", "rest", "infer_connections", "controller"});
+  const std::string robot_controller = attr(rn, "controller");
   std::string robot = has_attr(rn, "name") ? attr(rn, "name") : cat("robot", src.line(rn));
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
   if (has_attr(rn, "offset")) {
@@ -99,7 +128,7 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
     std::string tag = n.name();
     if (tag == "module") {
       check_attributes(src, n, {"name", "type", "cell", "position", "orientation", "rotation", "joint_deg",
-                                "behaviour", "labels", "pin"});
+                                "behaviour", "labels", "pin", "controller", "ir_loss"});
       ModuleDef m;
       m.robot = robot;
       m.where = SourceRef{src.name, src.line(n)};
@@ -153,6 +182,15 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
       if (has_attr(n, "joint_deg")) m.joint_angle = num_attr(src, n, "joint_deg") * M_PI / 180.0;
       m.behaviour = attr(n, "behaviour");
       m.pin = attr(n, "pin");
+      split_controller(has_attr(n, "controller") ? attr(n, "controller") : robot_controller, m.controller,
+                       m.controller_args);
+      if (m.controller_args.size() > 127)
+        src.fail(n, cat("module '", m.name, "': controller arguments are ", m.controller_args.size(),
+                        " characters; at most 127 fit the hello"));
+      if (has_attr(n, "ir_loss")) {
+        std::istringstream in(attr(n, "ir_loss"));
+        for (std::string w; in >> w;) m.ir_loss.push_back(parse_number(src, n, "<module> ir_loss", w));
+      }
       std::istringstream labels(attr(n, "labels"));
       for (std::string l; labels >> l;) m.labels.push_back(l);
       if (model.find_module(m.name) >= 0)
@@ -210,8 +248,10 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
       }
     } else if (tag == "robot") {
       read_robot(src, n, model);
+    } else if (tag == "comm") {
+      read_comm(src, n, model.comm);
     } else {
-      src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <world>, <run> or <robot>)"));
+      src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <world>, <comm>, <run> or <robot>)"));
     }
   }
   if (model.modules.empty()) src.fail(root, "the description has no <robot> with modules");

@@ -59,6 +59,16 @@ void check_world(const Model& model) {
   need(w.angular_damping >= 0 && w.angular_damping < 1,
        cat("angular_damping must be in [0, 1), got ", w.angular_damping));
   need(w.max_contacts >= 1 && w.max_contacts <= 16, cat("max_contacts must be in [1, 16], got ", w.max_contacts));
+  const CommConfig& c = model.comm;
+  need(c.ir_range > 0 && c.ir_range < 1, cat("comm ir_range must be in (0, 1) m, got ", c.ir_range));
+  need(c.ir_cone_deg > 0 && c.ir_cone_deg <= 360, cat("comm ir_cone must be in (0, 360] deg, got ", c.ir_cone_deg));
+  need(c.baud > 0 && std::isfinite(c.baud), cat("comm baud must be positive, got ", c.baud));
+  need(c.bits_per_byte >= 1 && c.bits_per_byte <= 64, cat("comm bits_per_byte must be in [1, 64], got ", c.bits_per_byte));
+  need(c.tx_queue_bytes >= 1 && c.tx_queue_bytes <= 65535,
+       cat("comm tx_queue must be in [1, 65535] bytes, got ", c.tx_queue_bytes));
+  need(c.rx_packets >= 1 && c.rx_packets <= 1000, cat("comm rx_packets must be in [1, 1000], got ", c.rx_packets));
+  need(c.ir_loss >= 0 && c.ir_loss <= 1, cat("comm ir_loss must be in [0, 1], got ", c.ir_loss));
+  need(c.radio_loss >= 0 && c.radio_loss <= 1, cat("comm radio_loss must be in [0, 1], got ", c.radio_loss));
   need(model.duration > 0 && std::isfinite(model.duration), cat("run duration must be positive, got ", model.duration));
 }
 
@@ -83,6 +93,13 @@ void validate(const Model& model) {
     if (!m.pose.pos.allFinite() || !m.pose.rot.coeffs().allFinite())
       fail(model, m.where, cat("module '", m.name, "': pose is not finite"));
     if (!std::isfinite(m.joint_angle)) fail(model, m.where, cat("module '", m.name, "': joint angle is not finite"));
+    const size_t nc = specs.back().connectors.size();
+    if (m.ir_loss.size() > 1 && m.ir_loss.size() != nc)
+      fail(model, m.where, cat("module '", m.name, "': ir_loss needs 1 or ", nc, " values, got ", m.ir_loss.size()));
+    for (double p : m.ir_loss)
+      if (!(p >= 0 && p <= 1)) fail(model, m.where, cat("module '", m.name, "': ir_loss must be in [0, 1], got ", p));
+    if (m.controller.empty() && !m.controller_args.empty())
+      fail(model, m.where, cat("module '", m.name, "': controller arguments without a controller"));
   }
   // modules whose centres are closer than the type allows overlap
   for (size_t a = 0; a < model.modules.size(); ++a)

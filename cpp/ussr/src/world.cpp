@@ -491,6 +491,10 @@ void World::Impl::apply_motors() {
     double desired = 0;
     bool hold = true;
     double angle = joint_angle(h.module, h.joint_index);
+    if (jr.mode == JointMode::off) {
+      dJointSetHingeParam(h.joint, dParamFMax, 0);
+      continue;
+    }
     if (jr.mode == JointMode::velocity) {
       desired = jr.speed * js.max_speed, hold = false;
     } else if (jr.mode == JointMode::position) {
@@ -778,6 +782,11 @@ void World::stop(int m, int j) {
   jr.mode = JointMode::hold, jr.active = false, jr.speed = 0, jr.target = impl_->joint_angle(m, j);
 }
 
+void World::power_off(int m) {
+  USSR_CHECK_INDEX(m, num_modules(), "module");
+  for (JointRt& jr : impl_->modules[m].joints) jr = JointRt{}, jr.mode = JointMode::off;
+}
+
 Eigen::Vector3d World::tilt(int m) const {
   USSR_CHECK_INDEX(m, num_modules(), "module");
   const ModuleRt& mod = impl_->modules[m];
@@ -840,6 +849,44 @@ std::vector<Connection> World::connections() const {
 Eigen::Vector3d World::connector_position(int m, int c) const {
   USSR_CHECK_INDEX(c, num_connectors(m), "connector");
   return impl_->connector_world(m, c);
+}
+
+Eigen::Vector3d World::connector_normal(int m, int c) const {
+  USSR_CHECK_INDEX(c, num_connectors(m), "connector");
+  return impl_->connector_normal_world(m, c);
+}
+
+namespace {
+struct RayQuery {
+  const World::Impl* impl;
+  int module;
+  double best;
+};
+}  // namespace
+
+double World::proximity(int m, int c, double range) const {
+  USSR_CHECK_INDEX(c, num_connectors(m), "connector");
+  USSR_THROW_UNLESS(range > 0 && std::isfinite(range), "proximity range must be positive, got ", range);
+  // the ray starts inside the module (whose own parts are ignored), so a surface touching the
+  // connector is seen at distance 0 rather than from inside
+  const double back = 0.02;
+  const Vector3d n = impl_->connector_normal_world(m, c), p = impl_->connector_world(m, c) - back * n;
+  dGeomID ray = dCreateRay(nullptr, range + back);
+  dGeomRaySet(ray, p.x(), p.y(), p.z(), n.x(), n.y(), n.z());
+  RayQuery q{impl_.get(), m, -1};
+  // the ray against every geom in the space; the module's own parts do not count
+  dSpaceCollide2(ray, reinterpret_cast<dGeomID>(impl_->space), &q, [](void* data, dGeomID a, dGeomID b) {
+    auto* query = static_cast<RayQuery*>(data);
+    dGeomID other = dGeomGetClass(a) == dRayClass ? b : a;
+    intptr_t i = reinterpret_cast<intptr_t>(dGeomGetData(other)) - 1;
+    if (i >= 0 && query->impl->parts[i].module == query->module) return;
+    dContactGeom hit[4];
+    int k = dCollide(a, b, 4, hit, sizeof(dContactGeom));
+    for (int h = 0; h < k; ++h)
+      if (query->best < 0 || hit[h].depth < query->best) query->best = hit[h].depth;
+  });
+  dGeomDestroy(ray);
+  return q.best < 0 ? -1.0 : std::max(0.0, q.best - back);
 }
 
 void World::set_behaviour(int m, const std::string& spec) {

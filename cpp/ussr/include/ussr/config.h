@@ -48,4 +48,17 @@ struct WorldConfig {
   CollisionShape shape = CollisionShape::convex;
 };
 
+/// The IR and radio model (USSR's ATRON values; docs/decisions.md).
+struct CommConfig {
+  double ir_range = 0.05;      ///< Largest distance between facing connectors that still hear each other [m].
+  double ir_cone_deg = 24.0;   ///< Full opening angle: connector normals within half of it from facing [deg].
+  double baud = 19200.0;       ///< Bit rate of every channel [bit/s].
+  int bits_per_byte = 10;      ///< Bits on the line per payload byte (start, 8 data, stop) [-].
+  int tx_queue_bytes = 128;    ///< Transmit queue of a channel; a packet that would overflow it is dropped [bytes].
+  int rx_packets = 10;         ///< Receive buffer of a channel; packets beyond it are dropped [packets].
+  double ir_loss = 0.0;        ///< Default probability that a received IR packet is lost [-].
+  double radio_loss = 0.0;     ///< Probability that a received radio packet is lost [-].
+  bool radio = true;           ///< Modules have the broadcast radio.
+};
+
 }  // namespace ussr

@@ -33,6 +33,12 @@ class PhysicsError : public Error {
   using Error::Error;
 };
 
+/// A module controller failed (crash, hang, bad packet) in strict mode, or never connected.
+class ControllerError : public Error {
+ public:
+  using Error::Error;
+};
+
 namespace detail {
 inline void append(std::ostringstream&) {}
 template <class T, class... R>

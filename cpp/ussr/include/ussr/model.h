@@ -34,6 +34,9 @@ struct ModuleDef {
   std::vector<std::string> labels;
   std::string behaviour;         ///< Built-in behaviour spec ("" = idle), e.g. "spin 1".
   std::string pin;               ///< "" or the part fixed to the world: "north" or "south".
+  std::string controller;        ///< "" (none), a bundled controller name, an executable or a .c file.
+  std::string controller_args;   ///< Arguments handed to the controller ("key=value ...").
+  std::vector<double> ir_loss;   ///< Receive loss per IR channel (empty: CommConfig::ir_loss; one value: all).
   SourceRef where;
 };
 
@@ -46,6 +49,7 @@ struct ConnectionDef {
 /// Everything needed to build a world; plain data, cheap to copy.
 struct Model {
   WorldConfig world;
+  CommConfig comm;
   std::vector<ModuleDef> modules;
   std::vector<ConnectionDef> connections;  ///< Explicit connections (made at start).
   bool infer_connections = true;           ///< Also connect coincident male/female connectors.

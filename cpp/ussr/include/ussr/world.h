@@ -18,6 +18,7 @@ enum class JointMode {
   hold,      ///< Zero speed with the motor's torque cap (stopped and braked).
   position,  ///< Moving to a target angle, then holding it.
   velocity,  ///< Continuous rotation at a commanded speed.
+  off,       ///< Motor unpowered: the joint turns freely (a module whose controller failed).
 };
 
 /// Latch state of a connector.
@@ -103,6 +104,8 @@ class World {
   void rotate_continuous(int m, double speed, int j = 0);
   /// Stop and hold the joint where it is.
   void stop(int m, int j = 0);
+  /// Switch every motor of module m off, so its joints turn freely (until the next command).
+  void power_off(int m);
   /// Tilt of module m: angle of each axis of the tilt part above the horizontal [deg], in [-90, 90].
   Eigen::Vector3d tilt(int m) const;
 
@@ -124,6 +127,10 @@ class World {
   std::vector<Connection> connections() const;
   /// World position of a connector [m].
   Eigen::Vector3d connector_position(int m, int c) const;
+  /// World direction a connector faces (unit, outward).
+  Eigen::Vector3d connector_normal(int m, int c) const;
+  /// Distance from a connector along its normal to the nearest other surface within range [m], or -1 if none.
+  double proximity(int m, int c, double range) const;
 
   /// Replace module m's built-in behaviour ("" = none; see docs/description-format.md).
   void set_behaviour(int m, const std::string& spec);

@@ -1,0 +1,614 @@
+// SPDX-License-Identifier: MIT
+// The lockstep controller host: hello, turns (TICK + PACKETs -> commands + SLEEP), wake rules,
+// fault handling. Controllers answer in parallel; their commands are applied in module order, so
+// a run is deterministic whatever the OS scheduler does.
+#include "ussr/host.h"
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "endpoint.h"
+#include "process.h"
+#include "protocol.h"
+#include "ussr/error.h"
+
+namespace ussr {
+
+namespace {
+
+// one decoded controller command, applied after every awake controller has answered
+struct Command {
+  std::uint8_t op = 0;
+  int index = 0;     // joint, connector or channel
+  float value = 0;   // angle [rad] or speed fraction
+  int dir = 0;
+  std::vector<std::uint8_t> bytes;  // SEND payload or LOG text
+};
+
+struct Slot {
+  bool expected = false;   // a controller was asked for
+  bool connected = false;  // said hello
+  bool alive = false;      // connected and not cut off
+  bool in_turn = false;    // a tick was sent, no SLEEP yet
+  int fd = -1;
+  pid_t pid = -1;
+  std::string args, program;
+  std::uint32_t wake_ms = 0;
+  std::uint8_t sleep_flags = 0, sense = 0;
+  std::vector<std::uint8_t> in;
+  std::vector<Command> commands;
+  std::int64_t turns = 0;
+  double turn_started = 0;  // wall time [s]
+};
+
+struct Pending {
+  int fd;
+  std::vector<std::uint8_t> in;
+};
+
+std::uint32_t derive_seed(std::uint64_t seed, int m) {
+  std::uint64_t z = seed * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(m) + 1;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return static_cast<std::uint32_t>(z ^ (z >> 31));
+}
+
+std::int8_t clamp_i8(double v) { return static_cast<std::int8_t>(std::clamp(std::lround(v), -127L, 127L)); }
+
+}  // namespace
+
+struct ControllerHost::Impl {
+  World& world;
+  HostConfig cfg;
+  std::uint64_t seed;
+  Listener listener;
+  Comm comm;
+  std::vector<Slot> slots;
+  std::vector<Pending> pending;
+  std::vector<HostEvent> events;
+  bool closed = false;
+  std::int64_t steps = 0;
+
+  Impl(World& w, const HostConfig& c, std::uint64_t s)
+      : world(w), cfg(c), seed(s), listener(c.endpoint), comm(w, s), slots(w.num_modules()) {}
+
+  std::string who(int m) const { return cat("module '", world.module_name(m), "' (", m, ")"); }
+
+  void event(int m, HostEventKind kind, const std::string& text) {
+    events.push_back(HostEvent{world.time(), m, kind, text});
+  }
+
+  // cut a controller off: close its socket, kill it if it was ours, and let its module go limp
+  void cut_off(int m, HostEventKind kind, const std::string& reason) {
+    Slot& s = slots[m];
+    if (!s.alive) return;
+    s.alive = false, s.in_turn = false;
+    if (s.fd >= 0) ::close(s.fd), s.fd = -1;
+    std::string how;
+    if (s.pid > 0) {
+      // a controller that left is reaped to say how it ended; any other is killed
+      if (kind == HostEventKind::exited) how = reap_process(s.pid, 0.5);
+      if (how.empty()) {
+        kill_process(s.pid);
+        how = "was killed";
+      }
+      s.pid = -1;
+    }
+    world.power_off(m);
+    comm.clear(m);
+    std::string text = cat(who(m), ": controller ", reason);
+    if (!how.empty()) text += cat(" (it ", how, ")");
+    event(m, kind, text + "; the module goes limp");
+  }
+
+  void fault_check() {
+    if (!cfg.strict) return;
+    for (const HostEvent& e : events)
+      if (e.fault()) throw ControllerError(e.text + " [strict mode]");
+  }
+
+  // ---- hello ------------------------------------------------------------------------------
+
+  void refuse(int fd, const std::string& reason) {
+    std::uint8_t buf[USSR_MAX_FRAME + 2];
+    UssrCursor c = ussr_cursor(buf, sizeof buf);
+    std::uint16_t start = ussr_frame_begin(&c, USSR_OP_REFUSE);
+    std::string r = reason.substr(0, 150);
+    ussr_put_u8(&c, static_cast<std::uint8_t>(r.size()));
+    ussr_put_bytes(&c, reinterpret_cast<const std::uint8_t*>(r.data()), static_cast<std::uint16_t>(r.size()));
+    ussr_frame_end(&c, start);
+    write_all(fd, buf, c.pos, 0.2);
+    ::close(fd);
+    event(-1, HostEventKind::refused, "refused a controller: " + reason);
+  }
+
+  // handle a complete HELLO from a pending connection; true if it is done (welcomed or refused)
+  bool try_hello(Pending& p) {
+    std::uint16_t len = 0;
+    int8_t st = ussr_frame_peek(p.in.data(), static_cast<std::uint16_t>(std::min<size_t>(p.in.size(), 65535)), &len);
+    if (st == USSR_E_SHORT) return false;
+    if (st != USSR_OK || p.in[2] != USSR_OP_HELLO || len != 5) {
+      refuse(p.fd, "expected a HELLO frame first");
+      return true;
+    }
+    UssrCursor c = ussr_cursor(p.in.data() + 3, 4);
+    std::uint16_t version = ussr_get_u16(&c), id = ussr_get_u16(&c);
+    if (version != USSR_PROTOCOL_VERSION) {
+      refuse(p.fd, cat("protocol version ", version, " is not supported (this simulator speaks ", USSR_PROTOCOL_VERSION, ")"));
+      return true;
+    }
+    int m = -1;
+    if (id == USSR_ANY_MODULE) {
+      for (size_t k = 0; k < slots.size() && m < 0; ++k)
+        if (slots[k].expected && !slots[k].connected && slots[k].pid < 0) m = static_cast<int>(k);
+      if (m < 0) {
+        refuse(p.fd, "no module is waiting for an external controller");
+        return true;
+      }
+    } else {
+      m = id;
+      if (m >= static_cast<int>(slots.size()) || !slots[m].expected) {
+        refuse(p.fd, cat("module ", id, " does not exist or has no controller"));
+        return true;
+      }
+      if (slots[m].connected) {
+        refuse(p.fd, cat(who(m), " already has a controller"));
+        return true;
+      }
+    }
+    Slot& s = slots[m];
+    s.fd = p.fd, s.connected = true, s.alive = true, s.wake_ms = 0;
+    s.in.assign(p.in.begin() + 2 + len, p.in.end());
+    // welcome: who the module is, its seed and arguments
+    std::uint8_t buf[USSR_MAX_FRAME + 2];
+    UssrCursor w = ussr_cursor(buf, sizeof buf);
+    std::uint16_t start = ussr_frame_begin(&w, USSR_OP_WELCOME);
+    ussr_put_u16(&w, USSR_PROTOCOL_VERSION);
+    ussr_put_u16(&w, static_cast<std::uint16_t>(m));
+    ussr_put_u16(&w, static_cast<std::uint16_t>(slots.size()));
+    ussr_put_u32(&w, derive_seed(seed, m));
+    ussr_put_u32(&w, now_ms());
+    ussr_put_u8(&w, USSR_FAMILY_ATRON);
+    ussr_put_u8(&w, static_cast<std::uint8_t>(world.num_connectors(m)));
+    ussr_put_u8(&w, static_cast<std::uint8_t>(world.num_joints(m)));
+    std::string name = world.module_name(m).substr(0, USSR_MAX_NAME);
+    std::string args = s.args.substr(0, USSR_MAX_ARGS);
+    ussr_put_u8(&w, static_cast<std::uint8_t>(name.size()));
+    ussr_put_bytes(&w, reinterpret_cast<const std::uint8_t*>(name.data()), static_cast<std::uint16_t>(name.size()));
+    ussr_put_u8(&w, static_cast<std::uint8_t>(args.size()));
+    ussr_put_bytes(&w, reinterpret_cast<const std::uint8_t*>(args.data()), static_cast<std::uint16_t>(args.size()));
+    ussr_frame_end(&w, start);
+    std::string err = write_all(s.fd, buf, w.pos, cfg.turn_timeout);
+    event(m, HostEventKind::connected, cat(who(m), ": controller connected"));
+    if (!err.empty()) cut_off(m, HostEventKind::exited, "could not be welcomed: " + err);
+    return true;
+  }
+
+  bool all_connected() const {
+    for (const Slot& s : slots)
+      if (s.expected && !s.connected) return false;
+    return true;
+  }
+
+  bool wait_hellos(double timeout) {
+    const double deadline = wall_now() + timeout;
+    for (;;) {
+      for (int fd; (fd = listener.accept_one()) >= 0;) pending.push_back(Pending{fd, {}});
+      // read hellos
+      for (size_t i = 0; i < pending.size();) {
+        long r = read_some(pending[i].fd, pending[i].in);
+        bool done = false;
+        if (r == 0 || r == -2) ::close(pending[i].fd), done = true;
+        else done = try_hello(pending[i]);
+        if (done) pending.erase(pending.begin() + static_cast<long>(i));
+        else ++i;
+      }
+      // a launched controller that died before its hello
+      for (size_t m = 0; m < slots.size(); ++m) {
+        Slot& s = slots[m];
+        if (s.expected && !s.connected && s.pid > 0) {
+          std::string how = reap_process(s.pid, 0);
+          if (!how.empty()) {
+            s.pid = -1, s.connected = true;  // settled: it will never connect
+            world.power_off(static_cast<int>(m));
+            event(static_cast<int>(m), HostEventKind::exited,
+                  cat(who(static_cast<int>(m)), ": controller '", s.program, "' ", how,
+                      " before saying hello; the module goes limp"));
+          }
+        }
+      }
+      fault_check();
+      if (all_connected()) return true;
+      double left = deadline - wall_now();
+      if (left <= 0) return false;
+      std::vector<pollfd> fds{{listener.fd(), POLLIN, 0}};
+      for (const Pending& p : pending) fds.push_back({p.fd, POLLIN, 0});
+      poll(fds.data(), fds.size(), static_cast<int>(std::min(left, 0.02) * 1000) + 1);
+    }
+  }
+
+  // ---- turns ------------------------------------------------------------------------------
+
+  std::uint32_t now_ms() const { return static_cast<std::uint32_t>(std::llround(world.time() * 1000.0)); }
+
+  bool idle(int m) const {
+    for (int j = 0; j < world.num_joints(m); ++j)
+      if (world.is_rotating(m, j)) return false;
+    for (int c = 0; c < world.num_connectors(m); ++c) {
+      ConnectorState st = world.connector_state(m, c);
+      if (st == ConnectorState::connecting || st == ConnectorState::disconnecting) return false;
+    }
+    return true;
+  }
+
+  bool due(int m) const {
+    const Slot& s = slots[m];
+    if (!s.alive) return false;
+    if (s.wake_ms <= now_ms()) return true;
+    if ((s.sleep_flags & USSR_SLEEP_WAKE_ON_PACKET) && comm.has_packets(m)) return true;
+    return (s.sleep_flags & USSR_SLEEP_WAKE_ON_IDLE) && idle(m);
+  }
+
+  void put_atron_sensors(UssrCursor& c, int m, bool proximity) {
+    ussr_put_f32(&c, static_cast<float>(world.joint_angle(m)));
+    ussr_put_f32(&c, static_cast<float>(world.joint_speed(m)));
+    ussr_put_u8(&c, world.is_rotating(m) ? USSR_ATRON_ROTATING : 0);
+    std::uint8_t connected = 0, moving = 0, nearby = 0;
+    const int nc = std::min(8, world.num_connectors(m));
+    for (int k = 0; k < nc; ++k) {
+      ConnectorState st = world.connector_state(m, k);
+      if (world.is_connected(m, k)) connected |= static_cast<std::uint8_t>(1u << k);
+      if (st == ConnectorState::connecting || st == ConnectorState::disconnecting)
+        moving |= static_cast<std::uint8_t>(1u << k);
+      if (world.is_other_connector_nearby(m, k)) nearby |= static_cast<std::uint8_t>(1u << k);
+    }
+    ussr_put_u8(&c, connected);
+    ussr_put_u8(&c, moving);
+    ussr_put_u8(&c, nearby);
+    Eigen::Vector3d tilt = world.tilt(m);
+    for (int k = 0; k < 3; ++k) ussr_put_i8(&c, clamp_i8(tilt[k]));
+    if (proximity) {
+      for (int k = 0; k < world.num_connectors(m); ++k) {
+        double d = world.proximity(m, k, cfg.proximity_range);
+        double v = d < 0 ? 0.0 : 1.0 - d / cfg.proximity_range;
+        ussr_put_u8(&c, static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)));
+      }
+    }
+  }
+
+  // send module m its tick and waiting packets
+  void send_tick(int m) {
+    Slot& s = slots[m];
+    std::vector<Packet> packets = comm.take(m);
+    if (packets.size() > 255) packets.resize(255);  // cannot happen with rx_packets <= 25
+    std::vector<std::uint8_t> out((packets.size() + 1) * (USSR_MAX_FRAME + 2));
+    UssrCursor c = ussr_cursor(out.data(), static_cast<std::uint16_t>(std::min<size_t>(out.size(), 65535)));
+    std::uint16_t start = ussr_frame_begin(&c, USSR_OP_TICK);
+    ussr_put_u32(&c, now_ms());
+    ussr_put_u8(&c, static_cast<std::uint8_t>(packets.size()));
+    const bool prox = (s.sense & USSR_SENSE_PROXIMITY) != 0;
+    ussr_put_u8(&c, static_cast<std::uint8_t>(USSR_ATRON_SENSOR_BYTES + (prox ? world.num_connectors(m) : 0)));
+    put_atron_sensors(c, m, prox);
+    ussr_frame_end(&c, start);
+    for (const Packet& p : packets) {
+      std::uint16_t ps = ussr_frame_begin(&c, USSR_OP_PACKET);
+      ussr_put_u8(&c, static_cast<std::uint8_t>(p.channel));
+      ussr_put_u8(&c, static_cast<std::uint8_t>(p.data.size()));
+      ussr_put_bytes(&c, p.data.data(), static_cast<std::uint16_t>(p.data.size()));
+      ussr_frame_end(&c, ps);
+    }
+    s.in_turn = true;
+    s.commands.clear();
+    s.turn_started = wall_now();
+    std::string err = write_all(s.fd, out.data(), c.pos, cfg.turn_timeout);
+    if (!err.empty()) cut_off(m, HostEventKind::exited, "stopped listening: " + err);
+  }
+
+  // decode one command frame of module m; empty string if fine, else what is wrong
+  std::string decode(int m, const std::uint8_t* f, std::uint16_t len) {
+    Slot& s = slots[m];
+    UssrCursor c = ussr_cursor(const_cast<std::uint8_t*>(f + 1), static_cast<std::uint16_t>(len - 1));
+    Command cmd;
+    cmd.op = f[0];
+    auto exact = [&](std::uint16_t n) { return len - 1 == n; };
+    switch (cmd.op) {
+      case USSR_OP_SLEEP:
+        if (!exact(5)) return cat("SLEEP with ", len - 1, " payload bytes (expected 5)");
+        s.wake_ms = ussr_get_u32(&c), s.sleep_flags = ussr_get_u8(&c);
+        s.in_turn = false;
+        ++s.turns;
+        return "";
+      case USSR_OP_ROTATE_TO:
+        if (!exact(6)) return cat("ROTATE_TO with ", len - 1, " payload bytes (expected 6)");
+        cmd.index = ussr_get_u8(&c), cmd.value = ussr_get_f32(&c), cmd.dir = ussr_get_i8(&c);
+        if (cmd.index >= world.num_joints(m)) return cat("ROTATE_TO joint ", cmd.index, " does not exist");
+        if (!std::isfinite(cmd.value)) return "ROTATE_TO angle is not finite";
+        if (cmd.dir < -1 || cmd.dir > 1) return cat("ROTATE_TO direction ", cmd.dir, " is not -1, 0 or 1");
+        break;
+      case USSR_OP_ROTATE_CONTINUOUS:
+        if (!exact(5)) return cat("ROTATE_CONTINUOUS with ", len - 1, " payload bytes (expected 5)");
+        cmd.index = ussr_get_u8(&c), cmd.value = ussr_get_f32(&c);
+        if (cmd.index >= world.num_joints(m)) return cat("ROTATE_CONTINUOUS joint ", cmd.index, " does not exist");
+        if (!(std::abs(cmd.value) <= 1.0f)) return cat("ROTATE_CONTINUOUS speed ", cmd.value, " is outside [-1, 1]");
+        break;
+      case USSR_OP_STOP:
+        if (!exact(1)) return cat("STOP with ", len - 1, " payload bytes (expected 1)");
+        cmd.index = ussr_get_u8(&c);
+        if (cmd.index >= world.num_joints(m)) return cat("STOP joint ", cmd.index, " does not exist");
+        break;
+      case USSR_OP_CONNECT:
+      case USSR_OP_DISCONNECT:
+        if (!exact(1)) return cat("CONNECT/DISCONNECT with ", len - 1, " payload bytes (expected 1)");
+        cmd.index = ussr_get_u8(&c);
+        if (cmd.index >= world.num_connectors(m)) return cat("connector ", cmd.index, " does not exist");
+        break;
+      case USSR_OP_SEND: {
+        if (len - 1 < 2) return "SEND without channel and size";
+        cmd.index = ussr_get_u8(&c);
+        std::uint8_t size = ussr_get_u8(&c);
+        if (len - 1 != 2 + size) return cat("SEND says ", int(size), " bytes but carries ", len - 3);
+        if (size == 0 || size > USSR_MAX_PACKET) return cat("SEND of ", int(size), " bytes (1 to ", USSR_MAX_PACKET, " allowed)");
+        if (cmd.index != USSR_CHANNEL_RADIO && cmd.index >= world.num_connectors(m))
+          return cat("SEND on channel ", cmd.index, ", which does not exist");
+        cmd.bytes.resize(size);
+        ussr_get_bytes(&c, cmd.bytes.data(), size);
+        break;
+      }
+      case USSR_OP_LOG: {
+        if (len - 1 < 1) return "LOG without length";
+        std::uint8_t size = ussr_get_u8(&c);
+        if (len - 1 != 1 + size) return cat("LOG says ", int(size), " bytes but carries ", len - 2);
+        cmd.bytes.resize(size);
+        ussr_get_bytes(&c, cmd.bytes.data(), size);
+        break;
+      }
+      case USSR_OP_SENSE:
+        if (!exact(1)) return cat("SENSE with ", len - 1, " payload bytes (expected 1)");
+        s.sense = ussr_get_u8(&c);
+        return "";
+      case USSR_OP_BYE:
+        return "BYE";
+      default:
+        return cat("unknown or misdirected opcode 0x", std::hex, int(cmd.op));
+    }
+    s.commands.push_back(std::move(cmd));
+    return "";
+  }
+
+  // parse complete frames in module m's buffer; false if it was cut off
+  bool parse_frames(int m) {
+    Slot& s = slots[m];
+    size_t pos = 0;
+    while (s.alive && pos < s.in.size()) {
+      std::uint16_t len = 0;
+      size_t avail = std::min<size_t>(s.in.size() - pos, 65535);
+      int8_t st = ussr_frame_peek(s.in.data() + pos, static_cast<std::uint16_t>(avail), &len);
+      if (st == USSR_E_SHORT) break;
+      if (st != USSR_OK) {
+        unsigned claimed = s.in[pos] | (avail > 1 ? s.in[pos + 1] << 8 : 0);
+        cut_off(m, HostEventKind::protocol, cat("sent a frame of length ", claimed, " (allowed 1 to ", USSR_MAX_FRAME, ")"));
+        return false;
+      }
+      if (!s.in_turn) {
+        cut_off(m, HostEventKind::protocol, "sent a frame outside its turn");
+        return false;
+      }
+      std::string err = decode(m, s.in.data() + pos + 2, len);
+      pos += 2u + len;
+      if (err == "BYE") {
+        cut_off(m, HostEventKind::exited, "said goodbye");
+        return false;
+      }
+      if (!err.empty()) {
+        cut_off(m, HostEventKind::protocol, "sent a bad frame: " + err);
+        return false;
+      }
+      if (!s.in_turn) break;  // SLEEP ends the turn; anything after it is out of turn
+    }
+    s.in.erase(s.in.begin(), s.in.begin() + static_cast<long>(pos));
+    if (s.alive && !s.in_turn && !s.in.empty()) {
+      cut_off(m, HostEventKind::protocol, "sent a frame outside its turn");
+      return false;
+    }
+    return s.alive;
+  }
+
+  // read from module m's socket; false if it was cut off
+  bool pump(int m) {
+    Slot& s = slots[m];
+    long r = read_some(s.fd, s.in);
+    if (r == 0 || r == -2) {
+      bool partial = !s.in.empty();
+      cut_off(m, HostEventKind::exited, partial ? "closed its connection inside a frame (truncated)"
+                                                : (s.in_turn ? "closed its connection during its turn"
+                                                             : "closed its connection"));
+      return false;
+    }
+    if (r < 0) return true;
+    return parse_frames(m);
+  }
+
+  // wait for every controller in a turn to end it with SLEEP
+  void collect_turns(const std::vector<int>& awake) {
+    std::vector<pollfd> fds;
+    std::vector<int> who_fd;
+    for (;;) {
+      fds.clear(), who_fd.clear();
+      double oldest = std::numeric_limits<double>::infinity();
+      for (int m : awake)
+        if (slots[m].alive && slots[m].in_turn) {
+          fds.push_back({slots[m].fd, POLLIN, 0}), who_fd.push_back(m);
+          oldest = std::min(oldest, slots[m].turn_started);
+        }
+      if (fds.empty()) return;
+      double left = oldest + cfg.turn_timeout - wall_now();
+      if (left <= 0) {
+        for (int m : who_fd)
+          if (wall_now() - slots[m].turn_started >= cfg.turn_timeout)
+            cut_off(m, HostEventKind::hung, cat("did not answer within ", cfg.turn_timeout, " s of wall time (hung)"));
+        continue;
+      }
+      int n = poll(fds.data(), fds.size(), static_cast<int>(std::ceil(left * 1000)));
+      if (n <= 0) continue;
+      for (size_t i = 0; i < fds.size(); ++i)
+        if (fds[i].revents) pump(who_fd[i]);
+    }
+  }
+
+  // a sleeping controller that died or talks out of turn is noticed here
+  void check_sleepers() {
+    std::vector<pollfd> fds;
+    std::vector<int> who_fd;
+    for (size_t m = 0; m < slots.size(); ++m)
+      if (slots[m].alive && !slots[m].in_turn) fds.push_back({slots[m].fd, POLLIN, 0}), who_fd.push_back(static_cast<int>(m));
+    if (fds.empty() || poll(fds.data(), fds.size(), 0) <= 0) return;
+    for (size_t i = 0; i < fds.size(); ++i)
+      if (fds[i].revents) pump(who_fd[i]);
+  }
+
+  void apply(int m) {
+    Slot& s = slots[m];
+    for (Command& cmd : s.commands) {
+      switch (cmd.op) {
+        case USSR_OP_ROTATE_TO:
+          world.rotate_to(m, cmd.value, cmd.dir > 0 ? Direction::positive : cmd.dir < 0 ? Direction::negative
+                                                                                       : Direction::shortest, cmd.index);
+          break;
+        case USSR_OP_ROTATE_CONTINUOUS: world.rotate_continuous(m, cmd.value, cmd.index); break;
+        case USSR_OP_STOP: world.stop(m, cmd.index); break;
+        case USSR_OP_CONNECT: world.connect(m, cmd.index); break;
+        case USSR_OP_DISCONNECT: world.disconnect(m, cmd.index); break;
+        case USSR_OP_SEND: comm.send(m, cmd.index == USSR_CHANNEL_RADIO ? kRadioChannel : cmd.index, cmd.bytes); break;
+        case USSR_OP_LOG:
+          event(m, HostEventKind::log, std::string(cmd.bytes.begin(), cmd.bytes.end()));
+          break;
+        default: break;
+      }
+    }
+    s.commands.clear();
+  }
+
+  // one control point at the current time: wake who is due, collect, apply in module order
+  void control_point() {
+    std::vector<int> awake;
+    for (int m = 0; m < static_cast<int>(slots.size()); ++m)
+      if (due(m)) awake.push_back(m);
+    if (awake.empty()) return;
+    for (int m : awake) send_tick(m);
+    collect_turns(awake);
+    for (int m : awake)
+      if (slots[m].alive) apply(m);
+  }
+
+  void run_until(double t) {
+    USSR_THROW_UNLESS(!closed, "the controller host has been shut down");
+    const double eps = 0.25 * world.dt();
+    while (world.time() < t - eps) {
+      control_point();
+      fault_check();
+      world.step(1);
+      comm.advance();
+      if (++steps % 20 == 0) check_sleepers();
+    }
+    fault_check();
+  }
+
+  void shutdown() {
+    if (closed) return;
+    closed = true;
+    std::uint8_t bye[3] = {1, 0, USSR_OP_BYE};
+    for (Slot& s : slots)
+      if (s.fd >= 0) write_all(s.fd, bye, sizeof bye, 0.1);
+    for (const Pending& p : pending) ::close(p.fd);
+    pending.clear();
+    // give the processes a moment to leave on their own, then kill the rest
+    const double deadline = wall_now() + 1.0;
+    for (Slot& s : slots) {
+      if (s.pid > 0 && reap_process(s.pid, std::max(0.0, deadline - wall_now())).empty()) kill_process(s.pid);
+      s.pid = -1;
+      if (s.fd >= 0) ::close(s.fd), s.fd = -1;
+      s.alive = false;
+    }
+    listener.close();
+  }
+};
+
+ControllerHost::ControllerHost(World& world, const HostConfig& cfg, std::uint64_t seed) {
+  USSR_THROW_UNLESS(cfg.turn_timeout > 0, "turn_timeout must be positive, got ", cfg.turn_timeout);
+  USSR_THROW_UNLESS(cfg.proximity_range > 0, "proximity_range must be positive, got ", cfg.proximity_range);
+  impl_ = std::make_unique<Impl>(world, cfg, seed);
+}
+
+ControllerHost::~ControllerHost() {
+  try {
+    impl_->shutdown();
+  } catch (...) {
+  }
+}
+
+const std::string& ControllerHost::endpoint() const { return impl_->listener.endpoint(); }
+
+void ControllerHost::launch(int m, const std::vector<std::string>& argv, const std::string& args) {
+  USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
+  Slot& s = impl_->slots[m];
+  USSR_THROW_UNLESS(!s.expected, "module ", m, " already has a controller");
+  USSR_THROW_UNLESS(!argv.empty(), "launch needs an executable");
+  s.expected = true, s.args = args, s.program = argv[0];
+  s.pid = spawn_process(argv, {"USSR_SOCKET=" + endpoint(), cat("USSR_MODULE=", m)});
+}
+
+void ControllerHost::expect(int m, const std::string& args) {
+  USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
+  Slot& s = impl_->slots[m];
+  USSR_THROW_UNLESS(!s.expected, "module ", m, " already has a controller");
+  s.expected = true, s.args = args;
+}
+
+bool ControllerHost::wait_hellos(double timeout) { return impl_->wait_hellos(timeout); }
+
+std::vector<int> ControllerHost::missing() const {
+  std::vector<int> out;
+  for (size_t m = 0; m < impl_->slots.size(); ++m)
+    if (impl_->slots[m].expected && !impl_->slots[m].connected) out.push_back(static_cast<int>(m));
+  return out;
+}
+
+void ControllerHost::run_until(double t) { impl_->run_until(t); }
+
+void ControllerHost::broadcast(const std::vector<std::uint8_t>& data) { impl_->comm.broadcast(data); }
+
+std::vector<HostEvent> ControllerHost::take_events() {
+  std::vector<HostEvent> out;
+  out.swap(impl_->events);
+  return out;
+}
+
+bool ControllerHost::alive(int m) const {
+  USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
+  return impl_->slots[m].alive;
+}
+
+bool ControllerHost::has_controller(int m) const {
+  USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
+  return impl_->slots[m].expected;
+}
+
+int ControllerHost::pid(int m) const {
+  USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
+  return impl_->slots[m].pid;
+}
+
+std::int64_t ControllerHost::turns(int m) const {
+  USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
+  return impl_->slots[m].turns;
+}
+
+Comm& ControllerHost::comm() { return impl_->comm; }
+
+void ControllerHost::shutdown() { impl_->shutdown(); }
+
+}  // namespace ussr

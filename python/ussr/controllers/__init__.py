@@ -1,0 +1,105 @@
+# SPDX-License-Identifier: MIT
+"""Controller programs: find a bundled controller, an executable, or compile a ``.c`` file (cached).
+
+A module's ``controller`` attribute names one of:
+
+- a bundled controller by name (``car``, ``walker``, ``snake``, ...), installed in ``bin/`` here;
+- a path to an executable built against the SDK;
+- a path to a ``.c`` file, compiled with the host C compiler against the installed SDK and cached
+  under ``$XDG_CACHE_HOME/ussr/controllers`` (``~/.cache`` by default), keyed by the source, the SDK
+  and the compiler, so an edit recompiles and nothing else does.
+
+Relative paths are relative to the description file's directory.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+from typing import Optional
+
+from .._core import ControllerError
+
+PACKAGE_DIR = Path(__file__).resolve().parent
+BIN_DIR = PACKAGE_DIR / "bin"
+SDK_DIR = PACKAGE_DIR.parent / "sdk"
+
+__all__ = ["BIN_DIR", "SDK_DIR", "bundled_controllers", "compile_controller", "resolve_controller"]
+
+
+def bundled_controllers() -> dict[str, Path]:
+    """Names and paths of the controllers shipped with ussr."""
+    if not BIN_DIR.is_dir():
+        return {}
+    return {p.name: p for p in sorted(BIN_DIR.iterdir()) if p.is_file() and os.access(p, os.X_OK)}
+
+
+def _cache_dir() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "ussr" / "controllers"
+
+
+def _compiler() -> str:
+    cc = os.environ.get("CC", "cc")
+    if shutil.which(cc) is None:
+        raise ControllerError(f"no C compiler '{cc}' on PATH to build controllers (set CC or install gcc)")
+    return cc
+
+
+def compile_controller(source: Path, cache: Optional[Path] = None) -> Path:
+    """Compile a controller source against the SDK (once per source, SDK and compiler); return the executable."""
+    source = Path(source)
+    if not source.is_file():
+        raise ControllerError(f"controller source {source}: no such file")
+    lib = SDK_DIR / "lib" / "libussr_controller_host.a"
+    include = SDK_DIR / "include"
+    if not lib.is_file():
+        raise ControllerError(f"the controller SDK is not installed ({lib} is missing); reinstall ussr")
+    cc = _compiler()
+    flags = ["-std=c99", "-O2", "-Wall", "-Wextra"]
+    key = hashlib.sha256()
+    key.update(source.read_bytes())
+    key.update(lib.read_bytes())
+    for h in sorted(include.rglob("*.h")):
+        key.update(h.read_bytes())
+    key.update(" ".join([cc, *flags]).encode())
+    key.update(subprocess.run([cc, "--version"], capture_output=True).stdout)
+    out_dir = (cache or _cache_dir()) / key.hexdigest()[:24]
+    exe = out_dir / source.stem
+    if exe.is_file():
+        return exe
+    out_dir.mkdir(parents=True, exist_ok=True)
+    # build beside the target, then rename: a concurrent run never sees half an executable
+    fd, tmp = tempfile.mkstemp(dir=out_dir, prefix=source.stem + ".")
+    os.close(fd)
+    cmd = [cc, *flags, str(source), f"-I{include}", f"-L{lib.parent}", "-lussr_controller_host", "-o", tmp]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        os.unlink(tmp)
+        raise ControllerError(f"cannot compile controller {source}:\n{proc.stderr.strip()}")
+    os.replace(tmp, exe)
+    return exe
+
+
+def resolve_controller(program: str, base_dir: str | os.PathLike = ".") -> Path:
+    """Turn a description's controller program (bundled name, executable or .c path) into an executable."""
+    bundled = bundled_controllers()
+    looks_like_path = "/" in program or program.endswith(".c") or program not in bundled
+    if not looks_like_path:
+        return bundled[program]
+    path = Path(program)
+    if not path.is_absolute():
+        path = Path(base_dir) / path
+    if program.endswith(".c"):
+        return compile_controller(path)
+    if path.is_file():
+        if not os.access(path, os.X_OK):
+            raise ControllerError(f"controller {path} is not executable")
+        return path.resolve()
+    known = ", ".join(bundled) or "none installed"
+    raise ControllerError(f"controller '{program}': not a bundled controller ({known}), "
+                          f"and no executable or .c file at {path}")
