@@ -11,7 +11,7 @@ import time
 from typing import Optional, Sequence
 
 from . import _core
-from .errors import Error
+from .errors import ControllerError, Error
 from .robots import bundled_robots, find_description
 from .sim import Simulation
 
@@ -35,14 +35,37 @@ def _progress_bar(enabled: bool, after: float = 2.0):
     return draw
 
 
-def run_description(description: str, duration: Optional[float], seed: Optional[int],
-                    progress: bool) -> dict:
+class _EventPrinter:
+    """Print controller logs (if wanted) and faults on stderr, with simulated time and module name."""
+
+    def __init__(self, show_logs: bool):
+        self.show_logs = show_logs
+        self.names: list[str] = []
+
+    def __call__(self, e: _core.HostEvent) -> None:
+        if e.kind == _core.HostEventKind.log:
+            if self.show_logs:
+                name = self.names[e.module] if 0 <= e.module < len(self.names) else str(e.module)
+                print(f"[{e.time:9.3f} s] {name}: {e.text}", file=sys.stderr)
+        elif e.fault or e.kind == _core.HostEventKind.refused:
+            print(f"ussr-run: warning: t = {e.time:.3f} s: {e.text}", file=sys.stderr)
+
+
+def run_description(description: str, duration: Optional[float], seed: Optional[int], progress: bool,
+                    controllers: bool = True, extern: bool = False, strict: bool = False,
+                    endpoint: Optional[str] = None, turn_timeout: float = 5.0, show_logs: bool = True) -> dict:
     """Run a description headless and return the summary as a dict."""
     path = find_description(description)
-    sim = Simulation(path, seed=seed)
-    end = sim.model.duration if duration is None else duration
-    if end <= 0:
-        raise ValueError(f"--duration must be positive, got {end}")
+    if duration is not None and duration <= 0:
+        raise ValueError(f"--duration must be positive, got {duration}")
+    printer = _EventPrinter(show_logs)
+    with Simulation(path, seed=seed, controllers=controllers, extern=extern, strict=strict, endpoint=endpoint,
+                    turn_timeout=turn_timeout, on_event=printer) as sim:
+        printer.names = [m.name for m in sim.modules]
+        return _run_and_summarise(sim, path, sim.model.duration if duration is None else duration, progress)
+
+
+def _run_and_summarise(sim: Simulation, path, end: float, progress: bool) -> dict:
     com0 = sim.center_of_mass
     t0 = time.perf_counter()
     sim.run(end, progress=_progress_bar(progress and sys.stderr.isatty()))
@@ -50,6 +73,7 @@ def run_description(description: str, duration: Optional[float], seed: Optional[
     com1 = sim.center_of_mass
     disp = float(((com1[:2] - com0[:2]) ** 2).sum() ** 0.5)
     stats = sim.world.stats()
+    counters = [m.counters for m in sim.modules if m.counters is not None]
     return {
         "description": str(path),
         "modules": len(sim.modules),
@@ -66,6 +90,9 @@ def run_description(description: str, duration: Optional[float], seed: Optional[
         "contacts_total": stats.contacts_total,
         "ode_messages": stats.ode_messages,
         "state_hash": f"{sim.state_hash():016x}",
+        "controllers": sum(1 for m in sim.modules if sim.host is not None and sim.host.has_controller(m.index)),
+        "controller_faults": [e.text for e in sim.faults],
+        "packets": {k: sum(getattr(c, k) for c in counters) for k in ("sent", "received", "dropped")},
         "machine": f"{platform.node()} {platform.machine()} python {platform.python_version()}",
         "ussr_version": _core.__version__,
     }
@@ -79,6 +106,10 @@ def _print_summary(s: dict) -> None:
           f"({s['realtime_factor']:.1f}x real time, {s['steps']} steps of {s['dt'] * 1000:.1f} ms)")
     print(f"  centre of mass {fmt(a)} -> {fmt(b)} m")
     print(f"  moved {s['displacement'] * 100:.1f} cm horizontally ({s['velocity'] * 100:.2f} cm/s)")
+    if s["controllers"]:
+        p = s["packets"]
+        print(f"  {s['controllers']} controllers, {len(s['controller_faults'])} faults; packets sent {p['sent']}, "
+              f"received {p['received']}, dropped {p['dropped']}")
 
 
 def _add_run_arguments(p: argparse.ArgumentParser) -> None:
@@ -86,11 +117,22 @@ def _add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--duration", type=float, default=None, help="simulated seconds (default: the description's)")
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the description's)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--quiet", action="store_true", help="no progress bar and no controller log lines")
+    p.add_argument("--no-controllers", action="store_true", help="ignore the controllers the description names")
+    p.add_argument("--extern", action="store_true",
+                   help="do not start controllers; wait for externally started ones to connect")
+    p.add_argument("--strict", action="store_true",
+                   help="fail the run (exit 3) when a controller exits, crashes, hangs or sends a bad packet")
+    p.add_argument("--endpoint", default=None,
+                   help="controller socket: unix:PATH or tcp:HOST:PORT (default: a private Unix socket)")
+    p.add_argument("--turn-timeout", type=float, default=5.0,
+                   help="wall seconds a controller may take for one turn before it is killed (default 5)")
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    summary = run_description(args.description, args.duration, args.seed, progress=not args.quiet)
+    summary = run_description(args.description, args.duration, args.seed, progress=not args.quiet,
+                              controllers=not args.no_controllers, extern=args.extern, strict=args.strict,
+                              endpoint=args.endpoint, turn_timeout=args.turn_timeout, show_logs=not args.quiet)
     if args.json:
         print(json.dumps(summary))
     else:
@@ -110,6 +152,9 @@ def _guarded(prog: str, fn, args: argparse.Namespace) -> int:
     # the CLI turns every expected failure into one line and a non-zero exit code
     try:
         return fn(args)
+    except ControllerError as e:
+        print(f"{prog}: error: {e}", file=sys.stderr)
+        return 3
     except Error as e:
         print(f"{prog}: error: {e}", file=sys.stderr)
         return 2

@@ -8,7 +8,7 @@ import sys
 import ussr
 from conftest import DATA
 
-SCENE = "quadruped.xml"
+SCENE = str(DATA / "quadruped_behaviour.xml")  # physics only: built-in behaviours, no controllers
 STEPS = 2000
 
 

@@ -66,7 +66,7 @@ typedef enum {
  *   u8 connected mask, u8 latch-moving mask (connecting or disconnecting),
  *   u8 nearby mask (another connector within reach), i8 tilt x, i8 tilt y, i8 tilt z [deg],
  *   then, if USSR_SENSE_PROXIMITY is on, u8 proximity per connector (0 nothing .. 255 touching). */
-#define USSR_ATRON_SENSOR_BYTES 17      /* the block without proximity [bytes] */
+#define USSR_ATRON_SENSOR_BYTES 15      /* the block without proximity [bytes] */
 #define USSR_ATRON_ROTATING 0x01
 
 /* ---- status codes ------------------------------------------------------------------------ */

@@ -5,9 +5,10 @@
 <ussr version="1">
   <world ground="concrete"/>
   <run duration="20" seed="1"/>
+  <!-- the bundled car controller: wheels rotate continuously, the driver holds -->
   <robot name="two-wheeler">
-    <module name="driver" cell="0 0 0" labels="driver"/>
-    <module name="wheel_left"  type="ATRON rubberRing" cell="1 1 0" orientation="NS" labels="wheel" behaviour="spin 1"/>
-    <module name="wheel_right" type="ATRON rubberRing" cell="1 -1 0" orientation="SN" labels="wheel" behaviour="spin -1"/>
+    <module name="driver" cell="0 0 0" labels="driver" controller="car speed=0"/>
+    <module name="wheel_left"  type="ATRON rubberRing" cell="1 1 0" orientation="NS" labels="wheel" controller="car speed=1"/>
+    <module name="wheel_right" type="ATRON rubberRing" cell="1 -1 0" orientation="SN" labels="wheel" controller="car speed=-1"/>
   </robot>
 </ussr>

@@ -1,0 +1,21 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- SPDX-License-Identifier: MIT -->
+<!-- ATRON quadruped of 8 modules (Christensen, Schultz, Stoy 2013, Sect. 6.1, Fig. 5a): four
+     vertical-axis body modules (hips and a top bridge, disabled in the paper's experiment) and four
+     horizontal-axis legs whose outer hemispheres touch the ground. See docs/robots.md. -->
+<ussr version="1">
+  <world ground="concrete"/>
+  <run duration="20" seed="1"/>
+  <robot name="quadruped">
+    <!-- body -->
+    <module name="hip_front" cell="1 0 3" labels="body"/>
+    <module name="hip_back"  cell="1 2 3" labels="body"/>
+    <module name="bridge"    cell="1 1 4" labels="body"/>
+    <module name="head"      cell="0 0 4" labels="body"/>
+    <!-- legs: built-in behaviours spin them (no controllers), for the physics-only golden hash -->
+    <module name="leg_fl" cell="0 0 2" labels="leg" behaviour="spin 1"/>
+    <module name="leg_fr" cell="2 0 2" labels="leg" behaviour="spin -1"/>
+    <module name="leg_bl" cell="0 2 2" labels="leg" behaviour="spin 1"/>
+    <module name="leg_br" cell="2 2 2" labels="leg" behaviour="spin -1"/>
+  </robot>
+</ussr>
