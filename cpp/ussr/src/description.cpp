@@ -228,7 +228,7 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
   check_attributes(src, root, {"version", "name"});
   if (has_attr(root, "version") && attr(root, "version") != "1")
     src.fail(root, cat("unsupported description version '", attr(root, "version"), "' (this ussr reads version 1)"));
-  bool have_world = false, have_run = false;
+  bool have_world = false, have_run = false, have_comm = false;
   for (auto n : root.children()) {
     if (n.type() != pugi::node_element) continue;
     std::string tag = n.name();
@@ -249,6 +249,8 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
     } else if (tag == "robot") {
       read_robot(src, n, model);
     } else if (tag == "comm") {
+      if (have_comm) src.fail(n, "more than one <comm>");
+      have_comm = true;
       read_comm(src, n, model.comm);
     } else {
       src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <world>, <comm>, <run> or <robot>)"));

@@ -66,7 +66,7 @@ void check_world(const Model& model) {
   need(c.bits_per_byte >= 1 && c.bits_per_byte <= 64, cat("comm bits_per_byte must be in [1, 64], got ", c.bits_per_byte));
   need(c.tx_queue_bytes >= 1 && c.tx_queue_bytes <= 65535,
        cat("comm tx_queue must be in [1, 65535] bytes, got ", c.tx_queue_bytes));
-  need(c.rx_packets >= 1 && c.rx_packets <= 1000, cat("comm rx_packets must be in [1, 1000], got ", c.rx_packets));
+  need(c.rx_packets >= 1 && c.rx_packets <= 25, cat("comm rx_packets must be in [1, 25], got ", c.rx_packets));
   need(c.ir_loss >= 0 && c.ir_loss <= 1, cat("comm ir_loss must be in [0, 1], got ", c.ir_loss));
   need(c.radio_loss >= 0 && c.radio_loss <= 1, cat("comm radio_loss must be in [0, 1], got ", c.radio_loss));
   need(model.duration > 0 && std::isfinite(model.duration), cat("run duration must be positive, got ", model.duration));
