@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Per-step cost of ussr against a bare ODE loop on the same bodies, and the rigid/collision options.
 
-Usage: python benchmarks/bench_step.py [--steps N] [--repeats R] [--robot quadruped.xml]
+Usage: python benchmarks/bench_step.py [--steps N] [--repeats R] [--robot FILE]
 
 Every configuration is measured R times, interleaved, and the median is printed, so the ratios
 come from one run on one machine.
@@ -15,16 +15,18 @@ import statistics
 import time
 
 import ussr
+from quadruped_models import quadruped
 from ussr import _core
 
 WARMUP_S = 2.0  # let the robot settle and its legs get going before timing
 
 
 def build(robot: str, rigid: str, shape: str) -> ussr.Simulation:
-    model = ussr.load(robot)
+    # physics only: the quadruped's legs spin by built-in behaviour, no controller processes
+    model = quadruped("behaviour") if robot == "quadruped" else ussr.load(robot)
     model.world.rigid = getattr(ussr.RigidMode, rigid)
     model.world.shape = getattr(ussr.CollisionShape, shape)
-    sim = ussr.Simulation(model, seed=1)
+    sim = ussr.Simulation(model, seed=1, controllers=False)
     sim.run(WARMUP_S)
     return sim
 
@@ -39,7 +41,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=4000)
     ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--robot", default="quadruped.xml")
+    ap.add_argument("--robot", default="quadruped", help="description (default: the quadruped, legs spinning)")
     args = ap.parse_args()
 
     configs = [("merge", "convex"), ("fixed_joint", "convex"), ("merge", "mesh"), ("fixed_joint", "mesh")]
@@ -54,7 +56,7 @@ def main() -> None:
                     sim = build(args.robot, rigid, shape)
                     samples.setdefault(label, []).append(_core._bare_ode_us_per_step(sim.world, args.steps, same))
     med = {k: statistics.median(v) for k, v in samples.items()}
-    dt = ussr.load(args.robot).world.dt
+    dt = ussr.load("quadruped.xml" if args.robot == "quadruped" else args.robot).world.dt
     print(f"robot {args.robot}, dt {dt * 1000:.1f} ms, {args.steps} steps x {args.repeats} repeats (median), "
           f"{platform.node()} {platform.machine()} {platform.processor() or ''} python {platform.python_version()}")
     print(f"{'configuration':<26} {'us/step':>9} {'real-time x':>12}")

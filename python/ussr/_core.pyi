@@ -6,12 +6,14 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ATRON_UNIT', 'CollisionShape', 'Connection', 'ConnectionDef', 'ConnectorState', 'DescriptionError', 'Direction', 'Error', 'JointMode', 'Material', 'Model', 'ModuleDef', 'PhysicsError', 'Pose', 'RigidMode', 'SourceRef', 'World', 'WorldConfig', 'WorldStats', 'atron_cell_orientation', 'atron_cell_position', 'atron_orientation', 'atron_orientation_names', 'known_module_types', 'load_description', 'material_by_name', 'material_names', 'parse_description', 'validate']
+__all__: list[str] = ['ATRON_UNIT', 'CollisionShape', 'Comm', 'CommConfig', 'CommCounters', 'Connection', 'ConnectionDef', 'ConnectorState', 'ControllerError', 'ControllerHost', 'DescriptionError', 'Direction', 'Error', 'HostConfig', 'HostEvent', 'HostEventKind', 'JointMode', 'Material', 'Model', 'ModuleDef', 'Packet', 'PhysicsError', 'Pose', 'RADIO_CHANNEL', 'RigidMode', 'SourceRef', 'World', 'WorldConfig', 'WorldStats', 'atron_cell_orientation', 'atron_cell_position', 'atron_orientation', 'atron_orientation_names', 'known_module_types', 'load_description', 'material_by_name', 'material_names', 'parse_description', 'validate']
 class Error(Exception):
     pass
 class DescriptionError(Error):
     pass
 class PhysicsError(Error):
+    pass
+class ControllerError(Error):
     pass
 class RigidMode:
     """
@@ -160,9 +162,12 @@ class JointMode:
       position
     
       velocity
+    
+      off
     """
     __members__: typing.ClassVar[dict[str, JointMode]]
     hold: typing.ClassVar[JointMode]
+    off: typing.ClassVar[JointMode]
     position: typing.ClassVar[JointMode]
     velocity: typing.ClassVar[JointMode]
     @typing.overload
@@ -326,6 +331,58 @@ class WorldConfig:
     @solver_iterations.setter
     def solver_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+class CommConfig:
+    radio: bool
+    def __init__(self) -> None:
+        ...
+    @property
+    def baud(self) -> float:
+        ...
+    @baud.setter
+    def baud(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bits_per_byte(self) -> int:
+        ...
+    @bits_per_byte.setter
+    def bits_per_byte(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ir_cone_deg(self) -> float:
+        ...
+    @ir_cone_deg.setter
+    def ir_cone_deg(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ir_loss(self) -> float:
+        ...
+    @ir_loss.setter
+    def ir_loss(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ir_range(self) -> float:
+        ...
+    @ir_range.setter
+    def ir_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def radio_loss(self) -> float:
+        ...
+    @radio_loss.setter
+    def radio_loss(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rx_packets(self) -> int:
+        ...
+    @rx_packets.setter
+    def rx_packets(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tx_queue_bytes(self) -> int:
+        ...
+    @tx_queue_bytes.setter
+    def tx_queue_bytes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class Pose:
     @typing.overload
     def __init__(self) -> None:
@@ -356,6 +413,8 @@ class SourceRef:
         ...
 class ModuleDef:
     behaviour: str
+    controller: str
+    controller_args: str
     legacy_type: bool
     name: str
     pin: str
@@ -363,6 +422,12 @@ class ModuleDef:
     robot: str
     type: str
     def __init__(self) -> None:
+        ...
+    @property
+    def ir_loss(self) -> list[float]:
+        ...
+    @ir_loss.setter
+    def ir_loss(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def joint_angle(self) -> float:
@@ -407,6 +472,7 @@ class ConnectionDef:
     def cb(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class Model:
+    comm: CommConfig
     infer_connections: bool
     source: str
     world: WorldConfig
@@ -493,6 +559,8 @@ class World:
         ...
     def connections(self) -> list[Connection]:
         ...
+    def connector_normal(self, m: typing.SupportsInt | typing.SupportsIndex, c: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
     def connector_position(self, m: typing.SupportsInt | typing.SupportsIndex, c: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
     def connector_state(self, m: typing.SupportsInt | typing.SupportsIndex, c: typing.SupportsInt | typing.SupportsIndex) -> ConnectorState:
@@ -534,6 +602,10 @@ class World:
     def num_parts_total(self) -> int:
         ...
     def part_pose(self, m: typing.SupportsInt | typing.SupportsIndex, p: typing.SupportsInt | typing.SupportsIndex) -> Pose:
+        ...
+    def power_off(self, m: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def proximity(self, m: typing.SupportsInt | typing.SupportsIndex, c: typing.SupportsInt | typing.SupportsIndex, range: typing.SupportsFloat | typing.SupportsIndex = 0.3) -> float:
         ...
     def reset(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
@@ -582,6 +654,172 @@ class World:
     @property
     def usable(self) -> bool:
         ...
+class Packet:
+    @property
+    def channel(self) -> int:
+        ...
+    @property
+    def data(self) -> bytes:
+        ...
+    @property
+    def sender(self) -> int:
+        ...
+    @property
+    def time(self) -> float:
+        ...
+class CommCounters:
+    def __repr__(self) -> str:
+        ...
+    @property
+    def dropped(self) -> int:
+        ...
+    @property
+    def received(self) -> int:
+        ...
+    @property
+    def sent(self) -> int:
+        ...
+class Comm:
+    def __init__(self, world: World, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    def advance(self) -> None:
+        ...
+    def broadcast(self, data: bytes) -> None:
+        ...
+    def counters(self, m: typing.SupportsInt | typing.SupportsIndex) -> CommCounters:
+        ...
+    def has_packets(self, m: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def next_delivery(self) -> float:
+        ...
+    def send(self, m: typing.SupportsInt | typing.SupportsIndex, channel: typing.SupportsInt | typing.SupportsIndex, data: bytes) -> bool:
+        ...
+    def take(self, m: typing.SupportsInt | typing.SupportsIndex) -> list[Packet]:
+        ...
+class HostConfig:
+    endpoint: str
+    strict: bool
+    def __init__(self) -> None:
+        ...
+    @property
+    def proximity_range(self) -> float:
+        ...
+    @proximity_range.setter
+    def proximity_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_timeout(self) -> float:
+        ...
+    @turn_timeout.setter
+    def turn_timeout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class HostEventKind:
+    """
+    Members:
+    
+      log
+    
+      connected
+    
+      exited
+    
+      hung
+    
+      protocol
+    
+      refused
+    """
+    __members__: typing.ClassVar[dict[str, HostEventKind]]
+    connected: typing.ClassVar[HostEventKind]
+    exited: typing.ClassVar[HostEventKind]
+    hung: typing.ClassVar[HostEventKind]
+    log: typing.ClassVar[HostEventKind]
+    protocol: typing.ClassVar[HostEventKind]
+    refused: typing.ClassVar[HostEventKind]
+    @typing.overload
+    def __eq__(self, other: HostEventKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HostEventKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class HostEvent:
+    def __repr__(self) -> str:
+        ...
+    @property
+    def fault(self) -> bool:
+        ...
+    @property
+    def kind(self) -> HostEventKind:
+        ...
+    @property
+    def module(self) -> int:
+        ...
+    @property
+    def text(self) -> str:
+        ...
+    @property
+    def time(self) -> float:
+        ...
+class ControllerHost:
+    def __init__(self, world: World, config: HostConfig, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def alive(self, m: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def broadcast(self, data: bytes) -> None:
+        ...
+    def counters(self, m: typing.SupportsInt | typing.SupportsIndex) -> CommCounters:
+        ...
+    def expect(self, m: typing.SupportsInt | typing.SupportsIndex, args: str = '') -> None:
+        ...
+    def has_controller(self, m: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def launch(self, m: typing.SupportsInt | typing.SupportsIndex, argv: collections.abc.Sequence[str], args: str = '') -> None:
+        ...
+    def missing(self) -> list[int]:
+        ...
+    def pid(self, m: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    def run_until(self, t: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def shutdown(self) -> None:
+        ...
+    def take_events(self) -> list[HostEvent]:
+        ...
+    def turns(self, m: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    def wait_hellos(self, timeout: typing.SupportsFloat | typing.SupportsIndex) -> bool:
+        ...
+    @property
+    def endpoint(self) -> str:
+        ...
 def _bare_ode_us_per_step(world: World, steps: typing.SupportsInt | typing.SupportsIndex, same_contacts: bool = True) -> float:
     ...
 def _ode_error_self_test() -> None:
@@ -607,4 +845,5 @@ def parse_description(text: str, name: str = '<string>', base_dir: str = '.') ->
 def validate(model: Model) -> None:
     ...
 ATRON_UNIT: float = 0.08
+RADIO_CHANNEL: int = 255
 __version__: str = '0.1.0'

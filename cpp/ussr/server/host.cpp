@@ -449,7 +449,10 @@ struct ControllerHost::Impl {
       if (left <= 0) {
         for (int m : who_fd)
           if (wall_now() - slots[m].turn_started >= cfg.turn_timeout)
-            cut_off(m, HostEventKind::hung, cat("did not answer within ", cfg.turn_timeout, " s of wall time (hung)"));
+            cut_off(m, HostEventKind::hung,
+                    slots[m].in.empty()
+                        ? cat("did not answer within ", cfg.turn_timeout, " s of wall time (hung)")
+                        : cat("sent a truncated frame and nothing more within ", cfg.turn_timeout, " s (hung)"));
         continue;
       }
       int n = poll(fds.data(), fds.size(), static_cast<int>(std::ceil(left * 1000)));
