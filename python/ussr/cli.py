@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import signal
 import sys
 import time
 from typing import Optional, Sequence
@@ -148,8 +149,14 @@ def _cmd_robots(args: argparse.Namespace) -> int:
     return 0
 
 
+def _terminate(signum, frame):
+    # SIGTERM unwinds like Ctrl-C, so controller processes and sockets are cleaned up
+    raise KeyboardInterrupt
+
+
 def _guarded(prog: str, fn, args: argparse.Namespace) -> int:
     # the CLI turns every expected failure into one line and a non-zero exit code
+    signal.signal(signal.SIGTERM, _terminate)
     try:
         return fn(args)
     except ControllerError as e:

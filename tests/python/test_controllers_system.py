@@ -143,7 +143,8 @@ def test_controller_problems_in_a_description_point_at_the_module(tmp_path, monk
         ussr.Simulation(write(tmp_path, xml))
 
 
-def test_ctrl_c_stops_the_controllers_and_removes_the_socket(tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_ctrl_c_stops_the_controllers_and_removes_the_socket(tmp_path, sig):
     env = dict(os.environ, TMPDIR=str(tmp_path))
     proc = subprocess.Popen([sys.executable, "-m", "ussr.cli", "run", "quadruped", "--duration", "100000",
                              "--quiet"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -156,7 +157,7 @@ def test_ctrl_c_stops_the_controllers_and_removes_the_socket(tmp_path):
             time.sleep(0.02)
         assert len(children) == 8
         time.sleep(0.3)
-        proc.send_signal(signal.SIGINT)
+        proc.send_signal(sig)
         out, err = proc.communicate(timeout=20)
     finally:
         proc.kill()
