@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: MIT
-# host C tests of the controller side, plus a check that the protocol header stands alone in C99
+# host C tests of the controller side: protocol, SDK against a fake simulator, bundled controllers,
+# plus checks that each public header stands alone in C99 and that a user's controller builds
+# with the one cc line Python uses
 add_executable(test_protocol test_protocol.c)
 set_target_properties(test_protocol PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(test_protocol PRIVATE ussr::controller)
@@ -10,3 +12,46 @@ add_library(header_protocol OBJECT header_protocol.c)
 set_target_properties(header_protocol PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_include_directories(header_protocol PRIVATE ${PROJECT_SOURCE_DIR}/cpp/controllers/protocol)
 target_compile_options(header_protocol PRIVATE -Wall -Wextra -Wpedantic -Werror)
+
+# the SDK and the bundled controllers against the fake simulator
+foreach(name sdk bundled)
+  add_executable(test_${name} test_${name}.c fake_sim.c)
+  set_target_properties(test_${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_link_libraries(test_${name} PRIVATE ussr::controller_host m)
+  target_compile_options(test_${name} PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<BOOL:${USSR_WARNINGS_AS_ERRORS}>:-Werror>)
+endforeach()
+add_test(NAME sdk COMMAND test_sdk)
+add_test(NAME sdk_bundled COMMAND test_bundled ${USSR_CONTROLLER_BIN_DIR})
+add_dependencies(test_bundled ussr_controllers)
+
+# each public SDK header alone, as C99 and as C++, from the staged (installed-layout) include dir
+foreach(header protocol ussr atron)
+  add_test(NAME sdk_header_${header}
+           COMMAND ${CMAKE_C_COMPILER} -std=c99 -pedantic -Wall -Wextra -Werror -fsyntax-only
+                   -I${USSR_SDK_BUILD_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/header_${header}.c)
+  add_test(NAME sdk_header_${header}_cxx
+           COMMAND ${CMAKE_CXX_COMPILER} -x c++ -std=c++17 -pedantic -Wall -Wextra -Werror -fsyntax-only
+                   -I${USSR_SDK_BUILD_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/header_${header}.c)
+endforeach()
+
+# a user's controller with exactly the cc line of the installed SDK
+add_test(NAME sdk_user_build
+         COMMAND ${CMAKE_C_COMPILER} -std=c99 ${CMAKE_CURRENT_SOURCE_DIR}/user_controller.c
+                 -I${USSR_SDK_BUILD_DIR}/include -L${USSR_SDK_BUILD_DIR}/lib -lussr_controller_host
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/user_controller)
+
+# the portable core and the bundled controllers compile and link for the ATRON's MCU (ATmega128),
+# with a stub transport, if avr-gcc is installed
+find_program(USSR_AVR_GCC avr-gcc)
+if(USSR_AVR_GCC)
+  set(sdk ${PROJECT_SOURCE_DIR}/cpp/controllers)
+  foreach(name car walker snake idle)
+    add_test(NAME sdk_avr_${name}
+             COMMAND ${USSR_AVR_GCC} -mmcu=atmega128 -Os -std=c99 -Wall -Wextra -Wpedantic -Wshadow
+                     -Wdouble-promotion -Werror -DUSSR_DIAGNOSTICS=0 -ffunction-sections -fdata-sections
+                     -Wl,--gc-sections -I${sdk}/protocol -I${sdk}/include -I${sdk}/src
+                     ${USSR_SDK_PORTABLE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/avr_stub_transport.c
+                     ${sdk}/bundled/${name}.c -o ${CMAKE_CURRENT_BINARY_DIR}/${name}.avr.elf)
+  endforeach()
+endif()

@@ -40,12 +40,14 @@ typedef enum {
   USSR_OP_PACKET = 0x11,           /* S->C: u8 channel, u8 size, size bytes (an inbound message) */
   USSR_OP_SLEEP = 0x20,            /* C->S: u32 wake time [ms] (<= now: next step), u8 flags
                                       (USSR_SLEEP_*); ends the controller's turn */
-  USSR_OP_ROTATE_TO = 0x21,        /* C->S: u8 joint, f32 angle [rad], i8 direction (0 shortest, 1 +, -1 -) */
+  USSR_OP_ROTATE_TO = 0x21,        /* C->S: u8 joint, f32 angle [rad, any finite value, wrapped],
+                                      i8 direction (0 shortest, 1 +, -1 -) */
   USSR_OP_ROTATE_CONTINUOUS = 0x22,/* C->S: u8 joint, f32 speed [fraction of max, -1..1] */
   USSR_OP_STOP = 0x23,             /* C->S: u8 joint; stop and hold */
   USSR_OP_CONNECT = 0x24,          /* C->S: u8 connector */
   USSR_OP_DISCONNECT = 0x25,       /* C->S: u8 connector */
-  USSR_OP_SEND = 0x26,             /* C->S: u8 channel (connector, or USSR_CHANNEL_RADIO), u8 size, bytes */
+  USSR_OP_SEND = 0x26,             /* C->S: u8 channel (connector, or USSR_CHANNEL_RADIO), u8 size
+                                      (1..USSR_MAX_PACKET), bytes */
   USSR_OP_LOG = 0x27,              /* C->S: u8 length, text */
   USSR_OP_SENSE = 0x28,            /* C->S: u8 optional sensors to include in TICK (USSR_SENSE_*) */
   USSR_OP_BYE = 0x30               /* both: the sender is leaving; no payload */
@@ -64,7 +66,8 @@ typedef enum {
 /* ATRON sensor block of TICK, in this order:
  *   f32 angle [rad, (-pi, pi]], f32 speed [rad/s], u8 flags (USSR_ATRON_ROTATING),
  *   u8 connected mask, u8 latch-moving mask (connecting or disconnecting),
- *   u8 nearby mask (another connector within reach), i8 tilt x, i8 tilt y, i8 tilt z [deg],
+ *   u8 nearby mask (connected, or a compatible connector within reach), i8 tilt x, i8 tilt y,
+ *   i8 tilt z [deg],
  *   then, if USSR_SENSE_PROXIMITY is on, u8 proximity per connector (0 nothing .. 255 touching). */
 #define USSR_ATRON_SENSOR_BYTES 15      /* the block without proximity [bytes] */
 #define USSR_ATRON_ROTATING 0x01

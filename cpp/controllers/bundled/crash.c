@@ -1,0 +1,13 @@
+/* SPDX-License-Identifier: MIT */
+/* crash (a fault-handling test): after after_ms [ms] (default 0), dies of SIGSEGV. */
+#include <signal.h>
+#include <stdlib.h>
+
+#include "ussr/ussr.h"
+
+int main(void) {
+  if (ussr_init() != USSR_OK) return 2;
+  ussr_delay((uint32_t)ussr_arg_int("after_ms", 0));
+  raise(SIGSEGV);
+  abort(); /* not reached unless SIGSEGV is ignored */
+}
