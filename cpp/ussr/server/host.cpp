@@ -71,7 +71,7 @@ struct ControllerHost::Impl {
   std::vector<Pending> pending;
   std::vector<HostEvent> events;
   bool closed = false;
-  std::int64_t steps = 0;
+  std::int64_t steps = 0, next_check = 20;  // physics steps run; when to look at sleepers next
 
   Impl(World& w, const HostConfig& c, std::uint64_t s)
       : world(w), cfg(c), seed(s), listener(c.endpoint), comm(w, s), slots(w.num_modules()) {}
@@ -507,15 +507,32 @@ struct ControllerHost::Impl {
       if (slots[m].alive) apply(m);
   }
 
+  // physics steps that can be taken at once: no controller can become due before them
+  int quiet_steps(double t) const {
+    const double dt = world.dt(), now = world.time();
+    double until = t;
+    for (const Slot& s : slots) {
+      if (!s.alive) continue;
+      if (s.sleep_flags & USSR_SLEEP_WAKE_ON_IDLE) return 1;  // idleness is checked every step
+      until = std::min(until, (static_cast<double>(s.wake_ms) - 0.5) / 1000.0);
+    }
+    until = std::min(until, comm.next_delivery());  // a delivery may wake someone
+    const double k = std::floor((until - now) / dt + 1e-6);
+    return k < 1 ? 1 : static_cast<int>(std::min(k, 20.0));
+  }
+
   void run_until(double t) {
     USSR_THROW_UNLESS(!closed, "the controller host has been shut down");
     const double eps = 0.25 * world.dt();
     while (world.time() < t - eps) {
       control_point();
       fault_check();
-      world.step(1);
+      // a stretch where every controller sleeps costs one World::step call, not one per step
+      const int n = quiet_steps(t - eps);
+      world.step(n);
       comm.advance();
-      if (++steps % 20 == 0) check_sleepers();
+      steps += n;
+      if (steps >= next_check) check_sleepers(), next_check = steps + 20;
     }
     fault_check();
   }
