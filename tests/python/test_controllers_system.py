@@ -179,3 +179,11 @@ def _children(pid: int) -> list[int]:
             except (OSError, IndexError, ValueError):
                 pass
     return out
+
+
+def test_controllers_can_talk_tcp():
+    with ussr.Simulation("two-wheeler", seed=1, endpoint="tcp:127.0.0.1:0") as sim:
+        assert re.fullmatch(r"tcp:127\.0\.0\.1:\d+", sim.host.endpoint) and not sim.host.endpoint.endswith(":0")
+        sim.run(1.0)
+        assert all(m.controller_alive for m in sim.modules) and sim.modules[1].is_rotating
+    assert not sim.faults
