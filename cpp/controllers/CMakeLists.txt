@@ -6,8 +6,8 @@
 # The build tree also mirrors the installed SDK in <build>/cpp/controllers/sdk/{include,lib}.
 option(USSR_INSTALL_CONTROLLERS "Install the controllers and SDK as in the wheel, without SKBUILD" OFF)
 
-set(USSR_SDK_HEADERS include/ussr/ussr.h include/ussr/atron.h)
-set(USSR_SDK_SOURCES protocol/protocol.c src/session.c src/args.c src/text.c src/random.c src/atron.c)
+set(USSR_SDK_HEADERS include/ussr/ussr.h include/ussr/atron.h include/ussr/learning.h)
+set(USSR_SDK_SOURCES protocol/protocol.c src/session.c src/args.c src/text.c src/random.c src/atron.c src/learning.c)
 set(USSR_SDK_PORTABLE_SOURCES ${USSR_SDK_SOURCES})
 list(TRANSFORM USSR_SDK_PORTABLE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(USSR_SDK_PORTABLE_SOURCES ${USSR_SDK_PORTABLE_SOURCES} CACHE INTERNAL "portable SDK sources, for MCU checks")
@@ -47,7 +47,7 @@ configure_file(protocol/protocol.h ${CMAKE_CURRENT_BINARY_DIR}/sdk/include/proto
 set(USSR_SDK_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/sdk CACHE INTERNAL "staged controller SDK")
 
 # the bundled controllers
-set(USSR_BUNDLED_CONTROLLERS car walker snake idle crash hang garbage)
+set(USSR_BUNDLED_CONTROLLERS car walker snake idle learner crash hang garbage)
 set(USSR_CONTROLLER_BIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/bin CACHE INTERNAL "bundled controllers")
 foreach(name ${USSR_BUNDLED_CONTROLLERS})
   add_executable(ussr_ctl_${name} bundled/${name}.c)

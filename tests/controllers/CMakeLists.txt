@@ -13,6 +13,13 @@ set_target_properties(header_protocol PROPERTIES C_STANDARD 99 C_STANDARD_REQUIR
 target_include_directories(header_protocol PRIVATE ${PROJECT_SOURCE_DIR}/cpp/controllers/protocol)
 target_compile_options(header_protocol PRIVATE -Wall -Wextra -Wpedantic -Werror)
 
+# the learning rule against hand-computed updates
+add_executable(test_learning test_learning.c)
+set_target_properties(test_learning PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(test_learning PRIVATE ussr::controller m)
+target_compile_options(test_learning PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${USSR_WARNINGS_AS_ERRORS}>:-Werror>)
+add_test(NAME learning COMMAND test_learning)
+
 # the SDK and the bundled controllers against the fake simulator
 foreach(name sdk bundled)
   add_executable(test_${name} test_${name}.c fake_sim.c)
@@ -26,7 +33,7 @@ add_test(NAME sdk_bundled COMMAND test_bundled ${USSR_CONTROLLER_BIN_DIR})
 add_dependencies(test_bundled ussr_controllers)
 
 # each public SDK header alone, as C99 and as C++, from the staged (installed-layout) include dir
-foreach(header protocol ussr atron)
+foreach(header protocol ussr atron learning)
   add_test(NAME sdk_header_${header}
            COMMAND ${CMAKE_C_COMPILER} -std=c99 -pedantic -Wall -Wextra -Werror -fsyntax-only
                    -I${USSR_SDK_BUILD_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/header_${header}.c)
@@ -46,7 +53,7 @@ add_test(NAME sdk_user_build
 find_program(USSR_AVR_GCC avr-gcc)
 if(USSR_AVR_GCC)
   set(sdk ${PROJECT_SOURCE_DIR}/cpp/controllers)
-  foreach(name car walker snake idle)
+  foreach(name car walker snake idle learner)
     add_test(NAME sdk_avr_${name}
              COMMAND ${USSR_AVR_GCC} -mmcu=atmega128 -Os -std=c99 -Wall -Wextra -Wpedantic -Wshadow
                      -Wdouble-promotion -Werror -DUSSR_DIAGNOSTICS=0 -ffunction-sections -fdata-sections

@@ -128,3 +128,18 @@ float ussr_arg_float(const char* key, float fallback) {
   const char* s = find(key, &n);
   return s && parse_float(s, n, &v) ? v : fallback;
 }
+
+uint8_t ussr_arg_floats(const char* key, float* out, uint8_t max) {
+  uint8_t n = 0, count = 0, start = 0, i;
+  const char* s = find(key, &n);
+  if (!s) return 0;
+  /* comma-separated values; the first malformed one ends the list */
+  for (i = 0; i <= n && count < max; ++i) {
+    if (i == n || s[i] == ',') {
+      if (!parse_float(s + start, (uint8_t)(i - start), &out[count])) break;
+      ++count;
+      start = (uint8_t)(i + 1);
+    }
+  }
+  return count;
+}

@@ -174,8 +174,11 @@ int8_t atron_wait_idle(uint32_t timeout) {
   s = ussr_turn_check();
   if (s != USSR_OK) return s;
   deadline = timeout == USSR_FOREVER ? USSR_FOREVER : ussr_time_add(ussr_session.time, timeout);
-  /* at least one step after a motion command, then until the simulator reports idle */
+  /* at least one step after a motion command, then until the simulator reports idle (or the
+   * handler calls ussr_wake) */
+  ussr_session.woken = 0;
   for (;;) {
+    if (ussr_session.woken) return ussr_take_woken();
     if (!ussr_session.motion && !(atron.flags & USSR_ATRON_ROTATING) && !atron.latch) return USSR_OK;
     if (deadline != USSR_FOREVER && ussr_session.time >= deadline) return USSR_E_TIMEOUT;
     ussr_turn_end(deadline, (uint8_t)(USSR_SLEEP_WAKE_ON_IDLE | ussr_wake_flags()));

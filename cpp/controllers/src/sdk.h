@@ -26,6 +26,7 @@ typedef struct {
   uint8_t open;                  /* 1 from WELCOME on */
   uint8_t in_handler;            /* 1 while the message handler runs */
   uint8_t motion;                /* a motion command went out this turn, so the sensors are stale */
+  uint8_t woken;                 /* the handler asked the running wait to return (ussr_wake) */
   uint8_t family;                /* USSR_FAMILY_* (0 before WELCOME) */
   uint8_t connectors;            /* connector (IR channel) count */
   uint8_t joints;                /* joint count */
@@ -59,6 +60,8 @@ uint8_t ussr_wake_flags(void);
 /// Send SLEEP(wake [ms], flags), then block until the next tick has been read and its packets
 /// handled.
 void ussr_turn_end(uint32_t wake, uint8_t flags);
+/// USSR_WOKEN (and clear it) if the handler called ussr_wake during the wait, else USSR_OK.
+int8_t ussr_take_woken(void);
 /// t0 + dt [ms], saturated at USSR_FOREVER.
 uint32_t ussr_time_add(uint32_t t0, uint32_t dt);
 

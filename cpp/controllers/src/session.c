@@ -292,10 +292,19 @@ void ussr_turn_end(uint32_t wake, uint8_t flags) {
 int8_t ussr_delay_until(uint32_t t) {
   int8_t s = ussr_turn_check();
   if (s != USSR_OK) return s;
-  /* a packet may wake us early: handle it and sleep again */
+  /* a packet may wake us early: handle it and sleep again, unless the handler called ussr_wake */
+  ussr_session.woken = 0;
   do ussr_turn_end(t, ussr_wake_flags());
-  while (ussr_session.time < t);
-  return USSR_OK;
+  while (ussr_session.time < t && !ussr_session.woken);
+  return ussr_take_woken();
+}
+
+void ussr_wake(void) { ussr_session.woken = 1; }
+
+int8_t ussr_take_woken(void) {
+  int8_t s = ussr_session.woken ? USSR_WOKEN : USSR_OK;
+  ussr_session.woken = 0;
+  return s;
 }
 
 int8_t ussr_delay(uint32_t ms) {

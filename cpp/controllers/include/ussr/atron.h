@@ -55,8 +55,9 @@ float atron_speed(void);
 /// 0.
 uint8_t atron_is_rotating(void);
 /// Sleep until the joint has stopped and no latch moves (at least one step after a motion command),
-/// running the message handler meanwhile; returns USSR_OK, USSR_E_TIMEOUT after timeout [ms]
-/// (USSR_FOREVER: none) or USSR_E_BUSY inside the handler.
+/// running the message handler meanwhile; returns USSR_OK, USSR_WOKEN if the handler called
+/// ussr_wake, USSR_E_TIMEOUT after timeout [ms] (USSR_FOREVER: none) or USSR_E_BUSY inside the
+/// handler.
 int8_t atron_wait_idle(uint32_t timeout);
 
 /* ---- connectors ---------------------------------------------------------------------------- */

@@ -31,6 +31,7 @@ typedef enum {
 } UssrError;
 
 #define USSR_FOREVER 0xFFFFFFFFu  /* a time [ms] that never comes: no deadline */
+#define USSR_WOKEN 1              /* a wait returned early because the handler called ussr_wake */
 
 /* ---- session ----------------------------------------------------------------------------- */
 
@@ -67,6 +68,9 @@ uint8_t ussr_arg_is(const char* key, const char* value);
 int32_t ussr_arg_int(const char* key, int32_t fallback);
 /// The argument key as a decimal float (e.g. -1.5, 2e-3), or fallback if absent or malformed.
 float ussr_arg_float(const char* key, float fallback);
+/// Parse the value of key as comma-separated floats (e.g. q0=0.1,0,0) into out (at most max);
+/// returns how many were read (0 if absent; the first malformed value ends the list).
+uint8_t ussr_arg_floats(const char* key, float* out, uint8_t max);
 /// Copy the value of key into out (NUL-terminated, size bytes); returns its length or USSR_E_ARG if
 /// absent, USSR_E_SIZE if it does not fit.
 int8_t ussr_arg_copy(const char* key, char* out, uint8_t size);
@@ -76,10 +80,10 @@ int8_t ussr_arg_copy(const char* key, char* out, uint8_t size);
 /// The simulated time of the last tick [ms].
 uint32_t ussr_time_ms(void);
 /// End the turn and sleep until now + ms, running the message handler for packets meanwhile;
-/// returns USSR_OK or USSR_E_BUSY inside the handler.
+/// returns USSR_OK, USSR_WOKEN (early, by ussr_wake) or USSR_E_BUSY inside the handler.
 int8_t ussr_delay(uint32_t ms);
 /// End the turn and sleep until time t [ms] (t <= now: the next step), running the message handler
-/// meanwhile; returns USSR_OK or USSR_E_BUSY.
+/// meanwhile; returns USSR_OK, USSR_WOKEN or USSR_E_BUSY.
 int8_t ussr_delay_until(uint32_t t);
 /// End the turn and wake at the next physics step; returns USSR_OK or USSR_E_BUSY inside the
 /// handler.
@@ -130,6 +134,9 @@ typedef void (*UssrMessageHandler)(uint8_t channel, const uint8_t* data, uint8_t
 /// Send size bytes (1..USSR_MAX_PACKET) on an IR channel (a connector) or USSR_CHANNEL_RADIO;
 /// returns USSR_OK, USSR_E_ARG, USSR_E_SIZE, USSR_E_NO_NEIGHBOUR or USSR_E_CLOSED.
 int8_t ussr_send(uint8_t channel, const uint8_t* data, uint8_t size);
+/// From the message handler: end the wait that is running (ussr_delay, ussr_delay_until,
+/// atron_wait_idle) after this tick, so it returns USSR_WOKEN and the main loop can react at once.
+void ussr_wake(void);
 /// Set the handler called for inbound packets while the controller waits (ussr_delay, ussr_yield,
 /// atron_wait_idle; NULL: drop them); set it before ussr_init to also get the first tick's packets.
 void ussr_set_message_handler(UssrMessageHandler handler);

@@ -1,0 +1,231 @@
+/* SPDX-License-Identifier: MIT */
+/* learner: the paper's distributed learning controller for ATRON modules (Christensen, Schultz,
+ * Stoy 2013). Every module runs it; all that a module knows comes through the SDK: its own joint
+ * and the reward messages it receives.
+ *
+ * Arguments (key=value):
+ *   strategy=normal|accelerated|random   Algorithm 1, Algorithm 2, or random actions (default accelerated)
+ *   alpha=F epsilon=F                    learning rate and exploration (defaults 0.1 and 0.2, Table 1)
+ *   q0=F,F,F                             initial estimates (default: the initialisation phase)
+ *   disabled=1                           stay at home and never learn (Sect. 6.1's body modules)
+ *   mode=action|table                    action-based (default) or gait-table learning (Sect. 3.3)
+ *   turn=full|continuous                 action mode: each rotation is a full turn per iteration
+ *                                        ending at home (default), or continuous rotation
+ *   period_ms=N rows=N setpoints=F,...   table mode: iteration length (7000), rows (5) and the
+ *                                        set-points [deg] relative to the initial pose (-60,-30,0,30,60)
+ *   reward=radio|ir                      the reward arrives by radio to every module (default), or at
+ *                                        one module and spreads over IR at 10 Hz (Sect. 5.3)
+ *
+ * Messages: reward 'R' u16 iteration f32 reward [m/s]; pause 'P'; learn (resume) 'L'; the IR state
+ * beacon 'S' u8 learning u16 iteration f32 reward. Logs one line per iteration (per table row in
+ * table mode): "it=K R=reward a=action q=Q0,Q1,..." */
+#include "ussr/learning.h"
+#include "ussr/atron.h"
+#include "ussr/ussr.h"
+
+#define PI_F 3.14159265f
+#define MAX_ROWS 8
+#define BEACON_MS 100
+
+enum { HOME_STOP = 0, RIGHT_ROTATE = 1, LEFT_ROTATE = 2, ACTIONS = 3 };
+
+static UssrLearner learners[MAX_ROWS];  /* action mode: learners[0]; table mode: one per row */
+static float setpoints[USSR_LEARN_MAX_ACTIONS];
+static uint8_t rows = 1, n_choices = ACTIONS, table_mode = 0, ir_mode = 0, continuous = 0;
+static float home;                         /* initial joint angle [rad] */
+static float plan[3];                      /* action mode: waypoints relative to home [rad] */
+static uint8_t plan_len = 0, plan_next = 0;
+static int8_t plan_dir = 0;
+
+/* what the handler tells the main loop */
+static uint8_t pending = 0, paused = 0, resumed = 0, learning_state = 1;
+static uint16_t iteration = 0;
+static float reward = 0.0f;
+
+static uint16_t get_u16(const uint8_t* p) { return (uint16_t)(p[0] | p[1] << 8); }
+static float get_f32(const uint8_t* p) {
+  union {
+    uint32_t u;
+    float f;
+  } v;
+  v.u = (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+  return v.f;
+}
+static void put_f32(uint8_t* p, float f) {
+  union {
+    uint32_t u;
+    float f;
+  } v;
+  v.f = f;
+  p[0] = (uint8_t)v.u, p[1] = (uint8_t)(v.u >> 8), p[2] = (uint8_t)(v.u >> 16), p[3] = (uint8_t)(v.u >> 24);
+}
+
+static void on_message(uint8_t channel, const uint8_t* data, uint8_t size) {
+  (void)channel;
+  if (size == 7 && data[0] == 'R' && !ir_mode) {
+    iteration = get_u16(data + 1), reward = get_f32(data + 3), pending = 1;
+  } else if (size == 8 && data[0] == 'S' && ir_mode) {
+    /* a newer time-step, from the supervisor or a neighbour */
+    uint16_t step = get_u16(data + 2);
+    if (step == iteration) return;
+    iteration = step, learning_state = data[1], reward = get_f32(data + 4), pending = 1;
+    paused = (uint8_t)!learning_state;
+  } else if (size == 1 && (data[0] == 'P' || data[0] == 'L')) {
+    if (paused && data[0] == 'L') resumed = 1;
+    paused = data[0] == 'P';
+  } else {
+    return;
+  }
+  ussr_wake();
+}
+
+static float wrap(float a) {
+  while (a > PI_F) a -= 2.0f * PI_F;
+  while (a <= -PI_F) a += 2.0f * PI_F;
+  return a;
+}
+
+/* start an action-mode action: HomeStop, or a turn that ends at home */
+static void start_action(uint8_t a) {
+  float rel = wrap(atron_angle_rad() - home);
+  plan_len = 0, plan_next = 0, plan_dir = 0;
+  if (a == HOME_STOP) {
+    atron_rotate_to_rad(home, 0);
+    return;
+  }
+  plan_dir = a == RIGHT_ROTATE ? -1 : 1;  /* right = clockwise = negative */
+  if (continuous) {
+    atron_rotate_continuous((float)plan_dir);
+    return;
+  }
+  /* a full turn from home: out to the far side and round to home; from elsewhere, home first */
+  if (rel > -0.5f * PI_F && rel < 0.5f * PI_F) {
+    plan[0] = PI_F, plan[1] = 0.0f, plan_len = 2;
+  } else {
+    plan[0] = 0.0f, plan[1] = PI_F, plan[2] = 0.0f, plan_len = 3;
+  }
+  atron_rotate_to_rad(home + plan[0], plan_dir);
+  plan_next = 1;
+}
+
+static void log_learner(uint8_t row, const UssrLearner* l) {
+  char line[150];
+  uint8_t i;
+  UssrText t = ussr_text(line, sizeof line);
+  ussr_text_str(&t, "it=");
+  ussr_text_int(&t, (int32_t)l->iterations);
+  ussr_text_str(&t, " R=");
+  ussr_text_float(&t, reward, 6);
+  if (table_mode) {
+    ussr_text_str(&t, " row=");
+    ussr_text_int(&t, row);
+  }
+  ussr_text_str(&t, " a=");
+  ussr_text_int(&t, l->current);
+  ussr_text_str(&t, " q=");
+  for (i = 0; i < l->n; ++i) {
+    if (i) ussr_text_str(&t, ",");
+    ussr_text_float(&t, l->q[i], 6);
+  }
+  ussr_log(line);
+}
+
+/* table mode: move to the set-point row r chose */
+static void apply_row(uint8_t r) { atron_rotate_to_rad(home + setpoints[learners[r].current] * (PI_F / 180.0f), 0); }
+
+static void beacon(void) {
+  uint8_t msg[8], c;
+  msg[0] = 'S', msg[1] = learning_state, msg[2] = (uint8_t)iteration, msg[3] = (uint8_t)(iteration >> 8);
+  put_f32(msg + 4, reward);
+  for (c = 0; c < ussr_connector_count(); ++c)
+    if (atron_is_nearby(c)) ussr_send(c, msg, sizeof msg);
+}
+
+static uint8_t parse_strategy(void) {
+  if (ussr_arg_is("strategy", "normal")) return USSR_LEARN_NORMAL;
+  if (ussr_arg_is("strategy", "random")) return USSR_LEARN_RANDOM;
+  if (ussr_arg_has("strategy") && !ussr_arg_is("strategy", "accelerated"))
+    ussr_log("learner: unknown strategy, using accelerated");
+  return USSR_LEARN_ACCELERATED;
+}
+
+int main(void) {
+  float q0[USSR_LEARN_MAX_ACTIONS], alpha, epsilon;
+  uint8_t strategy, have_q0, r, row = 0;
+  uint32_t period, start, next_beacon;
+  if (ussr_init() != USSR_OK) return 2;
+  home = atron_angle_rad();
+  if (ussr_arg_is("disabled", "1")) {
+    /* stopped at home, deaf to rewards */
+    atron_rotate_to_rad(home, 0);
+    for (;;) ussr_delay(USSR_FOREVER);
+  }
+  strategy = parse_strategy();
+  alpha = ussr_arg_float("alpha", 0.1f);
+  epsilon = ussr_arg_float("epsilon", 0.2f);
+  table_mode = ussr_arg_is("mode", "table");
+  ir_mode = ussr_arg_is("reward", "ir");
+  continuous = ussr_arg_is("turn", "continuous");
+  period = (uint32_t)ussr_arg_int("period_ms", 7000);
+  if (table_mode) {
+    static const float defaults[5] = {-60.0f, -30.0f, 0.0f, 30.0f, 60.0f};
+    rows = (uint8_t)ussr_arg_int("rows", 5);
+    if (rows < 1 || rows > MAX_ROWS) rows = 5;
+    n_choices = ussr_arg_floats("setpoints", setpoints, USSR_LEARN_MAX_ACTIONS);
+    if (n_choices == 0)
+      for (n_choices = 0; n_choices < 5; ++n_choices) setpoints[n_choices] = defaults[n_choices];
+  }
+  have_q0 = ussr_arg_floats("q0", q0, USSR_LEARN_MAX_ACTIONS) == n_choices;
+  for (r = 0; r < rows; ++r)
+    ussr_learn_init(&learners[r], n_choices, strategy, alpha, epsilon, have_q0 ? q0 : 0, ussr_random_u32);
+  ussr_set_message_handler(on_message);
+
+  start = ussr_time_ms();
+  next_beacon = start + BEACON_MS;
+  if (table_mode) apply_row(0);
+  else start_action(learners[0].current);
+  for (;;) {
+    uint32_t now = ussr_time_ms(), wake = USSR_FOREVER;
+    if (pending) {
+      /* a new reward: learn from the iteration that ended, start the next one */
+      pending = 0;
+      if (!paused) {
+        for (r = 0; r < rows; ++r) {
+          ussr_learn_reward(&learners[r], reward, ussr_random_u32);
+          log_learner(r, &learners[r]);
+        }
+        start = now, row = 0;
+        if (table_mode) apply_row(0);
+        else start_action(learners[0].current);
+      }
+    }
+    if (paused) {
+      plan_len = 0;
+      atron_rotate_to_rad(home, 0);
+    } else if (resumed) {
+      /* learning goes on: the iteration restarts with the action it had */
+      resumed = 0, start = now, row = 0;
+      if (table_mode) apply_row(0);
+      else start_action(learners[0].current);
+    }
+    if (table_mode && !paused) {
+      /* rows in turn, each for period / rows, until the next reward */
+      uint8_t now_row = ussr_learn_row(now - start, period, rows);
+      if (now_row != row) row = now_row, apply_row(row);
+      if (row + 1u < rows) wake = start + (uint32_t)(((uint64_t)period * (row + 1u)) / rows);
+    }
+    if (ir_mode) {
+      if (now >= next_beacon) beacon(), next_beacon = now + BEACON_MS;
+      if (next_beacon < wake) wake = next_beacon;
+    }
+    if (!table_mode && plan_next < plan_len) {
+      /* on to the next waypoint once the last is reached (or the next reward comes) */
+      if (atron_wait_idle(wake == USSR_FOREVER ? USSR_FOREVER : wake - now) == USSR_OK && !pending) {
+        atron_rotate_to_rad(home + plan[plan_next], plan_dir);
+        ++plan_next;
+      }
+    } else {
+      ussr_delay_until(wake);
+    }
+  }
+}
