@@ -296,6 +296,8 @@ PYBIND11_MODULE(_core, m) {
       .def("send", [to_bytes](Comm& c, int mod, int ch, const py::bytes& d) { return c.send(mod, ch, to_bytes(d)); },
            py::arg("m"), py::arg("channel"), py::arg("data"))
       .def("broadcast", [to_bytes](Comm& c, const py::bytes& d) { c.broadcast(to_bytes(d)); }, py::arg("data"))
+      .def("send_to", [to_bytes](Comm& c, int mod, const py::bytes& d) { c.send_to(mod, to_bytes(d)); }, py::arg("m"),
+           py::arg("data"))
       .def("advance", &Comm::advance)
       .def("next_delivery", &Comm::next_delivery)
       .def("has_packets", &Comm::has_packets, py::arg("m"))
@@ -332,6 +334,8 @@ PYBIND11_MODULE(_core, m) {
       .def("missing", &ControllerHost::missing)
       .def("run_until", &ControllerHost::run_until, py::arg("t"), py::call_guard<py::gil_scoped_release>())
       .def("broadcast", [to_bytes](ControllerHost& h, const py::bytes& d) { h.broadcast(to_bytes(d)); }, py::arg("data"))
+      .def("send_to", [to_bytes](ControllerHost& h, int mod, const py::bytes& d) { h.send_to(mod, to_bytes(d)); },
+           py::arg("m"), py::arg("data"))
       .def("take_events", &ControllerHost::take_events)
       .def("alive", &ControllerHost::alive, py::arg("m"))
       .def("has_controller", &ControllerHost::has_controller, py::arg("m"))

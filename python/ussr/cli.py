@@ -9,6 +9,7 @@ import platform
 import signal
 import sys
 import time
+from pathlib import Path
 from typing import Optional, Sequence
 
 from . import _core
@@ -149,6 +150,26 @@ def _cmd_robots(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_experiment(args: argparse.Namespace) -> int:
+    from .experiments import EXPERIMENTS, run_trials  # heavy imports (pyarrow, matplotlib) only here
+
+    if args.name not in EXPERIMENTS:
+        raise ValueError(f"unknown experiment '{args.name}' (known: {', '.join(EXPERIMENTS)})")
+    exp = EXPERIMENTS[args.name]
+    base = exp.QUICK if args.quick else exp.FULL
+    trials = base["trials"] if args.trials is None else args.trials
+    minutes = base["minutes"] if args.minutes is None else args.minutes
+    if trials < 1 or minutes <= 0:
+        raise ValueError(f"--trials must be >= 1 and --minutes > 0, got {trials} and {minutes}")
+    out = Path(args.out or f"results/{exp.NAME}{'-quick' if args.quick else ''}")
+    command = "ussr " + " ".join(args.argv)
+    specs = exp.specs(trials, minutes, args.seed, quick=args.quick)
+    paths = run_trials(specs, out, workers=args.workers, progress=not args.no_progress)
+    summary = exp.analyse(out, paths, minutes, command)
+    print(json.dumps({"experiment": exp.NAME, "out": str(out), "trials": len(paths), "summary": summary}))
+    return 0 if len(paths) == len(specs) else 1
+
+
 def _terminate(signum, frame):
     # SIGTERM unwinds like Ctrl-C, so controller processes and sockets are cleaned up
     raise KeyboardInterrupt
@@ -183,7 +204,19 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p_run.set_defaults(fn=_cmd_run)
     p_robots = sub.add_parser("robots", help="list the bundled robots")
     p_robots.set_defaults(fn=_cmd_robots)
+    p_exp = sub.add_parser("experiment", help="run one of the paper's experiments (see docs/REPRODUCTION.md)")
+    p_exp.add_argument("name", help="experiment name")
+    p_exp.add_argument("--trials", type=int, default=None, help="trials per setting (default: the experiment's)")
+    p_exp.add_argument("--minutes", type=float, default=None, help="simulated minutes per trial")
+    p_exp.add_argument("--seed", type=int, default=1, help="seed of the first trial (trial k uses seed + k)")
+    p_exp.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
+    p_exp.add_argument("--out", default=None, help="results directory (default: results/NAME)")
+    p_exp.add_argument("--quick", action="store_true", help="the short version (CI)")
+    p_exp.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p_exp.set_defaults(fn=_cmd_experiment)
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
+    args.argv = argv
     return _guarded("ussr", args.fn, args)
 
 

@@ -253,6 +253,12 @@ class Simulation:
             raise ControllerError("this simulation has no controllers to broadcast to")
         self.host.broadcast(bytes(data))
 
+    def send_to(self, module: int, data: bytes) -> None:
+        """Send a radio packet (1 to 128 bytes) from the supervisor to one module's controller."""
+        if self.host is None:
+            raise ControllerError("this simulation has no controllers to send to")
+        self.host.send_to(int(module), bytes(data))
+
     def every(self, period: float, fn: Callable[["Simulation"], None]) -> None:
         """Call fn(sim) every period [s] of simulated time from now on, between physics steps."""
         if not period > 0:

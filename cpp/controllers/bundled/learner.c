@@ -179,6 +179,7 @@ int main(void) {
   for (r = 0; r < rows; ++r)
     ussr_learn_init(&learners[r], n_choices, strategy, alpha, epsilon, have_q0 ? q0 : 0, ussr_random_u32);
   ussr_set_message_handler(on_message);
+  for (r = 0; r < rows; ++r) log_learner(r, &learners[r]);  /* it=0: the first choices */
 
   start = ussr_time_ms();
   next_beacon = start + BEACON_MS;

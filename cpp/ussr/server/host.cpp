@@ -601,6 +601,8 @@ void ControllerHost::run_until(double t) { impl_->run_until(t); }
 
 void ControllerHost::broadcast(const std::vector<std::uint8_t>& data) { impl_->comm.broadcast(data); }
 
+void ControllerHost::send_to(int m, const std::vector<std::uint8_t>& data) { impl_->comm.send_to(m, data); }
+
 std::vector<HostEvent> ControllerHost::take_events() {
   std::vector<HostEvent> out;
   out.swap(impl_->events);

@@ -69,6 +69,13 @@ void Comm::broadcast(const std::vector<std::uint8_t>& data) {
   for (int m = 0; m < static_cast<int>(nodes_.size()); ++m) receive(m, kRadioChannel, -1, data);
 }
 
+void Comm::send_to(int m, const std::vector<std::uint8_t>& data) {
+  USSR_THROW_UNLESS(!data.empty() && data.size() <= static_cast<size_t>(kMaxPacket),
+                    "packet size must be in [1, ", kMaxPacket, "] bytes, got ", data.size());
+  USSR_CHECK_INDEX(m, static_cast<int>(nodes_.size()), "module");
+  receive(m, kRadioChannel, -1, data);
+}
+
 double Comm::next_delivery() const {
   double t = std::numeric_limits<double>::infinity();
   for (const Node& node : nodes_) {

@@ -41,6 +41,8 @@ class Comm {
   bool send(int m, int channel, const std::vector<std::uint8_t>& data);
   /// Put a supervisor radio packet in every module's radio receive buffer now.
   void broadcast(const std::vector<std::uint8_t>& data);
+  /// Put a supervisor radio packet in module m's radio receive buffer now.
+  void send_to(int m, const std::vector<std::uint8_t>& data);
   /// Deliver every packet whose transmission has ended by the world's current time.
   void advance();
   /// Time the next queued packet finishes transmitting [s], or infinity.

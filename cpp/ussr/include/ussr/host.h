@@ -63,6 +63,8 @@ class ControllerHost {
   void run_until(double t);
   /// Send a supervisor radio packet to every module (received at its next tick).
   void broadcast(const std::vector<std::uint8_t>& data);
+  /// Send a supervisor radio packet to module m only (received at its next tick).
+  void send_to(int m, const std::vector<std::uint8_t>& data);
   /// Remove and return the events so far.
   std::vector<HostEvent> take_events();
   /// True if module m has a controller that is still running.

@@ -1,0 +1,154 @@
+# SPDX-License-Identifier: MIT
+"""One learning trial: a robot whose modules run the ``learner`` controller, a reward supervisor,
+and the per-iteration log as a tidy table.
+
+Everything a module knows reaches it through the SDK: its own joint, and the reward message the
+supervisor broadcasts every T seconds (Eq. 5: horizontal centre-of-mass displacement over T).
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import struct
+from dataclasses import asdict, dataclass, field
+from typing import Optional
+
+import numpy as np
+import pyarrow as pa
+
+from ..sim import Simulation
+from ..robots import load
+
+# learner actions (action mode)
+HOME_STOP, RIGHT_ROTATE, LEFT_ROTATE = 0, 1, 2
+ACTION_NAMES = ("HomeStop", "RightRotate", "LeftRotate")
+
+_LOG = re.compile(r"it=(\d+) R=(\S+)(?: row=(\d+))? a=(\d+) q=(\S+)")
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    """Everything that defines one trial; its fields are stored with the results."""
+
+    experiment: str
+    robot: str                       # bundled robot name or description path
+    strategy: str = "accelerated"    # normal | accelerated | random
+    seed: int = 0
+    minutes: float = 60.0            # simulated time
+    period: float = 7.0              # learning iteration T [s]
+    alpha: float = 0.1
+    epsilon: float = 0.2
+    q0: Optional[tuple] = None       # initial Q values (None: the initialisation phase)
+    disabled_labels: tuple = ()      # modules with one of these labels stay at home
+    fixed: tuple = ()                # ((module name, action), ...): fixed actions, no learning
+    mode: str = "action"             # action | table
+    reward: str = "radio"            # radio | ir (Sect. 5.3)
+    extra: str = ""                  # further learner arguments
+    tags: tuple = field(default_factory=tuple)  # experiment-specific (key, value) pairs
+
+    @property
+    def key(self) -> str:
+        """A file-name-safe identifier, unique within an experiment."""
+        parts = [self.robot.replace("/", "_").replace(".xml", ""), self.strategy, f"s{self.seed}"]
+        parts += [f"{k}{v}" for k, v in self.tags]
+        return "-".join(parts)
+
+
+def learner_args(spec: TrialSpec, labels, name: str) -> str:
+    fixed = dict(spec.fixed)
+    if name in fixed:
+        # a fixed action: greedy (epsilon 0) on an estimate that never moves (alpha 0)
+        q = ["0"] * 3
+        q[fixed[name]] = "1"
+        return f"strategy=normal alpha=0 epsilon=0 q0={','.join(q)}"
+    args = [f"strategy={spec.strategy}", f"alpha={spec.alpha:g}", f"epsilon={spec.epsilon:g}",
+            f"mode={spec.mode}", f"reward={spec.reward}", f"period_ms={int(round(spec.period * 1000))}"]
+    if spec.q0 is not None:
+        args.append("q0=" + ",".join(f"{v:g}" for v in spec.q0))
+    if any(l in spec.disabled_labels for l in labels):
+        args.append("disabled=1")
+    if spec.extra:
+        args.append(spec.extra)
+    return " ".join(args)
+
+
+class RewardSupervisor:
+    """Every period: the velocity of the centre of mass in the horizontal plane, sent to every
+    module by radio (or, in ``ir`` mode, into one module to spread over IR)."""
+
+    def __init__(self, sim: Simulation, period: float, mode: str = "radio", entry: int = 0):
+        self.sim, self.period, self.mode, self.entry = sim, period, mode, entry
+        self.last = sim.center_of_mass[:2].copy()
+        self.records: list[tuple[int, float, float]] = []  # (iteration, time, reward)
+
+    def __call__(self, sim: Simulation) -> None:
+        now = sim.center_of_mass[:2].copy()
+        reward = float(np.linalg.norm(now - self.last) / self.period)
+        self.last = now
+        k = len(self.records) + 1
+        self.records.append((k, sim.time, reward))
+        if self.mode == "ir":
+            sim.send_to(self.entry, b"S" + struct.pack("<BHf", 1, k & 0xFFFF, reward))
+        else:
+            sim.broadcast(b"R" + struct.pack("<Hf", k & 0xFFFF, reward))
+
+
+def build_model(spec: TrialSpec):
+    model = load(spec.robot)
+    modules = list(model.modules)
+    for m in modules:
+        m.controller, m.controller_args = "learner", learner_args(spec, m.labels, m.name)
+        m.behaviour = ""
+    model.modules = modules
+    return model
+
+
+def run_trial(spec: TrialSpec) -> pa.Table:
+    """Run one trial and return its tidy per-iteration table (one row per iteration, module and
+    table row), with the spec in the table's metadata."""
+    model = build_model(spec)
+    with Simulation(model, seed=spec.seed) as sim:
+        sup = RewardSupervisor(sim, spec.period, spec.reward)
+        sim.every(spec.period, sup)
+        sim.run(spec.minutes * 60.0)
+        names = [m.name for m in sim.modules]
+        labels = [" ".join(m.labels) for m in model.modules]
+        logs = [(e.module, e.text) for e in sim.logs]
+        faults = [e.text for e in sim.faults]
+    if faults:
+        raise RuntimeError(f"trial {spec.key}: controller faults: {faults[:3]}")
+    rewards = {k: (t, r) for k, t, r in sup.records}
+    cols = {c: [] for c in ("iteration", "time", "reward", "module", "name", "labels", "row", "action", "q")}
+    for module, text in logs:
+        m = _LOG.match(text)
+        if not m:
+            continue
+        k = int(m.group(1))
+        t, r = rewards.get(k, (0.0, 0.0))
+        cols["iteration"].append(k)
+        cols["time"].append(t)
+        cols["reward"].append(r)
+        cols["module"].append(module)
+        cols["name"].append(names[module])
+        cols["labels"].append(labels[module])
+        cols["row"].append(int(m.group(3) or 0))
+        cols["action"].append(int(m.group(4)))
+        cols["q"].append([float(x) for x in m.group(5).split(",")])
+    # the reward trace itself, one row per iteration with module -1, so disabled-only robots keep it
+    for k, (t, r) in rewards.items():
+        for c, v in zip(cols, (k, t, r, -1, "", "", 0, -1, [])):
+            cols[c].append(v)
+    table = pa.table({
+        "iteration": pa.array(cols["iteration"], pa.int32()),
+        "time": pa.array(cols["time"], pa.float64()),
+        "reward": pa.array(cols["reward"], pa.float64()),
+        "module": pa.array(cols["module"], pa.int16()),
+        "name": pa.array(cols["name"], pa.string()),
+        "labels": pa.array(cols["labels"], pa.string()),
+        "row": pa.array(cols["row"], pa.int8()),
+        "action": pa.array(cols["action"], pa.int8()),
+        "q": pa.array(cols["q"], pa.list_(pa.float32())),
+    })
+    meta = {k: json.dumps(v) for k, v in asdict(spec).items()}
+    return table.replace_schema_metadata({("ussr." + k).encode(): v.encode() for k, v in meta.items()})

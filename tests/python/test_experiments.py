@@ -1,0 +1,76 @@
+# SPDX-License-Identifier: MIT
+"""The experiment framework: reward supervisor, trial tables, analysis helpers, and a quick
+two-wheeler experiment that must learn to drive (faster than random actions)."""
+
+import json
+import struct
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+from conftest import run_cli
+from ussr.experiments import TrialSpec, report
+from ussr.experiments.trial import RewardSupervisor, learner_args
+
+
+class FakeSim:
+    def __init__(self):
+        self.center_of_mass = np.array([0.0, 0.0, 0.05])
+        self.time = 0.0
+        self.sent = []
+
+    def broadcast(self, data):
+        self.sent.append(data)
+
+
+def test_the_reward_is_horizontal_displacement_over_the_period():
+    sim = FakeSim()
+    sup = RewardSupervisor(sim, period=7.0)
+    sim.center_of_mass = np.array([0.3, 0.4, 0.9])  # 0.5 m in the plane; height does not count
+    sim.time = 7.0
+    sup(sim)
+    assert sup.records == [(1, 7.0, pytest.approx(0.5 / 7.0))]
+    tag, k, r = sim.sent[0][:1], *struct.unpack("<Hf", sim.sent[0][1:])
+    assert tag == b"R" and k == 1 and r == pytest.approx(0.5 / 7.0, rel=1e-6)
+
+
+def test_learner_arguments_follow_the_spec():
+    spec = TrialSpec("x", "quadruped", strategy="normal", alpha=0.1, epsilon=0.2, q0=(0.1, 0, 0),
+                     disabled_labels=("body",), fixed=(("leg_fl", 2),))
+    assert learner_args(spec, ["leg"], "leg_fr") == (
+        "strategy=normal alpha=0.1 epsilon=0.2 mode=action reward=radio period_ms=7000 q0=0.1,0,0")
+    assert learner_args(spec, ["body"], "hip").endswith("disabled=1")
+    assert learner_args(spec, ["leg"], "leg_fl") == "strategy=normal alpha=0 epsilon=0 q0=0,0,1"
+
+
+def test_preferred_controllers_convergence_and_transitions():
+    cols = {"iteration": [1, 1, 2, 2, 3, 3, 4, 4], "module": [0, 1] * 4,
+            "q": [[0, 1, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 1], [0, 0, 1], [0, 0, 1], [0, 0, 1]]}
+    pref = report.preferred(cols, [0, 1])
+    assert pref == {1: (1, 0), 2: (1, 2), 3: (2, 2), 4: (2, 2)}
+    assert report.convergence_time(pref, {(2, 2)}, 7.0) == 21.0
+    assert report.convergence_time(pref, {(0, 0)}, 7.0) is None
+    assert report.transitions(pref) == [1, 1]
+
+
+def test_quick_two_wheeler_learns_to_drive_faster_than_random(tmp_path):
+    out = tmp_path / "tw"
+    r = run_cli("experiment", "two-wheeler", "--quick", "--out", str(out), "--no-progress")
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout)["summary"]
+    assert summary["accelerated"] > 1.5 * summary["random"], summary
+    trials = sorted((out / "trials").glob("*.parquet"))
+    assert len(trials) == 6
+    table = pq.read_table(trials[0])
+    assert {"iteration", "time", "reward", "module", "action", "q"} <= set(table.column_names)
+    assert b"ussr.seed" in table.schema.metadata
+    assert "| accelerated | 3 |" in (out / "report.md").read_text()
+    # a rerun finds every trial done and only re-analyses
+    again = run_cli("experiment", "two-wheeler", "--quick", "--out", str(out), "--no-progress")
+    assert json.loads(again.stdout)["summary"] == summary
+
+
+def test_unknown_experiment_is_a_clear_error():
+    r = run_cli("experiment", "nosuch")
+    assert r.returncode == 2 and "unknown experiment 'nosuch'" in r.stderr
