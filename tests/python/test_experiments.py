@@ -74,3 +74,29 @@ def test_quick_two_wheeler_learns_to_drive_faster_than_random(tmp_path):
 def test_unknown_experiment_is_a_clear_error():
     r = run_cli("experiment", "nosuch")
     assert r.returncode == 2 and "unknown experiment 'nosuch'" in r.stderr
+
+
+def _choices(table, module):
+    return [(it, a) for it, m, a in zip(table.column("iteration").to_pylist(), table.column("module").to_pylist(),
+                                        table.column("action").to_pylist()) if m == module]
+
+
+def test_the_reward_spreads_over_ir_from_one_module():
+    from ussr.experiments import run_trial
+
+    spec = TrialSpec("t", "two-wheeler", strategy="accelerated", seed=2, minutes=0.5, reward="ir")
+    table = run_trial(spec)
+    # the reward enters the driver only; the wheels learn from the beacons their neighbour relays
+    for m in (0, 1, 2):
+        assert [it for it, _ in _choices(table, m)] == [0, 1, 2, 3, 4], m
+
+
+def test_gait_table_mode_learns_one_entry_per_row():
+    from ussr.experiments import run_trial
+
+    spec = TrialSpec("t", "snake", strategy="accelerated", seed=1, minutes=0.5, mode="table", epsilon=0.04)
+    table = run_trial(spec)
+    rows = [r for m, r in zip(table.column("module").to_pylist(), table.column("row").to_pylist()) if m == 0]
+    qs = [q for m, q in zip(table.column("module").to_pylist(), table.column("q").to_pylist()) if m == 0]
+    assert sorted(set(rows)) == [0, 1, 2, 3, 4] and len(rows) == 5 * 5  # it=0..4, 5 rows each
+    assert all(len(q) == 5 for q in qs)  # set-points -60, -30, 0, 30, 60

@@ -67,7 +67,7 @@ static void on_message(uint8_t channel, const uint8_t* data, uint8_t size) {
   } else if (size == 8 && data[0] == 'S' && ir_mode) {
     /* a newer time-step, from the supervisor or a neighbour */
     uint16_t step = get_u16(data + 2);
-    if (step == iteration) return;
+    if ((int16_t)(step - iteration) <= 0) return;  /* not newer (wrap-safe) */
     iteration = step, learning_state = data[1], reward = get_f32(data + 4), pending = 1;
     paused = (uint8_t)!learning_state;
   } else if (size == 1 && (data[0] == 'P' || data[0] == 'L')) {

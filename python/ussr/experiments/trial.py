@@ -81,8 +81,22 @@ class RewardSupervisor:
         self.sim, self.period, self.mode, self.entry = sim, period, mode, entry
         self.last = sim.center_of_mass[:2].copy()
         self.records: list[tuple[int, float, float]] = []  # (iteration, time, reward)
+        self.paused = False
+
+    def pause(self) -> None:
+        """Stop learning: modules go home and hold, no rewards are sent (the robot may be moved)."""
+        self.paused = True
+        self.sim.broadcast(b"P")
+
+    def resume(self) -> None:
+        """Go on learning: each module restarts its iteration; the reward window starts now."""
+        self.paused = False
+        self.last = self.sim.center_of_mass[:2].copy()
+        self.sim.broadcast(b"L")
 
     def __call__(self, sim: Simulation) -> None:
+        if self.paused:
+            return
         now = sim.center_of_mass[:2].copy()
         reward = float(np.linalg.norm(now - self.last) / self.period)
         self.last = now
