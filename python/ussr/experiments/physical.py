@@ -3,20 +3,25 @@
 8-module quadruped (every module learning), mean convergence time (paper, simulation: 225 s and
 701 s).
 
-Convergence here is the first time the reward, smoothed over 5 iterations, reaches 90 percent of
-the trial's final level (its mean over the last quarter of the trial): the paper's best-known
-gaits of these robots are not given in its text, and 3^8 fixed controllers of the quadruped are
-too many to search. See docs/REPRODUCTION.md.
+Convergence of the two-wheeler is as in the paper, the first time its preferred controller drives
+forward or backward: one of the fixed controllers whose velocity in a systematic search of all
+3^3 is within 90 percent of the best. For the quadruped, 3^8 fixed controllers are too many to
+search, so convergence is the first time the reward, smoothed over 5 iterations, reaches 90
+percent of the trial's final level (its mean over the last quarter). See docs/REPRODUCTION.md.
 """
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 
 import numpy as np
 
 from . import report
 from .trial import TrialSpec
+
+WHEELER = ("driver", "wheel_left", "wheel_right")
+SEARCH = {"trials": 3, "iterations": 3}
 
 NAME = "physical"
 TITLE = "Sect. 6.3: accelerated learning on the two-wheeler and the quadruped (simulated column of Table 3)"
@@ -30,8 +35,21 @@ LEVEL = 0.9
 
 
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
-    return [TrialSpec(NAME, robot, strategy="accelerated", seed=seed + k, minutes=minutes, period=PERIOD,
-                      alpha=0.1, epsilon=0.2) for robot in ROBOTS for k in range(trials)]
+    search = [TrialSpec(NAME, "two-wheeler", strategy="fixed", seed=seed + k,
+                        minutes=SEARCH["iterations"] * PERIOD / 60.0, period=PERIOD, fixed=tuple(zip(WHEELER, c)),
+                        tags=(("c", "".join(map(str, c))),))
+              for c in itertools.product(range(3), repeat=3) for k in range(SEARCH["trials"])]
+    return search + [TrialSpec(NAME, robot, strategy="accelerated", seed=seed + k, minutes=minutes,
+                               period=PERIOD, alpha=0.1, epsilon=0.2) for robot in ROBOTS for k in range(trials)]
+
+
+def wheeler_optima(paths: list[Path]) -> tuple[set, dict]:
+    """The two-wheeler's fixed controllers within LEVEL of the best one, and every one's velocity."""
+    from .quadruped import landscape
+
+    land = landscape([p for p in paths if p.name.startswith("two-wheeler-fixed-")])
+    best = max(land.values()) if land else 0.0
+    return {c for c, v in land.items() if v >= LEVEL * best}, land
 
 
 def convergence(t: np.ndarray, r: np.ndarray) -> tuple[float, float]:
@@ -44,13 +62,19 @@ def convergence(t: np.ndarray, r: np.ndarray) -> tuple[float, float]:
 
 def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     rows, summary = [], {}
+    optima, land = wheeler_optima(paths)
     for robot in ROBOTS:
         conv, final = [], []
         for p in paths:
-            if not p.name.startswith(robot + "-"):
+            if not p.name.startswith(robot + "-accelerated-"):
                 continue
-            t, r = report.reward_trace(report.load_trial(p)[0])
+            cols = report.load_trial(p)[0]
+            t, r = report.reward_trace(cols)
             c, f = convergence(t, r)
+            if robot == "two-wheeler":
+                names = {n: m for m, n in zip(cols["module"], cols["name"]) if m >= 0}
+                tc = report.convergence_time(report.preferred(cols, [names[n] for n in WHEELER]), optima, PERIOD)
+                c = float("nan") if tc is None else tc
             conv.append(c), final.append(f)
         c = np.array(conv)
         rows.append([robot, len(c), f"{np.nanmean(c):.0f} +- {np.nanstd(c):.0f}" if len(c) else "-",
@@ -58,7 +82,11 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         summary[robot] = {"convergence_s": float(np.nanmean(c)) if len(c) else None,
                           "final_velocity": float(np.mean(final)) if final else None}
     text = report.header(TITLE, command)
-    text += (f"Convergence: the reward smoothed over {SMOOTH} iterations first reaches {LEVEL:.0%} of the "
+    text += ("Two-wheeler: converged when its preferred controller (driver, left wheel, right wheel; 0 HomeStop, "
+             "1 RightRotate, 2 LeftRotate) is one of " + ", ".join(
+                 f"{''.join(map(str, c))} ({land[c] * 100:.2f} cm/s)" for c in sorted(optima, key=land.get, reverse=True))
+             + ", the fixed controllers within 90% of the best of the 27 (search: 3 trials each). Quadruped: ")
+    text += (f"the reward smoothed over {SMOOTH} iterations first reaches {LEVEL:.0%} of the "
              f"trial's final level (mean of its last quarter).\n\n")
     text += report.markdown_table(rows, ["robot", "trials", "convergence [s] (ours)", "paper, simulation [s]",
                                          "final velocity [cm/s]"])

@@ -21,7 +21,7 @@ from .trial import ACTION_NAMES, TrialSpec
 
 NAME = "quadruped"
 TITLE = "Sect. 6.1: a typical ATRON robot (quadruped, four active legs)"
-FULL = {"trials": 10, "minutes": 60.0, "search_trials": 10, "search_iterations": 3}
+FULL = {"trials": 10, "minutes": 60.0, "search_trials": 5, "search_iterations": 3}
 QUICK = {"trials": 2, "minutes": 5.0, "search_trials": 1, "search_iterations": 2}
 LEGS = ("leg_fl", "leg_fr", "leg_bl", "leg_br")
 STRATEGIES = ("normal", "accelerated")
@@ -36,17 +36,16 @@ def _code(c) -> str:
 
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
     cfg = QUICK if quick else FULL
-    out = []
+    # the long learning trials first, so they overlap the many short search trials
+    out = [TrialSpec(NAME, "quadruped", strategy=s, seed=seed + k, minutes=minutes, period=PERIOD,
+                     alpha=0.1, epsilon=0.2, q0=(0.1, 0.0, 0.0), disabled_labels=("body",))
+           for s in STRATEGIES for k in range(trials)]
     for c in itertools.product(range(3), repeat=4):
         for k in range(cfg["search_trials"]):
             out.append(TrialSpec(NAME, "quadruped", strategy="fixed", seed=seed + k,
                                  minutes=cfg["search_iterations"] * PERIOD / 60.0, period=PERIOD,
                                  disabled_labels=("body",), fixed=tuple(zip(LEGS, c)),
                                  tags=(("c", _code(c)),)))
-    for s in STRATEGIES:
-        for k in range(trials):
-            out.append(TrialSpec(NAME, "quadruped", strategy=s, seed=seed + k, minutes=minutes, period=PERIOD,
-                                 alpha=0.1, epsilon=0.2, q0=(0.1, 0.0, 0.0), disabled_labels=("body",)))
     return out
 
 

@@ -6,7 +6,6 @@ from __future__ import annotations
 import datetime
 import json
 import platform
-import sys
 from pathlib import Path
 from typing import Iterable, Optional
 
@@ -75,7 +74,3 @@ def markdown_table(rows: list[list], head: list[str]) -> str:
     out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
     return "\n".join(out) + "\n"
-
-
-def command_line() -> str:
-    return "ussr " + " ".join(sys.argv[1:]) if sys.argv and sys.argv[0].endswith("ussr") else " ".join(sys.argv)

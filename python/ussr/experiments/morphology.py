@@ -1,0 +1,97 @@
+# SPDX-License-Identifier: MIT
+"""Sect. 6.2, morphology independence: the seven ATRON robots of Fig. 7 learn with the normal,
+accelerated and random strategies (10 trials of 60 minutes each in the paper).
+
+Fig. 8 is the mean velocity from minute 50 to 60 (here: the last sixth of each trial) with its
+standard deviation. A trial "reaches the best-known gait" when its reward, smoothed over 5
+iterations, comes within 90 percent of the best final velocity any trial of that robot reached
+(the paper's best-known gaits are not in its text); the paper: 115 of 120 non-snake trials
+(96 percent) within 60 minutes, in under 15 minutes on average.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from . import report
+from .trial import TrialSpec
+
+NAME = "morphology"
+TITLE = "Sect. 6.2: morphology independence (the seven robots of Fig. 7)"
+FULL = {"trials": 10, "minutes": 60.0}
+QUICK = {"trials": 1, "minutes": 5.0}
+ROBOTS = ("two-wheeler", "snake", "bipedal", "tripedal", "quadrupedal", "crawler", "walker")
+STRATEGIES = ("normal", "accelerated", "random")
+PERIOD = 7.0
+SMOOTH = 5
+LEVEL = 0.9
+PAPER = {"reached": "115 of 120 (96%)", "convergence_min": "< 15"}
+
+
+def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
+    return [TrialSpec(NAME, robot, strategy=s, seed=seed + k, minutes=minutes, period=PERIOD, alpha=0.1,
+                      epsilon=0.2) for robot in ROBOTS for s in STRATEGIES for k in range(trials)]
+
+
+def _smoothed(r: np.ndarray) -> np.ndarray:
+    return np.convolve(r, np.ones(SMOOTH) / SMOOTH, mode="valid") if len(r) >= SMOOTH else r
+
+
+def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = {}  # (robot, strategy) -> list of (t, r)
+    for p in paths:
+        cols, meta = report.load_trial(p)
+        data.setdefault((meta["robot"], meta["strategy"]), []).append(report.reward_trace(cols))
+    tail = minutes * 60 * 5 / 6
+    rows, fig8 = [], {}
+    reached = total = 0
+    conv_times = []
+    for robot in ROBOTS:
+        finals = [float(r[t > tail].mean()) for s in STRATEGIES for t, r in data.get((robot, s), [])]
+        best = max(finals) if finals else float("nan")
+        for s in STRATEGIES:
+            tr = data.get((robot, s), [])
+            v = [float(r[t > tail].mean()) for t, r in tr]
+            fig8[(robot, s)] = (np.mean(v) if v else np.nan, np.std(v) if v else np.nan)
+            hits = []
+            for t, r in tr:
+                sm = _smoothed(r)
+                idx = np.nonzero(sm >= LEVEL * best)[0]
+                hits.append(float(t[idx[0] + min(SMOOTH, len(r)) - 1]) / 60 if len(idx) else np.nan)
+            if robot != "snake" and s != "random":
+                reached += int(np.sum(~np.isnan(hits)))
+                total += len(hits)
+                conv_times += [h for h in hits if not np.isnan(h)]
+            rows.append([robot, s, len(v), f"{fig8[(robot, s)][0] * 100:.2f} +- {fig8[(robot, s)][1] * 100:.2f}",
+                         f"{int(np.sum(~np.isnan(hits)))}/{len(hits)}"])
+    figs = out / "figures"
+    figs.mkdir(exist_ok=True)
+    fig, ax = plt.subplots(figsize=(9, 4))
+    width = 0.27
+    for i, s in enumerate(STRATEGIES):
+        m = [fig8[(r, s)][0] * 100 for r in ROBOTS]
+        e = [fig8[(r, s)][1] * 100 for r in ROBOTS]
+        ax.bar(np.arange(len(ROBOTS)) + (i - 1) * width, m, width, yerr=e, label=s, capsize=2)
+    ax.set_xticks(range(len(ROBOTS)), ROBOTS, rotation=20)
+    ax.set_ylabel("velocity [cm/s]")
+    ax.set_title(f"Mean velocity over the last sixth of {minutes:g}-minute trials (Fig. 8)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(figs / "fig8_velocity.png", dpi=120)
+    plt.close(fig)
+    text = report.header(TITLE, command)
+    text += report.markdown_table(rows, ["robot", "strategy", "trials", "velocity [cm/s] (Fig. 8)",
+                                         "reached best-known"])
+    share = f"{reached} of {total} ({100 * reached / total:.0f}%)" if total else "-"
+    mean_c = f"{np.mean(conv_times):.1f}" if conv_times else "-"
+    text += (f"\nNon-snake trials (normal and accelerated) reaching the best-known gait: {share} "
+             f"(paper: {PAPER['reached']}); mean time to reach it: {mean_c} min (paper: {PAPER['convergence_min']}).\n")
+    (out / "report.md").write_text(text)
+    return {"reached": share, "mean_convergence_min": mean_c}
