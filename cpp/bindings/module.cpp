@@ -82,6 +82,7 @@ PYBIND11_MODULE(_core, m) {
       .value("position", JointMode::position)
       .value("velocity", JointMode::velocity)
       .value("off", JointMode::off);
+  py::enum_<ModuleKind>(m, "ModuleKind").value("atron", ModuleKind::atron).value("mtran", ModuleKind::mtran);
   py::enum_<ConnectorState>(m, "ConnectorState")
       .value("idle", ConnectorState::idle)
       .value("connecting", ConnectorState::connecting)
@@ -148,6 +149,7 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("robot", &ModuleDef::robot)
       .def_readwrite("pose", &ModuleDef::pose)
       .def_readwrite("joint_angle", &ModuleDef::joint_angle)
+      .def_readwrite("joint_angle_1", &ModuleDef::joint_angle_1)
       .def_readwrite("labels", &ModuleDef::labels)
       .def_readwrite("behaviour", &ModuleDef::behaviour)
       .def_readwrite("pin", &ModuleDef::pin)
@@ -186,6 +188,10 @@ PYBIND11_MODULE(_core, m) {
   m.def("atron_cell_orientation", &atron_cell_orientation, py::arg("cell"));
   m.def("atron_cell_position", &atron_cell_position, py::arg("cell"));
   m.attr("ATRON_UNIT") = kAtronUnit;
+  m.def("mtran_orientation", [](const std::string& n) { return quat_to_array(mtran_orientation(n)); }, py::arg("name"));
+  m.def("mtran_orientation_names", &mtran_orientation_names);
+  m.def("mtran_cell_position", &mtran_cell_position, py::arg("cell"), py::arg("orientation") = "+x+y");
+  m.attr("MTRAN_CELL") = kMtranCell;
 
   py::class_<WorldStats>(m, "WorldStats")
       .def_readonly("steps", &WorldStats::steps)
@@ -221,6 +227,7 @@ PYBIND11_MODULE(_core, m) {
       .def("num_modules", &World::num_modules)
       .def("module_index", &World::module_index, py::arg("name"))
       .def("module_name", &World::module_name, py::arg("m"))
+      .def("module_kind", &World::module_kind, py::arg("m"))
       .def("num_parts", &World::num_parts, py::arg("m"))
       .def("module_pose", &World::module_pose, py::arg("m"))
       .def("part_pose", &World::part_pose, py::arg("m"), py::arg("p"))

@@ -6,8 +6,9 @@
 # The build tree also mirrors the installed SDK in <build>/cpp/controllers/sdk/{include,lib}.
 option(USSR_INSTALL_CONTROLLERS "Install the controllers and SDK as in the wheel, without SKBUILD" OFF)
 
-set(USSR_SDK_HEADERS include/ussr/ussr.h include/ussr/atron.h include/ussr/learning.h)
-set(USSR_SDK_SOURCES protocol/protocol.c src/session.c src/args.c src/text.c src/random.c src/atron.c src/learning.c)
+set(USSR_SDK_HEADERS include/ussr/ussr.h include/ussr/atron.h include/ussr/learning.h include/ussr/mtran.h)
+set(USSR_SDK_SOURCES protocol/protocol.c src/session.c src/args.c src/text.c src/random.c src/atron.c src/learning.c
+    src/mtran.c)
 set(USSR_SDK_PORTABLE_SOURCES ${USSR_SDK_SOURCES})
 list(TRANSFORM USSR_SDK_PORTABLE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(USSR_SDK_PORTABLE_SOURCES ${USSR_SDK_PORTABLE_SOURCES} CACHE INTERNAL "portable SDK sources, for MCU checks")

@@ -8,6 +8,7 @@ the Pythonic layer (``Simulation``, bundled robots, the command line).
 
 from ._core import (
     ATRON_UNIT,
+    MTRAN_CELL,
     CollisionShape,
     CommConfig,
     CommCounters,
@@ -21,6 +22,7 @@ from ._core import (
     Material,
     Model,
     ModuleDef,
+    ModuleKind,
     Pose,
     RigidMode,
     World,
@@ -33,18 +35,23 @@ from ._core import (
     atron_orientation_names,
     known_module_types,
     material_names,
+    mtran_cell_position,
+    mtran_orientation,
+    mtran_orientation_names,
     parse_description,
     validate,
 )
 from .errors import ControllerError, DescriptionError, Error, PhysicsError
-from .robots import bundled_robots, find_description, load
+from .robots import bundled_robots, find_description, load, millipede, millipede_xml
 from .sim import ModuleHandle, Simulation
 
 __all__ = [
     "ATRON_UNIT", "CollisionShape", "CommConfig", "CommCounters", "Connection", "ConnectionDef",
     "ConnectorState", "ControllerError", "DescriptionError", "Direction", "Error", "HostEvent", "HostEventKind", "JointMode", "Material", "Model", "ModuleDef", "ModuleHandle", "PhysicsError",
+    "ModuleKind", "MTRAN_CELL",
     "Pose", "RigidMode", "Simulation", "World", "WorldConfig", "WorldStats", "__version__",
     "atron_cell_orientation", "atron_cell_position", "atron_orientation", "atron_orientation_names",
-    "bundled_robots", "find_description", "known_module_types", "load", "material_names",
+    "bundled_robots", "find_description", "known_module_types", "load", "material_names", "millipede", "millipede_xml",
+    "mtran_cell_position", "mtran_orientation", "mtran_orientation_names",
     "parse_description", "validate",
 ]

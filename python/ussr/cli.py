@@ -14,7 +14,7 @@ from typing import Optional, Sequence
 
 from . import _core
 from .errors import ControllerError, Error
-from .robots import bundled_robots, find_description
+from .robots import bundled_robots, find_description, generate
 from .sim import Simulation
 
 
@@ -55,14 +55,17 @@ class _EventPrinter:
 
 def run_description(description: str, duration: Optional[float], seed: Optional[int], progress: bool,
                     controllers: bool = True, extern: bool = False, strict: bool = False,
-                    endpoint: Optional[str] = None, turn_timeout: float = 5.0, show_logs: bool = True) -> dict:
-    """Run a description headless and return the summary as a dict."""
-    path = find_description(description)
+                    endpoint: Optional[str] = None, turn_timeout: float = 5.0, show_logs: bool = True,
+                    legs: Optional[int] = None) -> dict:
+    """Run a description headless and return the summary as a dict. `legs` sizes a generated millipede."""
+    model = generate(description, legs=legs)  # None unless a generated robot ("millipede")
+    path = find_description(description) if model is None else model.source
     if duration is not None and duration <= 0:
         raise ValueError(f"--duration must be positive, got {duration}")
     printer = _EventPrinter(show_logs)
-    with Simulation(path, seed=seed, controllers=controllers, extern=extern, strict=strict, endpoint=endpoint,
-                    turn_timeout=turn_timeout, on_event=printer) as sim:
+    source = path if model is None else model
+    with Simulation(source, seed=seed, controllers=controllers, extern=extern, strict=strict,
+                    endpoint=endpoint, turn_timeout=turn_timeout, on_event=printer) as sim:
         printer.names = [m.name for m in sim.modules]
         return _run_and_summarise(sim, path, sim.model.duration if duration is None else duration, progress)
 
@@ -129,12 +132,15 @@ def _add_run_arguments(p: argparse.ArgumentParser) -> None:
                    help="controller socket: unix:PATH or tcp:HOST:PORT (default: a private Unix socket)")
     p.add_argument("--turn-timeout", type=float, default=5.0,
                    help="wall seconds a controller may take for one turn before it is killed (default 5)")
+    p.add_argument("--legs", type=int, default=None,
+                   help="legs of the generated robot 'millipede': 4 to 36 in steps of 4 (default 16)")
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
     summary = run_description(args.description, args.duration, args.seed, progress=not args.quiet,
                               controllers=not args.no_controllers, extern=args.extern, strict=args.strict,
-                              endpoint=args.endpoint, turn_timeout=args.turn_timeout, show_logs=not args.quiet)
+                              endpoint=args.endpoint, turn_timeout=args.turn_timeout, show_logs=not args.quiet,
+                              legs=args.legs)
     if args.json:
         print(json.dumps(summary))
     else:

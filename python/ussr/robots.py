@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""Bundled robot descriptions and lookup of description files by name."""
+"""Bundled robot descriptions, generated robots (the millipede), and lookup of description files by name."""
 
 from __future__ import annotations
 
@@ -8,8 +8,12 @@ from pathlib import Path
 
 from . import _core
 from .errors import description_error
+from .generators import millipede, millipede_xml  # noqa: F401  (ussr.robots.millipede)
 
 ROBOT_DIR = Path(__file__).resolve().parent / "robots"
+
+#: Robots built by a generator instead of a file: name -> (function, its parameters).
+GENERATED = {"millipede": (millipede, ("legs",))}
 
 
 def bundled_robots() -> dict[str, Path]:
@@ -32,6 +36,25 @@ def find_description(name: str | os.PathLike) -> Path:
     raise description_error(str(path), 0, f"no such file, and no bundled robot of that name (bundled: {known})")
 
 
-def load(name: str | os.PathLike) -> _core.Model:
-    """Load a description file or a bundled robot into a Model."""
-    return _core.load_description(str(find_description(name)))
+def generate(name: str | os.PathLike, **params) -> _core.Model | None:
+    """The Model of a generated robot (``millipede``, parameter ``legs``), or None if `name` is an existing
+    file or not a generated robot. Parameters left as None take their defaults; a parameter for a name
+    that is not a generated robot is a ValueError."""
+    given = {k: v for k, v in params.items() if v is not None}
+    key = str(name)[:-4] if str(name).endswith(".xml") else str(name)
+    if Path(name).is_file() or key not in GENERATED:
+        if given:
+            raise ValueError(f"{name}: {', '.join(sorted(given))} applies only to the generated robots "
+                             f"({', '.join(GENERATED)})")
+        return None
+    fn, allowed = GENERATED[key]
+    unknown = sorted(set(given) - set(allowed))
+    if unknown:
+        raise ValueError(f"{key}: unknown parameter {', '.join(unknown)} (allowed: {', '.join(allowed)})")
+    return fn(**given)
+
+
+def load(name: str | os.PathLike, **params) -> _core.Model:
+    """Load a description file, a bundled robot, or a generated robot (``load("millipede", legs=20)``)."""
+    model = generate(name, **params)
+    return model if model is not None else _core.load_description(str(find_description(name)))

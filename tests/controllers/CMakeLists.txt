@@ -21,7 +21,7 @@ target_compile_options(test_learning PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:$
 add_test(NAME learning COMMAND test_learning)
 
 # the SDK and the bundled controllers against the fake simulator
-foreach(name sdk bundled)
+foreach(name sdk bundled sdk_mtran)
   add_executable(test_${name} test_${name}.c fake_sim.c)
   set_target_properties(test_${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_link_libraries(test_${name} PRIVATE ussr::controller_host m)
@@ -29,11 +29,12 @@ foreach(name sdk bundled)
                          $<$<BOOL:${USSR_WARNINGS_AS_ERRORS}>:-Werror>)
 endforeach()
 add_test(NAME sdk COMMAND test_sdk)
+add_test(NAME sdk_mtran COMMAND test_sdk_mtran)
 add_test(NAME sdk_bundled COMMAND test_bundled ${USSR_CONTROLLER_BIN_DIR})
 add_dependencies(test_bundled ussr_controllers)
 
 # each public SDK header alone, as C99 and as C++, from the staged (installed-layout) include dir
-foreach(header protocol ussr atron learning)
+foreach(header protocol ussr atron learning mtran)
   add_test(NAME sdk_header_${header}
            COMMAND ${CMAKE_C_COMPILER} -std=c99 -pedantic -Wall -Wextra -Werror -fsyntax-only
                    -I${USSR_SDK_BUILD_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/header_${header}.c)

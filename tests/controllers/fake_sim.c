@@ -154,6 +154,11 @@ static void end(FakeSim* s) {
 
 void fake_welcome(FakeSim* s, uint16_t version, uint16_t module, uint16_t count, uint32_t seed, uint32_t time,
                   uint8_t family, uint8_t connectors, const char* name, const char* args) {
+  fake_welcome_joints(s, version, module, count, seed, time, family, connectors, 1, name, args);
+}
+
+void fake_welcome_joints(FakeSim* s, uint16_t version, uint16_t module, uint16_t count, uint32_t seed, uint32_t time,
+                         uint8_t family, uint8_t connectors, uint8_t joints, const char* name, const char* args) {
   UssrCursor* c = begin(USSR_OP_WELCOME);
   ussr_put_u16(c, version);
   ussr_put_u16(c, module);
@@ -162,7 +167,7 @@ void fake_welcome(FakeSim* s, uint16_t version, uint16_t module, uint16_t count,
   ussr_put_u32(c, time);
   ussr_put_u8(c, family);
   ussr_put_u8(c, connectors);
-  ussr_put_u8(c, 1);
+  ussr_put_u8(c, joints);
   ussr_put_u8(c, (uint8_t)strlen(name));
   ussr_put_bytes(c, (const uint8_t*)name, (uint16_t)strlen(name));
   ussr_put_u8(c, (uint8_t)strlen(args));
@@ -186,6 +191,25 @@ void fake_tick(FakeSim* s, uint32_t time, uint8_t packets, const FakeAtron* a) {
   ussr_put_u8(c, a->nearby);
   for (i = 0; i < 3; ++i) ussr_put_i8(c, a->tilt[i]);
   if (a->with_proximity) ussr_put_bytes(c, a->proximity, 8);
+  end(s);
+}
+
+void fake_tick_mtran(FakeSim* s, uint32_t time, uint8_t packets, const FakeMtran* a) {
+  FakeMtran zero;
+  UssrCursor* c = begin(USSR_OP_TICK);
+  int i;
+  if (!a) memset(&zero, 0, sizeof zero), a = &zero;
+  ussr_put_u32(c, time);
+  ussr_put_u8(c, packets);
+  ussr_put_u8(c, (uint8_t)(USSR_MTRAN_SENSOR_BYTES + (a->with_proximity ? 6 : 0)));
+  for (i = 0; i < 2; ++i) ussr_put_f32(c, a->angle[i]);
+  for (i = 0; i < 2; ++i) ussr_put_f32(c, a->speed[i]);
+  ussr_put_u8(c, a->flags);
+  ussr_put_u8(c, a->connected);
+  ussr_put_u8(c, a->latch);
+  ussr_put_u8(c, a->nearby);
+  for (i = 0; i < 3; ++i) ussr_put_i8(c, a->tilt[i]);
+  if (a->with_proximity) ussr_put_bytes(c, a->proximity, 6);
   end(s);
 }
 
@@ -270,6 +294,30 @@ int fake_expect_rotate_to(FakeSim* s, float angle, int8_t dir) {
   if (fabsf(got - angle) > 1e-5f || ussr_get_i8(&c) != dir) {
     fprintf(stderr, "fake_sim: expected ROTATE_TO(%g, %d), got angle %g dir %d\n", (double)angle, dir,
             (double)got, (int8_t)f.data[5]);
+    ++fake_failures;
+    return -1;
+  }
+  return 0;
+}
+
+int fake_expect_rotate_joint(FakeSim* s, uint8_t joint, float angle, int8_t dir) {
+  FakeFrame f;
+  UssrCursor c;
+  uint8_t j;
+  float got;
+  int8_t d;
+  if (fake_recv(s, &f, 3000) != 0 || f.op != USSR_OP_ROTATE_TO || f.size != 6) {
+    fprintf(stderr, "fake_sim: expected ROTATE_TO(%u, %g, %d)\n", (unsigned)joint, (double)angle, dir);
+    ++fake_failures;
+    return -1;
+  }
+  c = ussr_cursor(f.data, f.size);
+  j = ussr_get_u8(&c);
+  got = ussr_get_f32(&c);
+  d = ussr_get_i8(&c);
+  if (j != joint || fabsf(got - angle) > 1e-5f || d != dir) {
+    fprintf(stderr, "fake_sim: expected ROTATE_TO(%u, %g, %d), got (%u, %g, %d)\n", (unsigned)joint, (double)angle,
+            dir, (unsigned)j, (double)got, d);
     ++fake_failures;
     return -1;
   }

@@ -46,6 +46,15 @@ typedef struct {
   uint8_t proximity[8];
 } FakeAtron;
 
+/** The fields of an M-TRAN sensor block. */
+typedef struct {
+  float angle[2], speed[2];                  /* per joint [rad], [rad/s] */
+  uint8_t flags, connected, latch, nearby;   /* USSR_MTRAN_ROTATING_*; connector masks */
+  int8_t tilt[3];                            /* [deg] */
+  uint8_t with_proximity;                    /* append proximity[] */
+  uint8_t proximity[6];
+} FakeMtran;
+
 /// Listen on a fresh Unix socket (tcp = 0) or on 127.0.0.1 with an ephemeral port (tcp = 1).
 void fake_listen(FakeSim* s, int tcp);
 /// Fork a child that runs fn with USSR_SOCKET set (and USSR_MODULE = module unless negative), then exits 0.
@@ -63,6 +72,13 @@ void fake_send_raw(FakeSim* s, const uint8_t* data, uint16_t n);
 /// Send WELCOME with these facts.
 void fake_welcome(FakeSim* s, uint16_t version, uint16_t module, uint16_t count, uint32_t seed, uint32_t time,
                   uint8_t family, uint8_t connectors, const char* name, const char* args);
+/// Send WELCOME with these facts and this joint count.
+void fake_welcome_joints(FakeSim* s, uint16_t version, uint16_t module, uint16_t count, uint32_t seed, uint32_t time,
+                         uint8_t family, uint8_t connectors, uint8_t joints, const char* name, const char* args);
+/// Send TICK with an M-TRAN sensor block (a NULL block: all zero) and a packet count.
+void fake_tick_mtran(FakeSim* s, uint32_t time, uint8_t packets, const FakeMtran* a);
+/// Expect ROTATE_TO(joint, angle, direction); returns 0 if it came.
+int fake_expect_rotate_joint(FakeSim* s, uint8_t joint, float angle, int8_t dir);
 /// Send TICK with an ATRON sensor block (a NULL block: all zero) and a packet count.
 void fake_tick(FakeSim* s, uint32_t time, uint8_t packets, const FakeAtron* a);
 /// Send one PACKET.

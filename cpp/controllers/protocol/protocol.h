@@ -62,6 +62,7 @@ typedef enum {
 
 /* module families (WELCOME) */
 #define USSR_FAMILY_ATRON 1
+#define USSR_FAMILY_MTRAN 2
 
 /* ATRON sensor block of TICK, in this order:
  *   f32 angle [rad, (-pi, pi]], f32 speed [rad/s], u8 flags (USSR_ATRON_ROTATING),
@@ -71,6 +72,17 @@ typedef enum {
  *   then, if USSR_SENSE_PROXIMITY is on, u8 proximity per connector (0 nothing .. 255 touching). */
 #define USSR_ATRON_SENSOR_BYTES 15      /* the block without proximity [bytes] */
 #define USSR_ATRON_ROTATING 0x01
+
+/* M-TRAN sensor block of TICK, in this order:
+ *   f32 angle of joint 0, f32 angle of joint 1 [rad, -pi/2..pi/2], f32 speed of joint 0,
+ *   f32 speed of joint 1 [rad/s], u8 flags (USSR_MTRAN_ROTATING_0, USSR_MTRAN_ROTATING_1),
+ *   u8 connected mask, u8 latch-moving mask (connecting or disconnecting), u8 nearby mask
+ *   (connected, or a compatible connector within reach), i8 tilt x, i8 tilt y, i8 tilt z of the
+ *   link [deg],
+ *   then, if USSR_SENSE_PROXIMITY is on, u8 proximity per connector (0 nothing .. 255 touching). */
+#define USSR_MTRAN_SENSOR_BYTES 23      /* the block without proximity [bytes] */
+#define USSR_MTRAN_ROTATING_0 0x01      /* joint 0 (north block) is moving under a command */
+#define USSR_MTRAN_ROTATING_1 0x02      /* joint 1 (south block) is moving under a command */
 
 /* ---- status codes ------------------------------------------------------------------------ */
 

@@ -75,6 +75,10 @@ USSR_NORETURN void ussr_fail_end(void);
 void ussr_atron_sensors(UssrCursor* c, uint8_t length);
 /// Forget the ATRON state of a previous session.
 void ussr_atron_reset(void);
+/// Decode an M-TRAN sensor block of length bytes from c (checks the length; fatal if wrong).
+void ussr_mtran_sensors(UssrCursor* c, uint8_t length);
+/// Forget the M-TRAN state of a previous session.
+void ussr_mtran_reset(void);
 
 /// Seed the random generator (at WELCOME).
 void ussr_random_seed(uint32_t seed);

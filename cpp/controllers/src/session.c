@@ -6,6 +6,7 @@
 #include "sdk.h"
 #include "transport.h"
 #include "ussr/atron.h"
+#include "ussr/mtran.h"
 
 UssrSession ussr_session;
 
@@ -127,6 +128,7 @@ static void await_tick(void) {
   c.pos = (uint16_t)(c.pos + length);
   check_length(&c, op);
   if (ussr_session.family == USSR_FAMILY_ATRON) ussr_atron_sensors(&block, length);
+  else if (ussr_session.family == USSR_FAMILY_MTRAN) ussr_mtran_sensors(&block, length);
   ussr_session.motion = 0;
   while (packets--) read_packet();
 }
@@ -195,9 +197,10 @@ static void welcome(UssrCursor* c) {
   get_string(c, s->name, USSR_MAX_NAME, USSR_DIAG("name"));
   get_string(c, s->args, USSR_MAX_ARGS, USSR_DIAG("argument string"));
   check_length(c, USSR_OP_WELCOME);
-  if (s->family == USSR_FAMILY_ATRON && s->connectors > ATRON_CONNECTORS) {
+  if ((s->family == USSR_FAMILY_ATRON && s->connectors > ATRON_CONNECTORS) ||
+      (s->family == USSR_FAMILY_MTRAN && s->connectors > MTRAN_CONNECTORS)) {
     UssrText* t = ussr_fail_begin();
-    ussr_text_str(t, USSR_DIAG("WELCOME gives an ATRON "));
+    ussr_text_str(t, s->family == USSR_FAMILY_ATRON ? USSR_DIAG("WELCOME gives an ATRON ") : USSR_DIAG("WELCOME gives an M-TRAN "));
     ussr_text_int(t, s->connectors);
     ussr_text_str(t, USSR_DIAG(" connectors"));
     ussr_fail_end();
@@ -213,6 +216,7 @@ int8_t ussr_init(void) {
   if (ussr_session.open) return USSR_OK;
   ussr_session.family = 0, ussr_session.reach_known = 0;
   ussr_atron_reset();
+  ussr_mtran_reset();
   /* HELLO: our version and the module we would like */
   want = ussr_transport_open();
   w = ussr_out_begin(USSR_OP_HELLO);

@@ -172,7 +172,7 @@ struct ControllerHost::Impl {
     ussr_put_u16(&w, static_cast<std::uint16_t>(slots.size()));
     ussr_put_u32(&w, derive_seed(seed, m));
     ussr_put_u32(&w, now_ms());
-    ussr_put_u8(&w, USSR_FAMILY_ATRON);
+    ussr_put_u8(&w, world.module_kind(m) == ModuleKind::mtran ? USSR_FAMILY_MTRAN : USSR_FAMILY_ATRON);
     ussr_put_u8(&w, static_cast<std::uint8_t>(world.num_connectors(m)));
     ussr_put_u8(&w, static_cast<std::uint8_t>(world.num_joints(m)));
     std::string name = world.module_name(m).substr(0, USSR_MAX_NAME);
@@ -253,10 +253,19 @@ struct ControllerHost::Impl {
     return (s.sleep_flags & USSR_SLEEP_WAKE_ON_IDLE) && idle(m);
   }
 
-  void put_atron_sensors(UssrCursor& c, int m, bool proximity) {
-    ussr_put_f32(&c, static_cast<float>(world.joint_angle(m)));
-    ussr_put_f32(&c, static_cast<float>(world.joint_speed(m)));
-    ussr_put_u8(&c, world.is_rotating(m) ? USSR_ATRON_ROTATING : 0);
+  // the sensor block of module m's family (protocol.h), without its leading length byte
+  void put_sensors(UssrCursor& c, int m, bool proximity) {
+    if (world.module_kind(m) == ModuleKind::mtran) {
+      // M-TRAN: both joints' angles, then their speeds, then one flag per joint
+      for (int j = 0; j < 2; ++j) ussr_put_f32(&c, static_cast<float>(world.joint_angle(m, j)));
+      for (int j = 0; j < 2; ++j) ussr_put_f32(&c, static_cast<float>(world.joint_speed(m, j)));
+      ussr_put_u8(&c, static_cast<std::uint8_t>((world.is_rotating(m, 0) ? USSR_MTRAN_ROTATING_0 : 0) |
+                                                (world.is_rotating(m, 1) ? USSR_MTRAN_ROTATING_1 : 0)));
+    } else {
+      ussr_put_f32(&c, static_cast<float>(world.joint_angle(m)));
+      ussr_put_f32(&c, static_cast<float>(world.joint_speed(m)));
+      ussr_put_u8(&c, world.is_rotating(m) ? USSR_ATRON_ROTATING : 0);
+    }
     std::uint8_t connected = 0, moving = 0, nearby = 0;
     const int nc = std::min(8, world.num_connectors(m));
     for (int k = 0; k < nc; ++k) {
@@ -291,8 +300,9 @@ struct ControllerHost::Impl {
     ussr_put_u32(&c, now_ms());
     ussr_put_u8(&c, static_cast<std::uint8_t>(packets.size()));
     const bool prox = (s.sense & USSR_SENSE_PROXIMITY) != 0;
-    ussr_put_u8(&c, static_cast<std::uint8_t>(USSR_ATRON_SENSOR_BYTES + (prox ? world.num_connectors(m) : 0)));
-    put_atron_sensors(c, m, prox);
+    const int block = world.module_kind(m) == ModuleKind::mtran ? USSR_MTRAN_SENSOR_BYTES : USSR_ATRON_SENSOR_BYTES;
+    ussr_put_u8(&c, static_cast<std::uint8_t>(block + (prox ? world.num_connectors(m) : 0)));
+    put_sensors(c, m, prox);
     ussr_frame_end(&c, start);
     for (const Packet& p : packets) {
       std::uint16_t ps = ussr_frame_begin(&c, USSR_OP_PACKET);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "legacy.h"
+#include "module_spec.h"
 #include "ussr/lattice.h"
 #include "ussr/module_types.h"
 #include "xml_util.h"
@@ -134,11 +135,13 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
       m.where = SourceRef{src.name, src.line(n)};
       m.name = has_attr(n, "name") ? attr(n, "name") : cat(robot, ".", model.modules.size() - first);
       if (has_attr(n, "type")) m.type = attr(n, "type");
+      ModuleKind kind = ModuleKind::atron;
       try {
-        parse_module_type(m.type);
+        kind = parse_module_type(m.type).kind;
       } catch (const std::invalid_argument& e) {
         src.fail(n, cat("module '", m.name, "': ", e.what()));
       }
+      const bool mtran = kind == ModuleKind::mtran;
       if (has_attr(n, "cell") == has_attr(n, "position"))
         src.fail(n, cat("module '", m.name, "': give exactly one of cell=\"I J K\" or position=\"X Y Z\""));
       std::string orientation = attr(n, "orientation");
@@ -149,17 +152,27 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
           if (v[k] != std::floor(v[k])) src.fail(n, cat("module '", m.name, "': cell coordinates must be integers"));
           cell[k] = static_cast<int>(v[k]);
         }
-        try {
-          std::string def = atron_cell_orientation(cell);
-          if (orientation.empty()) orientation = def;
-          if (atron_orientation_axis(orientation) != atron_cell_axis(cell))
-            src.fail(n, cat("module '", m.name, "': orientation ", orientation, " does not fit cell (", cell[0], " ",
-                            cell[1], " ", cell[2], "), whose axis is ", "xyz"[atron_cell_axis(cell)], " (use ", def,
-                            " or its opposite)"));
-        } catch (const std::invalid_argument& e) {
-          src.fail(n, cat("module '", m.name, "': ", e.what()));
+        if (mtran) {
+          // a cubic lattice: the cell holds the north block, the orientation says where the rest goes
+          if (orientation.empty()) orientation = "+x+y";
+          try {
+            m.pose.pos = mtran_cell_position(cell, orientation);
+          } catch (const std::invalid_argument& e) {
+            src.fail(n, cat("module '", m.name, "': ", e.what()));
+          }
+        } else {
+          try {
+            std::string def = atron_cell_orientation(cell);
+            if (orientation.empty()) orientation = def;
+            if (atron_orientation_axis(orientation) != atron_cell_axis(cell))
+              src.fail(n, cat("module '", m.name, "': orientation ", orientation, " does not fit cell (", cell[0], " ",
+                              cell[1], " ", cell[2], "), whose axis is ", "xyz"[atron_cell_axis(cell)], " (use ", def,
+                              " or its opposite)"));
+          } catch (const std::invalid_argument& e) {
+            src.fail(n, cat("module '", m.name, "': ", e.what()));
+          }
+          m.pose.pos = atron_cell_position(cell);
         }
-        m.pose.pos = atron_cell_position(cell);
       } else {
         all_cells = false;
         auto v = parse_numbers(src, n, "<module> position", attr(n, "position"), 3);
@@ -173,13 +186,25 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
         m.pose.rot = r.normalized();
       } else if (!orientation.empty()) {
         try {
-          m.pose.rot = atron_orientation(orientation);
+          m.pose.rot = mtran ? mtran_orientation(orientation) : atron_orientation(orientation);
         } catch (const std::invalid_argument& e) {
           src.fail(n, cat("module '", m.name, "': ", e.what()));
         }
       }
       m.pose.pos += offset;
-      if (has_attr(n, "joint_deg")) m.joint_angle = num_attr(src, n, "joint_deg") * M_PI / 180.0;
+      if (has_attr(n, "joint_deg")) {
+        // one angle per joint: ATRON one, M-TRAN one or two (the second defaults to 0)
+        std::string text = attr(n, "joint_deg");
+        std::replace(text.begin(), text.end(), ',', ' ');
+        std::istringstream in(text);
+        std::vector<double> v;
+        for (std::string w; in >> w;) v.push_back(parse_number(src, n, "<module> joint_deg", w));
+        if (v.empty() || v.size() > (mtran ? 2u : 1u))
+          src.fail(n, cat("module '", m.name, "': joint_deg needs ", mtran ? "1 or 2 angles (joints 0 and 1)" : "1 angle",
+                          ", got '", attr(n, "joint_deg"), "'"));
+        m.joint_angle = v[0] * M_PI / 180.0;
+        if (v.size() > 1) m.joint_angle_1 = v[1] * M_PI / 180.0;
+      }
       m.behaviour = attr(n, "behaviour");
       m.pin = attr(n, "pin");
       split_controller(has_attr(n, "controller") ? attr(n, "controller") : robot_controller, m.controller,
@@ -208,14 +233,20 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
     }
   }
   if (model.modules.size() == first) src.fail(rn, cat("robot '", robot, "' has no modules"));
-  // rest on the ground: lowest module centre one radius (plus 1 mm) above z = 0
+  // rest on the ground: the lowest module 1 mm above z = 0 (an ATRON by its centre, one radius
+  // up; an M-TRAN by its lowest corner)
   std::string rest = has_attr(rn, "rest") ? attr(rn, "rest") : (all_cells ? "ground" : "none");
   if (rest != "ground" && rest != "none") src.fail(rn, cat("<robot> rest: expected ground or none, got '", rest, "'"));
   if (rest == "ground") {
     double lift = 1e9;
     for (size_t i = first; i < model.modules.size(); ++i) {
       const ModuleDef& m = model.modules[i];
-      double r = parse_module_type(m.type).atron.radius;
+      double r = 0;
+      try {
+        r = rest_depth(build_module_spec(parse_module_type(m.type)), m);
+      } catch (const std::invalid_argument&) {
+        // reported with its line by validate
+      }
       lift = std::min(lift, m.pose.pos.z() - r);
     }
     for (size_t i = first; i < model.modules.size(); ++i) model.modules[i].pose.pos.z() += 0.001 - lift;

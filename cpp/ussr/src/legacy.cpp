@@ -17,6 +17,14 @@ namespace {
 // USSR's plane top is at y = -0.5; ours is z = 0
 constexpr double kLegacyPlaneTop = -0.5;
 
+// USSR's M-TRAN model has its joint axes 75 mm apart on a 0.07 m grid, ours 65 mm on kMtranCell:
+// M-TRAN positions are scaled by 65/70 (so that modules that touched there touch here) about the
+// height of USSR's own M-TRAN layer (MTRANSimulation puts link centres at y = -0.43, 3.75 cm above
+// its plane), which lands on our ground: a flat module's link centre half a block (plus 1 mm) up
+constexpr double kLegacyMtranLayer = -0.43;
+constexpr double kLegacyMtranScale = kMtranCell / 0.07;
+constexpr double kMtranRestHeight = kMtranCell / 2 + 0.001;
+
 std::string text_of(const pugi::xml_node& n) { return n.child_value(); }
 
 std::string trim(std::string s) {
@@ -80,8 +88,7 @@ void append_modules(const XmlSource& src, const pugi::xml_node& root, Model& mod
       } else if (tag == "NAME") {
         m.name = trim(text_of(c));
       } else if (tag == "POSITION") {
-        Eigen::Vector3d p = parse_position(src, c);
-        m.pose.pos = conv * p + Eigen::Vector3d(0, 0, -kLegacyPlaneTop);
+        m.pose.pos = parse_position(src, c);  // USSR frame; converted once the type is known
         have_pos = true;
       } else if (tag == "ROTATION_QUATERNION") {
         m.pose.rot = (conv * parse_quaternion(src, c)).normalized();
@@ -99,6 +106,14 @@ void append_modules(const XmlSource& src, const pugi::xml_node& root, Model& mod
     if (!have_type) src.fail(n, "<MODULE> has no <TYPE>");
     if (!have_pos) src.fail(n, "<MODULE> has no <POSITION>");
     if (!have_rot) src.fail(n, "<MODULE> has no <ROTATION_QUATERNION>");
+    // y-up to z-up; M-TRAN positions also from USSR's M-TRAN grid to ours
+    if (parse_module_type(m.type, true).kind == ModuleKind::mtran) {
+      Eigen::Vector3d p = m.pose.pos;
+      p.y() -= kLegacyMtranLayer;
+      m.pose.pos = conv * (p * kLegacyMtranScale) + Eigen::Vector3d(0, 0, kMtranRestHeight);
+    } else {
+      m.pose.pos = conv * m.pose.pos + Eigen::Vector3d(0, 0, -kLegacyPlaneTop);
+    }
     if (m.name.empty()) m.name = cat(robot, ".", model.modules.size());
     if (model.find_module(m.name) >= 0) src.fail(n, cat("duplicate module name '", m.name, "'"));
     model.modules.push_back(m);

@@ -27,18 +27,18 @@ std::string file_of(const Model& model, const SourceRef& where) {
   throw DescriptionError(file_of(model, where), where.line, what);
 }
 
-// connector position in the world from the description alone (joint 0 at its initial angle)
+// connector position in the world from the description alone (joints at their initial angles)
 Eigen::Vector3d connector_at(const ModuleDef& def, const ModuleSpec& spec, int c) {
   const ConnectorSpec& cs = spec.connectors[c];
-  Eigen::Vector3d local = cs.pos;
-  for (size_t j = 0; j < spec.joints.size(); ++j) {
-    const JointSpec& js = spec.joints[j];
-    if (js.child == cs.part) {
-      double a = j == 0 ? def.joint_angle : 0.0;
-      local = js.anchor + Eigen::AngleAxisd(a, js.axis) * (local - js.anchor);
-    }
-  }
-  return def.pose.pos + def.pose.rot * local;
+  const Pose part = initial_part_frames(spec, def)[cs.part];
+  return def.pose.pos + def.pose.rot * (part.pos + part.rot * cs.pos);
+}
+
+// world positions of a module's overlap points (block centres)
+std::vector<Eigen::Vector3d> overlap_points(const ModuleDef& def, const ModuleSpec& spec) {
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& p : spec.overlap_points) out.push_back(def.pose.pos + def.pose.rot * p);
+  return out;
 }
 
 void check_world(const Model& model) {
@@ -88,11 +88,26 @@ void validate(const Model& model) {
     } catch (const std::invalid_argument& e) {
       fail(model, m.where, cat("module '", m.name, "': ", e.what()));
     }
-    if (!m.pin.empty() && m.pin != "north" && m.pin != "south")
-      fail(model, m.where, cat("module '", m.name, "': pin must be north or south, got '", m.pin, "'"));
+    const ModuleSpec& spec = specs.back();
+    if (!m.pin.empty() && part_index(spec, m.pin) < 0) {
+      std::string parts;
+      for (const auto& p : spec.parts) parts += (parts.empty() ? "" : (&p == &spec.parts.back() ? " or " : ", ")) + p.name;
+      fail(model, m.where, cat("module '", m.name, "': pin must be ", parts, ", got '", m.pin, "'"));
+    }
     if (!m.pose.pos.allFinite() || !m.pose.rot.coeffs().allFinite())
       fail(model, m.where, cat("module '", m.name, "': pose is not finite"));
-    if (!std::isfinite(m.joint_angle)) fail(model, m.where, cat("module '", m.name, "': joint angle is not finite"));
+    if (!std::isfinite(m.joint_angle) || !std::isfinite(m.joint_angle_1))
+      fail(model, m.where, cat("module '", m.name, "': joint angle is not finite"));
+    if (spec.joints.size() < 2 && m.joint_angle_1 != 0)
+      fail(model, m.where, cat("module '", m.name, "': a ", m.type, " module has one joint, but a second joint angle is given"));
+    // joints whose range is fixed (M-TRAN) must start inside it
+    for (size_t j = 0; j < spec.joints.size(); ++j) {
+      const JointSpec& js = spec.joints[j];
+      double a = initial_joint_angle(m, static_cast<int>(j));
+      if (js.limited && !js.about_home && (a < js.lo - 1e-9 || a > js.hi + 1e-9))
+        fail(model, m.where, cat("module '", m.name, "': joint ", j, " starts at ", a * 180 / M_PI,
+                                 " degrees, outside its range [", js.lo * 180 / M_PI, ", ", js.hi * 180 / M_PI, "]"));
+    }
     const size_t nc = specs.back().connectors.size();
     if (m.ir_loss.size() > 1 && m.ir_loss.size() != nc)
       fail(model, m.where, cat("module '", m.name, "': ir_loss needs 1 or ", nc, " values, got ", m.ir_loss.size()));
@@ -101,10 +116,14 @@ void validate(const Model& model) {
     if (m.controller.empty() && !m.controller_args.empty())
       fail(model, m.where, cat("module '", m.name, "': controller arguments without a controller"));
   }
-  // modules whose centres are closer than the type allows overlap
+  // modules whose centres (M-TRAN: block centres) are closer than the types allow overlap
+  std::vector<std::vector<Eigen::Vector3d>> points;
+  for (size_t a = 0; a < model.modules.size(); ++a) points.push_back(overlap_points(model.modules[a], specs[a]));
   for (size_t a = 0; a < model.modules.size(); ++a)
     for (size_t b = a + 1; b < model.modules.size(); ++b) {
-      double d = (model.modules[a].pose.pos - model.modules[b].pose.pos).norm();
+      double d = 1e300;
+      for (const auto& pa : points[a])
+        for (const auto& pb : points[b]) d = std::min(d, (pa - pb).norm());
       double min_d = std::min(specs[a].min_centre_distance, specs[b].min_centre_distance);
       if (d < min_d)
         fail(model, model.modules[b].where,

@@ -13,8 +13,10 @@ namespace ussr {
 
 /// A convex polyhedron; faces list vertex indices counter-clockwise seen from outside.
 struct ShapeSpec {
-  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> points;  // part frame [m]
   std::vector<std::vector<int>> faces;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // where the collision geom's frame sits; ODE's convex
+                                                     // needs its origin inside the solid [m]
 };
 
 /// One rigid part; its frame coincides with the module frame when every joint is at 0.
@@ -34,10 +36,12 @@ struct JointSpec {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // module frame, unit
   Eigen::Vector3d ref = Eigen::Vector3d::UnitX();    // unit vector normal to axis, for the angle
   bool limited = false;
-  double lo = 0, hi = 0;  // [rad] when limited
+  double lo = 0, hi = 0;  // [rad] when limited, hi - lo < 2 pi
+  bool about_home = false;  // lo and hi are relative to the module's initial joint angle
   double max_speed = 1, max_torque = 1, brake_torque = 1, brake_tolerance = 0.05;  // [rad/s], [N m]
   double kp = 50, hold_threshold = 0.001;  // [speed fraction per turn], [turns]
   double hold_gain = 20;  // holding servo [rad/s per rad]
+  bool rigid_when_held = false;  // while the joint holds, its two parts are one rigid body
 };
 
 /// A connector: a point on a part with an outward normal and a sex.
@@ -55,12 +59,28 @@ struct ModuleSpec {
   std::vector<JointSpec> joints;
   std::vector<ConnectorSpec> connectors;
   int tilt_part = 0;                 // part carrying the tilt sensor
-  double min_centre_distance = 0.1;  // closer module centres overlap [m]
+  double min_centre_distance = 0.1;  // closer overlap points of two modules overlap [m]
+  std::vector<Eigen::Vector3d> overlap_points{Eigen::Vector3d::Zero()};  // module frame [m]
+  bool rest_on_radius = false;       // rest on the ground by the ATRON rule (centre one radius up)
   double connect_time = 3, disconnect_time = 2, connect_distance = 0.03;
   double align_force = 10, align_capture = 0.02, align_tolerance = 0.01;
 };
 
 /// Build the spec of a parsed module type.
 ModuleSpec build_module_spec(const ModuleType& type);
+
+/// Initial angle of joint j of a described module [rad] (joint_angle, joint_angle_1, then 0).
+double initial_joint_angle(const ModuleDef& def, int j);
+
+/// The frames of a module's parts in the module frame, each joint at its initial angle (joints
+/// are listed parent before child).
+std::vector<Pose> initial_part_frames(const ModuleSpec& spec, const ModuleDef& def);
+
+/// Index of the part with this name (ATRON: north, south; M-TRAN: link, north, south), or -1.
+int part_index(const ModuleSpec& spec, const std::string& name);
+
+/// How far the module reaches below its centre at its initial pose [m]: the ATRON radius, or the
+/// depth of the lowest vertex of any part.
+double rest_depth(const ModuleSpec& spec, const ModuleDef& def);
 
 }  // namespace ussr

@@ -12,7 +12,7 @@ namespace ussr {
 
 namespace {
 const std::vector<std::string> kAtronWords = {"plain",  "super",      "realistic", "gentle",
-                                              "smooth", "rubberRing", "radio",     "halfDuplex"};
+                                              "smooth", "rubberRing", "radio",     "halfDuplex", "limited"};
 
 std::string join(const std::vector<std::string>& v, const char* sep) {
   std::string out;
@@ -27,6 +27,7 @@ bool has(const std::vector<std::string>& v, const char* w) {
 std::vector<std::string> known_module_types() {
   std::vector<std::string> out{"ATRON"};
   for (const auto& w : kAtronWords) out.push_back("ATRON " + w);
+  out.push_back("MTRAN");
   return out;
 }
 
@@ -37,12 +38,21 @@ ModuleType parse_module_type(const std::string& text, bool legacy) {
   USSR_THROW_UNLESS(!words.empty(), "empty module type; known types: ", join(known_module_types(), ", "));
   // legacy files may carry ";key=value" module properties after the type
   std::string family = words[0].substr(0, words[0].find(';'));
-  USSR_THROW_UNLESS(family == "ATRON", "unknown module type '", text,
-                    "'; known types: ATRON (M-TRAN arrives with the M-TRAN model); variant words: ",
-                    join(kAtronWords, ", "));
+  USSR_THROW_UNLESS(family == "ATRON" || family == "MTRAN", "unknown module type '", text,
+                    "'; known types: ATRON, MTRAN; ATRON variant words: ", join(kAtronWords, ", "));
   ModuleType t;
-  t.kind = ModuleKind::atron;
   t.text = text;
+  if (family == "MTRAN") {
+    // M-TRAN III has no variants (legacy ";key=value" properties are dropped)
+    t.kind = ModuleKind::mtran;
+    for (size_t i = 1; i < words.size(); ++i) {
+      std::string w = words[i].substr(0, words[i].find(';'));
+      USSR_THROW_UNLESS(w.empty(), "unknown MTRAN variant word '", w, "' in type '", text,
+                        "'; MTRAN takes no variant words");
+    }
+    return t;
+  }
+  t.kind = ModuleKind::atron;
   for (size_t i = 1; i < words.size(); ++i) {
     std::string w = words[i].substr(0, words[i].find(';'));
     if (w.empty()) continue;
@@ -69,6 +79,8 @@ ModuleType parse_module_type(const std::string& text, bool legacy) {
     p.ring_scale = p.south_scale = 0.9 / 0.935;
   }
   if (has(t.words, "rubberRing")) p.ring_scale = 1.05, p.south_scale = 0.95;
+  // joint stops +-90 degrees around the initial angle (paper Sect. 5.2: gait tables of such modules)
+  if (has(t.words, "limited")) p.limit_deg = 90.0;
   t.radio = has(t.words, "radio");
   t.half_duplex = has(t.words, "halfDuplex");
   return t;

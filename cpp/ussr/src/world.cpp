@@ -33,6 +33,12 @@ double wrap_pi(double a) {
   return a;
 }
 
+// limited joints: the middle and half-width of the range, and an angle's offset from the middle,
+// in (-pi, pi]
+double range_centre(const JointSpec& js) { return 0.5 * (js.lo + js.hi); }
+double range_half(const JointSpec& js) { return 0.5 * (js.hi - js.lo); }
+double range_offset(const JointSpec& js, double a) { return wrap_pi(a - range_centre(js)); }
+
 void hash_bytes(std::uint64_t& h, const void* data, size_t n) {
   const unsigned char* p = static_cast<const unsigned char*>(data);
   for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
@@ -91,17 +97,17 @@ void World::Impl::build(std::uint64_t s) {
     const ModuleDef& def = model.modules[m];
     ModuleRt& mod = modules[m];
     mod.spec = build_module_spec(parse_module_type(def.type, def.legacy_type));
+    // ranges given around the initial angle (ATRON limited) become absolute
+    for (size_t j = 0; j < mod.spec.joints.size(); ++j) {
+      JointSpec& js = mod.spec.joints[j];
+      if (!js.limited || !js.about_home) continue;
+      double home = wrap_pi(initial_joint_angle(def, static_cast<int>(j)));
+      js.lo += home, js.hi += home, js.about_home = false;
+    }
     mod.behaviour = parse_behaviour(def.behaviour);
     mod.first_part = static_cast<int>(parts.size());
     const ModuleSpec& spec = mod.spec;
-    std::vector<Pose> local(spec.parts.size());  // part frame in the module frame
-    for (size_t j = 0; j < spec.joints.size(); ++j) {
-      const JointSpec& js = spec.joints[j];
-      double angle = (j == 0) ? def.joint_angle : 0.0;
-      Quaterniond r(Eigen::AngleAxisd(angle, js.axis));
-      local[js.child].rot = r;
-      local[js.child].pos = js.anchor - r * js.anchor;
-    }
+    const std::vector<Pose> local = initial_part_frames(spec, def);  // part frames in the module frame
     for (size_t p = 0; p < spec.parts.size(); ++p) {
       PartRt part;
       part.module = m;
@@ -111,9 +117,10 @@ void World::Impl::build(std::uint64_t s) {
       parts.push_back(std::move(part));
     }
     mod.joints.resize(spec.joints.size());
-    for (size_t j = 0; j < spec.joints.size(); ++j) mod.joints[j].target = wrap_pi(j == 0 ? def.joint_angle : 0.0);
+    for (size_t j = 0; j < spec.joints.size(); ++j)
+      mod.joints[j].target = wrap_pi(initial_joint_angle(def, static_cast<int>(j)));
     mod.connectors.resize(spec.connectors.size());
-    if (def.pin == "north" || def.pin == "south") pins.push_back(PinRt{mod.first_part + (def.pin == "north" ? 0 : 1)});
+    if (!def.pin.empty()) pins.push_back(PinRt{mod.first_part + part_index(spec, def.pin)});
   }
   for (auto& p : parts) make_geom(p);
   adjacency.assign(static_cast<size_t>(nm) * nm, 0);
@@ -135,10 +142,14 @@ void World::Impl::build(std::uint64_t s) {
 void World::Impl::make_geom(PartRt& part) {
   const PartSpec& ps = modules[part.module].spec.parts[part.index];
   const ShapeSpec& sh = ps.shape;
-  for (const auto& pt : sh.points) part.points.insert(part.points.end(), {pt.x(), pt.y(), pt.z()});
+  // vertices relative to the geom's origin (make_cluster places the geom there)
+  for (const auto& pt : sh.points) {
+    const Vector3d q = pt - sh.origin;
+    part.points.insert(part.points.end(), {q.x(), q.y(), q.z()});
+  }
   if (model.world.shape == CollisionShape::convex) {
     for (const auto& f : sh.faces) {
-      Vector3d a = sh.points[f[0]], b = sh.points[f[1]], c = sh.points[f[2]];
+      Vector3d a = sh.points[f[0]] - sh.origin, b = sh.points[f[1]] - sh.origin, c = sh.points[f[2]] - sh.origin;
       Vector3d n = (b - a).cross(c - a).normalized();
       part.planes.insert(part.planes.end(), {n.x(), n.y(), n.z(), n.dot(a)});
       part.polygons.push_back(static_cast<unsigned>(f.size()));
@@ -239,6 +250,14 @@ void World::Impl::recluster() {
       int pb = modules[l.b].first_part + modules[l.b].spec.connectors[l.cb].part;
       root[find(pa)] = find(pb);
     }
+  // a holding M-TRAN joint is rigid: its two parts are one body
+  for (size_t m = 0; m < modules.size(); ++m)
+    for (size_t j = 0; j < modules[m].joints.size(); ++j)
+      if (held_rigid(static_cast<int>(m), static_cast<int>(j))) {
+        const JointSpec& js = modules[m].spec.joints[j];
+        root[find(modules[m].first_part + js.parent)] = find(modules[m].first_part + js.child);
+      }
+  recluster_pending = false;
   std::vector<std::vector<int>> groups;
   std::vector<int> group_of(parts.size(), -1);
   for (size_t p = 0; p < parts.size(); ++p) {
@@ -267,6 +286,20 @@ void World::Impl::recluster() {
     for (int p : clusters[c].parts) parts[p].cluster = static_cast<int>(c);
   rebuild_joints();
   ++stats.reclusters;
+}
+
+// an M-TRAN joint that is not moving (held, arrived, or resting at a stop) is rigid; ODE's
+// iterative solver cannot make velocity motors hold in a row of parallel axes with light links
+// between them (docs/decisions.md)
+bool World::Impl::held_rigid(int m, int j) const {
+  const JointRt& jr = modules[m].joints[j];
+  if (!modules[m].spec.joints[j].rigid_when_held || jr.mode == JointMode::off) return false;
+  return jr.mode == JointMode::hold || !jr.active;
+}
+
+// after a command: a rigid-when-held joint that starts or stops moving needs its bodies rebuilt
+void World::Impl::joint_commanded(int m, int j, bool was_held) {
+  if (held_rigid(m, j) != was_held) recluster_pending = true;
 }
 
 Cluster World::Impl::make_cluster(const std::vector<int>& members) {
@@ -315,7 +348,9 @@ Cluster World::Impl::make_cluster(const std::vector<int>& members) {
     part.offset.rot = (rot.conjugate() * part.world.rot).normalized();
     part.offset.pos = rot.conjugate() * (part.world.pos - com);
     dGeomSetBody(part.geom, c.body);
-    dGeomSetOffsetPosition(part.geom, part.offset.pos.x(), part.offset.pos.y(), part.offset.pos.z());
+    const Vector3d origin = modules[part.module].spec.parts[part.index].shape.origin;
+    const Vector3d gp = origin.isZero() ? part.offset.pos : Vector3d(part.offset.pos + part.offset.rot * origin);
+    dGeomSetOffsetPosition(part.geom, gp.x(), gp.y(), gp.z());
     dQuaternion oq = {part.offset.rot.w(), part.offset.rot.x(), part.offset.rot.y(), part.offset.rot.z()};
     dGeomSetOffsetQuaternion(part.geom, oq);
   }
@@ -323,7 +358,10 @@ Cluster World::Impl::make_cluster(const std::vector<int>& members) {
 }
 
 void World::Impl::rebuild_joints() {
-  for (auto& h : hinges) dJointDestroy(h.joint);
+  for (auto& h : hinges) {
+    dJointDestroy(h.joint);
+    if (h.stops) dJointDestroy(h.stops);
+  }
   hinges.clear();
   for (auto& l : links)
     if (l.joint) dJointDestroy(l.joint), l.joint = nullptr;
@@ -342,13 +380,23 @@ void World::Impl::rebuild_joints() {
       dJointAttach(h, clusters[child.cluster].body, clusters[parent.cluster].body);
       dJointSetHingeAnchor(h, anchor.x(), anchor.y(), anchor.z());
       dJointSetHingeAxis(h, axis.x(), axis.y(), axis.z());
-      if (js.limited) {
-        double a = joint_angle(static_cast<int>(m), static_cast<int>(j));
-        dJointSetHingeParam(h, dParamLoStop, js.lo - a);
-        dJointSetHingeParam(h, dParamHiStop, js.hi - a);
-      }
       mod.joints[j].hinge = static_cast<int>(hinges.size());
-      hinges.push_back(HingeRt{h, static_cast<int>(m), static_cast<int>(j)});
+      HingeRt hr{h, static_cast<int>(m), static_cast<int>(j)};
+      if (js.limited) {
+        // the stops sit on a second joint between the same bodies, so that the stop and the motor
+        // are two constraints (ODE's hinge has one row for both: at a stop it replaces the motor
+        // by a raw full-torque push, which throws light parts about); the AMotor is told the angle
+        // from the middle of the range every step, so ODE's hinge-angle wrap at +-pi never matters
+        hr.stops = dJointCreateAMotor(world, nullptr);
+        dJointAttach(hr.stops, clusters[child.cluster].body, clusters[parent.cluster].body);
+        dJointSetAMotorMode(hr.stops, dAMotorUser);
+        dJointSetAMotorNumAxes(hr.stops, 1);
+        dJointSetAMotorAxis(hr.stops, 0, 2, axis.x(), axis.y(), axis.z());
+        dJointSetAMotorParam(hr.stops, dParamLoStop, -range_half(js));
+        dJointSetAMotorParam(hr.stops, dParamHiStop, range_half(js));
+        dJointSetAMotorAngle(hr.stops, 0, range_offset(js, joint_angle(static_cast<int>(m), static_cast<int>(j))));
+      }
+      hinges.push_back(hr);
     }
   }
   // latched connections as fixed joints when clusters are not merged
@@ -497,13 +545,29 @@ void World::Impl::apply_motors() {
     }
     if (jr.mode == JointMode::velocity) {
       desired = jr.speed * js.max_speed, hold = false;
+      if (js.limited) {
+        // towards an end of the range the speed falls off like the holding servo's, down to rest
+        // at the end (and back to it if a load pushed the joint beyond)
+        double room = (desired > 0 ? range_half(js) : -range_half(js)) - range_offset(js, angle);
+        double servo = std::clamp(js.hold_gain * room, -js.max_speed, js.max_speed);
+        desired = desired > 0 ? std::min(desired, servo) : std::max(desired, servo);
+        bool moving = std::abs(room) >= 2 * M_PI * js.hold_threshold && desired != 0;
+        if (js.rigid_when_held && jr.active && !moving) recluster_pending = true;
+        jr.active = moving;
+      }
     } else if (jr.mode == JointMode::position) {
       double err = wrap_pi(jr.target - angle);
-      // a forced direction applies until the joint is within 36 degrees of the target
-      if (jr.dir == Direction::positive && err < 0 && err < -0.2 * M_PI) err += 2 * M_PI;
-      if (jr.dir == Direction::negative && err > 0 && err > 0.2 * M_PI) err -= 2 * M_PI;
+      if (js.limited) {
+        // the only way that does not cross the stops
+        err = range_offset(js, jr.target) - range_offset(js, angle);
+      } else {
+        // a forced direction applies until the joint is within 36 degrees of the target
+        if (jr.dir == Direction::positive && err < 0 && err < -0.2 * M_PI) err += 2 * M_PI;
+        if (jr.dir == Direction::negative && err > 0 && err > 0.2 * M_PI) err -= 2 * M_PI;
+      }
       double turns = err / (2 * M_PI);
       if (std::abs(turns) < js.hold_threshold) {
+        if (js.rigid_when_held && jr.active) recluster_pending = true;
         jr.active = false;
       } else {
         desired = std::clamp(js.kp * turns, -1.0, 1.0) * js.max_speed, hold = false;
@@ -512,7 +576,8 @@ void World::Impl::apply_motors() {
     double vel = 0, fmax = js.max_torque;
     if (hold) {
       // holding servos back to the held angle, so load that the iterative solver lets slip is recovered
-      vel = std::clamp(js.hold_gain * wrap_pi(jr.target - angle), -js.max_speed, js.max_speed);
+      double err = js.limited ? range_offset(js, jr.target) - range_offset(js, angle) : wrap_pi(jr.target - angle);
+      vel = std::clamp(js.hold_gain * err, -js.max_speed, js.max_speed);
     } else {
       // braking rule (USSR): running faster than wanted, or the wrong way, brakes to zero speed
       double cur = joint_speed(h.module, h.joint_index);
@@ -522,6 +587,23 @@ void World::Impl::apply_motors() {
       } else {
         vel = desired;
       }
+    }
+    if (h.stops) {
+      // ODE looks for a stop only at the start of a step, so a joint that would cross one within
+      // this step meets it here and now (up to one step's travel short of it) instead of beyond
+      // (the travel is judged by the faster of the joint's speed and the motor's target speed)
+      const double off = range_offset(js, angle), cur = joint_speed(h.module, h.joint_index);
+      const double dt = model.world.dt;
+      double lo = -range_half(js), hi = range_half(js);
+      if (off < hi && off + std::max(cur, vel) * dt > hi) hi = off;
+      if (off > lo && off + std::min(cur, vel) * dt < lo) lo = off;
+      // and the motor does not drive on into a stop it meets (two constraints pushing against each
+      // other leak through the iterative solver)
+      if ((off >= hi && vel > 0) || (off <= lo && vel < 0)) vel = 0;
+      dJointSetAMotorAngle(h.stops, 0, off);
+      dJointSetAMotorParam(h.stops, dParamHiStop, dInfinity);
+      dJointSetAMotorParam(h.stops, dParamLoStop, lo);
+      dJointSetAMotorParam(h.stops, dParamHiStop, hi);
     }
     dJointSetHingeParam(h.joint, dParamVel, vel);
     dJointSetHingeParam(h.joint, dParamFMax, fmax);
@@ -634,6 +716,7 @@ void World::Impl::step_once(World& w) {
   stats.contacts = 0;
   apply_behaviours(w);
   update_connectors();
+  if (recluster_pending) recluster();
   apply_motors();
   dSpaceCollide(space, this, &Impl::near_callback);
   dWorldQuickStep(world, model.world.dt);
@@ -693,6 +776,11 @@ int World::module_index(const std::string& name) const {
 const std::string& World::module_name(int m) const {
   USSR_CHECK_INDEX(m, num_modules(), "module");
   return impl_->model.modules[m].name;
+}
+
+ModuleKind World::module_kind(int m) const {
+  USSR_CHECK_INDEX(m, num_modules(), "module");
+  return impl_->modules[m].spec.type.kind;
 }
 
 int World::num_parts(int m) const {
@@ -756,7 +844,7 @@ JointMode World::joint_mode(int m, int j) const {
 bool World::is_rotating(int m, int j) const {
   USSR_CHECK_INDEX(j, num_joints(m), "joint");
   const JointRt& jr = impl_->modules[m].joints[j];
-  return jr.mode == JointMode::velocity ? jr.speed != 0.0 : (jr.mode == JointMode::position && jr.active);
+  return (jr.mode == JointMode::velocity || jr.mode == JointMode::position) && jr.active;
 }
 
 void World::rotate_to(int m, double angle, Direction dir, int j) {
@@ -765,26 +853,45 @@ void World::rotate_to(int m, double angle, Direction dir, int j) {
   JointRt& jr = impl_->modules[m].joints[j];
   const JointSpec& js = impl_->modules[m].spec.joints[j];
   double target = wrap_pi(angle);
-  if (js.limited) target = std::clamp(target, js.lo, js.hi);
+  // a limited joint's target is clamped into its range
+  if (js.limited) target = wrap_pi(range_centre(js) + std::clamp(range_offset(js, target), -range_half(js), range_half(js)));
+  const bool was = impl_->held_rigid(m, j);
   jr.mode = JointMode::position, jr.target = target, jr.dir = dir, jr.active = true;
+  // a rigidly held joint told to go where it already is stays rigid (no rebuild of its bodies)
+  if (was && js.limited &&
+      std::abs(range_offset(js, target) - range_offset(js, impl_->joint_angle(m, j))) < 2 * M_PI * js.hold_threshold)
+    jr.active = false;
+  impl_->joint_commanded(m, j, was);
 }
 
 void World::rotate_continuous(int m, double speed, int j) {
   USSR_CHECK_INDEX(j, num_joints(m), "joint");
   USSR_THROW_UNLESS(speed >= -1.0 && speed <= 1.0, "rotate_continuous: speed must be in [-1, 1], got ", speed);
   JointRt& jr = impl_->modules[m].joints[j];
+  const bool was = impl_->held_rigid(m, j);
   jr.mode = JointMode::velocity, jr.speed = speed, jr.active = speed != 0.0;
+  impl_->joint_commanded(m, j, was);
 }
 
 void World::stop(int m, int j) {
   USSR_CHECK_INDEX(j, num_joints(m), "joint");
   JointRt& jr = impl_->modules[m].joints[j];
+  const bool was = impl_->held_rigid(m, j);
   jr.mode = JointMode::hold, jr.active = false, jr.speed = 0, jr.target = impl_->joint_angle(m, j);
+  impl_->joint_commanded(m, j, was);
+  const JointSpec& js = impl_->modules[m].spec.joints[j];
+  if (js.limited)
+    jr.target = wrap_pi(range_centre(js) + std::clamp(range_offset(js, jr.target), -range_half(js), range_half(js)));
 }
 
 void World::power_off(int m) {
   USSR_CHECK_INDEX(m, num_modules(), "module");
-  for (JointRt& jr : impl_->modules[m].joints) jr = JointRt{}, jr.mode = JointMode::off;
+  for (size_t j = 0; j < impl_->modules[m].joints.size(); ++j) {
+    JointRt& jr = impl_->modules[m].joints[j];
+    const bool was = impl_->held_rigid(m, static_cast<int>(j));
+    jr = JointRt{}, jr.mode = JointMode::off;
+    impl_->joint_commanded(m, static_cast<int>(j), was);
+  }
 }
 
 Eigen::Vector3d World::tilt(int m) const {

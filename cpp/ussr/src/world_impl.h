@@ -65,6 +65,7 @@ struct Link {
 struct HingeRt {
   dJointID joint;
   int module, joint_index;
+  dJointID stops = nullptr;  // limited joints: an unpowered user-mode AMotor that carries the stops
 };
 
 struct PinRt {
@@ -95,6 +96,7 @@ struct World::Impl {
   std::vector<HingeRt> hinges;
   std::vector<PinRt> pins;
   std::vector<char> adjacency;  // modules x modules: latched neighbours
+  bool recluster_pending = false;  // a rigid-when-held joint started or stopped moving
 
   std::vector<double> view_part_pos, view_part_quat, view_module_pos, view_joint_angle;
 
@@ -109,6 +111,8 @@ struct World::Impl {
   void recluster();
   Cluster make_cluster(const std::vector<int>& members);
   void rebuild_joints();
+  bool held_rigid(int m, int j) const;
+  void joint_commanded(int m, int j, bool was_held);
 
   Pose part_world(int p) const;
   double joint_angle(int m, int j) const;

@@ -7,9 +7,9 @@
   <world ground="concrete"/>
   <run duration="20" seed="1"/>
   <robot name="snake" controller="snake">
-    <module name="s0" cell="0 0 0" behaviour="sweep 90 4" controller="snake head=1"/>
-    <module name="s1" cell="1 -1 0" behaviour="sweep 90 4"/>
-    <module name="s2" cell="2 -2 0" behaviour="sweep 90 4"/>
-    <module name="s3" cell="3 -3 0" behaviour="sweep 90 4"/>
+    <module name="s0" cell="0 0 0" behaviour="sweep 90 4" controller="snake head=1" labels="body head"/>
+    <module name="s1" cell="1 -1 0" behaviour="sweep 90 4" labels="body"/>
+    <module name="s2" cell="2 -2 0" behaviour="sweep 90 4" labels="body"/>
+    <module name="s3" cell="3 -3 0" behaviour="sweep 90 4" labels="body tail"/>
   </robot>
 </ussr>

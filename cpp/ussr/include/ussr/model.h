@@ -30,7 +30,8 @@ struct ModuleDef {
   bool legacy_type = false;      ///< Type string came from a USSR file (plain "ATRON" = USSR default motor).
   std::string robot;             ///< Name of the robot block it belongs to.
   Pose pose;                     ///< Module centre in world coordinates.
-  double joint_angle = 0.0;      ///< Initial centre-joint angle [rad].
+  double joint_angle = 0.0;      ///< Initial angle of joint 0 [rad] (ATRON: the centre joint).
+  double joint_angle_1 = 0.0;    ///< Initial angle of joint 1 [rad] (M-TRAN: the south block's joint).
   std::vector<std::string> labels;
   std::string behaviour;         ///< Built-in behaviour spec ("" = idle), e.g. "spin 1".
   std::string pin;               ///< "" or the part fixed to the world: "north" or "south".

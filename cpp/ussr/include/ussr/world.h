@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ussr/model.h"
+#include "ussr/module_types.h"
 
 namespace ussr {
 
@@ -75,9 +76,11 @@ class World {
   int module_index(const std::string& name) const;
   /// Name of module m.
   const std::string& module_name(int m) const;
-  /// Number of rigid parts of module m (ATRON: 2).
+  /// Family of module m (ATRON or M-TRAN).
+  ModuleKind module_kind(int m) const;
+  /// Number of rigid parts of module m (ATRON: 2 (north, south); M-TRAN: 3 (link, north block, south block)).
   int num_parts(int m) const;
-  /// Pose of module m: its centre and the orientation of part 0 [m].
+  /// Pose of module m: its centre and the orientation of part 0 (M-TRAN: the link) [m].
   Pose module_pose(int m) const;
   /// World pose of part p of module m.
   Pose part_pose(int m, int p) const;
@@ -88,7 +91,7 @@ class World {
   /// Total mass of all modules [kg].
   double total_mass() const;
 
-  /// Number of joints of module m (ATRON: 1).
+  /// Number of joints of module m (ATRON: 1; M-TRAN: 2, joint 0 turns the north block, joint 1 the south block).
   int num_joints(int m) const;
   /// Joint angle of the child part relative to the parent about the joint axis [rad], in (-pi, pi].
   double joint_angle(int m, int j = 0) const;
@@ -98,9 +101,9 @@ class World {
   JointMode joint_mode(int m, int j = 0) const;
   /// True while a position or velocity command is being carried out.
   bool is_rotating(int m, int j = 0) const;
-  /// Move the joint to an angle [rad] (any value, wrapped), then hold it.
+  /// Move the joint to an angle [rad] (any value, wrapped; clamped into a limited joint's range), then hold it.
   void rotate_to(int m, double angle, Direction dir = Direction::shortest, int j = 0);
-  /// Rotate continuously at a fraction of the maximum speed, in [-1, 1].
+  /// Rotate continuously at a fraction of the maximum speed, in [-1, 1] (a limited joint stops at the end of its range).
   void rotate_continuous(int m, double speed, int j = 0);
   /// Stop and hold the joint where it is.
   void stop(int m, int j = 0);
@@ -109,7 +112,7 @@ class World {
   /// Tilt of module m: angle of each axis of the tilt part above the horizontal [deg], in [-90, 90].
   Eigen::Vector3d tilt(int m) const;
 
-  /// Number of connectors of module m (ATRON: 8).
+  /// Number of connectors of module m (ATRON: 8; M-TRAN: 6).
   int num_connectors(int m) const;
   /// True for male (active) connectors.
   bool is_male(int m, int c) const;

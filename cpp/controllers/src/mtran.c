@@ -1,0 +1,186 @@
+/* SPDX-License-Identifier: MIT */
+/* The M-TRAN part: joint and connector commands as protocol frames, and the sensor block of each
+ * TICK decoded into a small state. Portable: no malloc, no stdio, no libm, float only. */
+#include "ussr/mtran.h"
+
+#include "sdk.h"
+
+#define HALF_PI_F 1.57079633f
+#define DEG_PER_RAD 57.2957795f
+#define RAD_PER_DEG 0.0174532925f
+
+/* the last tick's sensor block (protocol.h: M-TRAN sensor block) */
+static struct {
+  float angle[MTRAN_JOINTS];           /* joint angles [rad] */
+  float speed[MTRAN_JOINTS];           /* joint speeds [rad/s] */
+  uint8_t flags;                       /* USSR_MTRAN_ROTATING_0, USSR_MTRAN_ROTATING_1 */
+  uint8_t connected;                   /* bit c: connector c connected */
+  uint8_t latch;                       /* bit c: latch c connecting or disconnecting */
+  uint8_t nearby;                      /* bit c: another connector within reach of c */
+  int8_t tilt[3];                      /* tilt x, y, z of the link [deg] */
+  uint8_t sense;                       /* USSR_SENSE_* bits asked for with SENSE */
+  uint8_t proximity[MTRAN_CONNECTORS]; /* per connector, 0 nothing .. 255 touching */
+} mtran;
+
+/* the fields of the block must add up to protocol.h's size (a C99 static assertion) */
+typedef char mtran_block_size_check[4 * MTRAN_JOINTS * 2 + 1 + 1 + 1 + 1 + 3 == USSR_MTRAN_SENSOR_BYTES ? 1 : -1];
+
+void ussr_mtran_reset(void) {
+  uint8_t* p = (uint8_t*)&mtran;
+  uint16_t i;
+  for (i = 0; i < sizeof mtran; ++i) p[i] = 0;
+}
+
+void ussr_mtran_sensors(UssrCursor* c, uint8_t length) {
+  uint8_t n = ussr_session.connectors, i;
+  if (length != USSR_MTRAN_SENSOR_BYTES && length != USSR_MTRAN_SENSOR_BYTES + n) {
+    UssrText* t = ussr_fail_begin();
+    ussr_text_str(t, USSR_DIAG("TICK sensor block of "));
+    ussr_text_int(t, length);
+    ussr_text_str(t, USSR_DIAG(" bytes, expected "));
+    ussr_text_int(t, USSR_MTRAN_SENSOR_BYTES);
+    ussr_text_str(t, USSR_DIAG(" or "));
+    ussr_text_int(t, USSR_MTRAN_SENSOR_BYTES + n);
+    ussr_text_str(t, USSR_DIAG(" for an M-TRAN"));
+    ussr_fail_end();
+  }
+  for (i = 0; i < MTRAN_JOINTS; ++i) mtran.angle[i] = ussr_get_f32(c);
+  for (i = 0; i < MTRAN_JOINTS; ++i) mtran.speed[i] = ussr_get_f32(c);
+  mtran.flags = ussr_get_u8(c);
+  mtran.connected = ussr_get_u8(c);
+  mtran.latch = ussr_get_u8(c);
+  mtran.nearby = ussr_get_u8(c);
+  for (i = 0; i < 3; ++i) mtran.tilt[i] = ussr_get_i8(c);
+  /* WELCOME has checked n <= MTRAN_CONNECTORS */
+  for (i = 0; i < n && i < MTRAN_CONNECTORS; ++i)
+    mtran.proximity[i] = length > USSR_MTRAN_SENSOR_BYTES ? ussr_get_u8(c) : 0;
+  /* a connected partner counts as a receiver even if the simulator calls it not nearby */
+  ussr_session.reach = (uint8_t)(mtran.nearby | mtran.connected);
+  ussr_session.reach_known = 1;
+}
+
+/* ---- commands ----------------------------------------------------------------------------- */
+
+/* a session with an M-TRAN */
+static int8_t ready(void) {
+  if (!ussr_session.open) return USSR_E_CLOSED;
+  return ussr_session.family == USSR_FAMILY_MTRAN ? USSR_OK : USSR_E_FAMILY;
+}
+
+/* queue a motion command, after which the sensors are stale until the next tick */
+static int8_t motion_end(void) {
+  int8_t s = ussr_out_end();
+  if (s == USSR_OK) ussr_session.motion = 1;
+  return s;
+}
+
+int8_t mtran_rotate_to_rad(uint8_t j, float rad) {
+  UssrCursor* c;
+  int8_t s = ready();
+  if (s != USSR_OK) return s;
+  /* also rejects NaN; a hair of slack for a degree value converted to radians */
+  if (j >= MTRAN_JOINTS || !(rad >= -HALF_PI_F * 1.000001f && rad <= HALF_PI_F * 1.000001f)) return USSR_E_ARG;
+  c = ussr_out_begin(USSR_OP_ROTATE_TO);
+  ussr_put_u8(c, j);
+  ussr_put_f32(c, rad);
+  ussr_put_i8(c, 0); /* the shortest way is the only way inside the range */
+  return motion_end();
+}
+
+int8_t mtran_rotate_to_deg(uint8_t j, int16_t deg) {
+  int8_t s = ready();
+  if (s != USSR_OK) return s;
+  if (deg < -MTRAN_LIMIT_DEG || deg > MTRAN_LIMIT_DEG) return USSR_E_ARG;
+  /* the ends exactly, so the product's rounding cannot put them outside */
+  return mtran_rotate_to_rad(j, deg == MTRAN_LIMIT_DEG ? HALF_PI_F
+                                    : deg == -MTRAN_LIMIT_DEG ? -HALF_PI_F : (float)deg * RAD_PER_DEG);
+}
+
+int8_t mtran_home(uint8_t j) { return mtran_rotate_to_rad(j, 0.0f); }
+
+int8_t mtran_rotate_continuous(uint8_t j, float speed) {
+  UssrCursor* c;
+  int8_t s = ready();
+  if (s != USSR_OK) return s;
+  if (j >= MTRAN_JOINTS || !(speed >= -1.0f && speed <= 1.0f)) return USSR_E_ARG;
+  c = ussr_out_begin(USSR_OP_ROTATE_CONTINUOUS);
+  ussr_put_u8(c, j);
+  ussr_put_f32(c, speed);
+  return motion_end();
+}
+
+int8_t mtran_stop(uint8_t j) {
+  int8_t s = ready();
+  if (s != USSR_OK) return s;
+  if (j >= MTRAN_JOINTS) return USSR_E_ARG;
+  ussr_put_u8(ussr_out_begin(USSR_OP_STOP), j);
+  return motion_end();
+}
+
+/* CONNECT or DISCONNECT of a male connector */
+static int8_t latch(UssrOpcode op, uint8_t c) {
+  int8_t s = ready();
+  if (s != USSR_OK) return s;
+  if (c >= ussr_session.connectors || !mtran_is_male(c)) return USSR_E_ARG;
+  ussr_put_u8(ussr_out_begin(op), c);
+  return motion_end();
+}
+
+int8_t mtran_connect(uint8_t c) { return latch(USSR_OP_CONNECT, c); }
+int8_t mtran_disconnect(uint8_t c) { return latch(USSR_OP_DISCONNECT, c); }
+
+/* ---- state -------------------------------------------------------------------------------- */
+
+float mtran_angle_rad(uint8_t j) { return j < MTRAN_JOINTS ? mtran.angle[j] : 0.0f; }
+float mtran_speed(uint8_t j) { return j < MTRAN_JOINTS ? mtran.speed[j] : 0.0f; }
+
+int16_t mtran_angle_deg(uint8_t j) {
+  float d = mtran_angle_rad(j) * DEG_PER_RAD;
+  return (int16_t)(d < 0.0f ? d - 0.5f : d + 0.5f);
+}
+
+uint8_t mtran_is_rotating(uint8_t j) {
+  if (j >= MTRAN_JOINTS) return 0;
+  return (mtran.flags & (j == 0 ? USSR_MTRAN_ROTATING_0 : USSR_MTRAN_ROTATING_1)) ? 1 : 0;
+}
+
+int8_t mtran_wait_idle(uint32_t timeout) {
+  uint32_t deadline;
+  int8_t s = ready();
+  if (s != USSR_OK) return s;
+  s = ussr_turn_check();
+  if (s != USSR_OK) return s;
+  deadline = timeout == USSR_FOREVER ? USSR_FOREVER : ussr_time_add(ussr_session.time, timeout);
+  /* at least one step after a motion command, then until the simulator reports idle */
+  for (;;) {
+    if (!ussr_session.motion && !(mtran.flags & (USSR_MTRAN_ROTATING_0 | USSR_MTRAN_ROTATING_1)) && !mtran.latch)
+      return USSR_OK;
+    if (deadline != USSR_FOREVER && ussr_session.time >= deadline) return USSR_E_TIMEOUT;
+    ussr_turn_end(deadline, (uint8_t)(USSR_SLEEP_WAKE_ON_IDLE | ussr_wake_flags()));
+  }
+}
+
+/* ---- connectors and sensors --------------------------------------------------------------- */
+
+/* bit c of a connector mask, 0 for a connector that does not exist */
+static uint8_t bit(uint8_t mask, uint8_t c) {
+  return (uint8_t)(c < ussr_session.connectors && c < MTRAN_CONNECTORS ? (mask >> c) & 1u : 0);
+}
+
+uint8_t mtran_is_male(uint8_t c) { return (uint8_t)(c < MTRAN_CONNECTORS / 2); }
+uint8_t mtran_is_connected(uint8_t c) { return bit(mtran.connected, c); }
+uint8_t mtran_is_latch_busy(uint8_t c) { return bit(mtran.latch, c); }
+uint8_t mtran_is_nearby(uint8_t c) { return bit((uint8_t)(mtran.nearby | mtran.connected), c); }
+
+int8_t mtran_tilt_x(void) { return mtran.tilt[0]; }
+int8_t mtran_tilt_y(void) { return mtran.tilt[1]; }
+int8_t mtran_tilt_z(void) { return mtran.tilt[2]; }
+
+uint8_t mtran_proximity(uint8_t c) {
+  /* turn the sensor on once; readings come with the next tick */
+  if (!(mtran.sense & USSR_SENSE_PROXIMITY) && ready() == USSR_OK) {
+    ussr_put_u8(ussr_out_begin(USSR_OP_SENSE), (uint8_t)(mtran.sense | USSR_SENSE_PROXIMITY));
+    if (ussr_out_end() == USSR_OK) mtran.sense |= USSR_SENSE_PROXIMITY;
+  }
+  return c < ussr_session.connectors && c < MTRAN_CONNECTORS ? mtran.proximity[c] : 0;
+}
