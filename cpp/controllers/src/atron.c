@@ -26,25 +26,11 @@ static struct {
 /* the fields of the block must add up to protocol.h's size (a C99 static assertion) */
 typedef char atron_block_size_check[4 + 4 + 1 + 1 + 1 + 1 + 3 == USSR_ATRON_SENSOR_BYTES ? 1 : -1];
 
-void ussr_atron_reset(void) {
-  uint8_t* p = (uint8_t*)&atron;
-  uint16_t i;
-  for (i = 0; i < sizeof atron; ++i) p[i] = 0;
-}
+void ussr_atron_reset(void) { ussr_zero(&atron, (uint16_t)sizeof atron); }
 
 void ussr_atron_sensors(UssrCursor* c, uint8_t length) {
   uint8_t n = ussr_session.connectors, i;
-  if (length != USSR_ATRON_SENSOR_BYTES && length != USSR_ATRON_SENSOR_BYTES + n) {
-    UssrText* t = ussr_fail_begin();
-    ussr_text_str(t, USSR_DIAG("TICK sensor block of "));
-    ussr_text_int(t, length);
-    ussr_text_str(t, USSR_DIAG(" bytes, expected "));
-    ussr_text_int(t, USSR_ATRON_SENSOR_BYTES);
-    ussr_text_str(t, USSR_DIAG(" or "));
-    ussr_text_int(t, USSR_ATRON_SENSOR_BYTES + n);
-    ussr_text_str(t, USSR_DIAG(" for an ATRON"));
-    ussr_fail_end();
-  }
+  ussr_check_sensor_length(length, USSR_ATRON_SENSOR_BYTES, USSR_DIAG("an ATRON"));
   atron.angle = ussr_get_f32(c);
   atron.speed = ussr_get_f32(c);
   atron.flags = ussr_get_u8(c);

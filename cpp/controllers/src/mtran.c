@@ -25,25 +25,11 @@ static struct {
 /* the fields of the block must add up to protocol.h's size (a C99 static assertion) */
 typedef char mtran_block_size_check[4 * MTRAN_JOINTS * 2 + 1 + 1 + 1 + 1 + 3 == USSR_MTRAN_SENSOR_BYTES ? 1 : -1];
 
-void ussr_mtran_reset(void) {
-  uint8_t* p = (uint8_t*)&mtran;
-  uint16_t i;
-  for (i = 0; i < sizeof mtran; ++i) p[i] = 0;
-}
+void ussr_mtran_reset(void) { ussr_zero(&mtran, (uint16_t)sizeof mtran); }
 
 void ussr_mtran_sensors(UssrCursor* c, uint8_t length) {
   uint8_t n = ussr_session.connectors, i;
-  if (length != USSR_MTRAN_SENSOR_BYTES && length != USSR_MTRAN_SENSOR_BYTES + n) {
-    UssrText* t = ussr_fail_begin();
-    ussr_text_str(t, USSR_DIAG("TICK sensor block of "));
-    ussr_text_int(t, length);
-    ussr_text_str(t, USSR_DIAG(" bytes, expected "));
-    ussr_text_int(t, USSR_MTRAN_SENSOR_BYTES);
-    ussr_text_str(t, USSR_DIAG(" or "));
-    ussr_text_int(t, USSR_MTRAN_SENSOR_BYTES + n);
-    ussr_text_str(t, USSR_DIAG(" for an M-TRAN"));
-    ussr_fail_end();
-  }
+  ussr_check_sensor_length(length, USSR_MTRAN_SENSOR_BYTES, USSR_DIAG("an M-TRAN"));
   for (i = 0; i < MTRAN_JOINTS; ++i) mtran.angle[i] = ussr_get_f32(c);
   for (i = 0; i < MTRAN_JOINTS; ++i) mtran.speed[i] = ussr_get_f32(c);
   mtran.flags = ussr_get_u8(c);

@@ -80,6 +80,12 @@ void ussr_mtran_sensors(UssrCursor* c, uint8_t length);
 /// Forget the M-TRAN state of a previous session.
 void ussr_mtran_reset(void);
 
+/// End the program with a protocol error unless a TICK sensor block of length bytes is base
+/// bytes, or base plus one proximity byte per connector (family names the family for the message).
+void ussr_check_sensor_length(uint8_t length, uint8_t base, const char* family);
+/// Set n bytes at p to zero (no string.h needed on an MCU).
+void ussr_zero(void* p, uint16_t n);
+
 /// Seed the random generator (at WELCOME).
 void ussr_random_seed(uint32_t seed);
 

@@ -362,3 +362,26 @@ int8_t ussr_log_int(const char* label, int32_t value) {
   ussr_text_int(&t, value);
   return ussr_log(buf);
 }
+
+/* ---- helpers of the family parsers -------------------------------------------------------- */
+
+void ussr_check_sensor_length(uint8_t length, uint8_t base, const char* family) {
+  uint8_t n = ussr_session.connectors;
+  UssrText* t;
+  if (length == base || length == base + n) return;
+  t = ussr_fail_begin();
+  ussr_text_str(t, USSR_DIAG("TICK sensor block of "));
+  ussr_text_int(t, length);
+  ussr_text_str(t, USSR_DIAG(" bytes, expected "));
+  ussr_text_int(t, base);
+  ussr_text_str(t, USSR_DIAG(" or "));
+  ussr_text_int(t, base + n);
+  ussr_text_str(t, USSR_DIAG(" for "));
+  ussr_text_str(t, family);
+  ussr_fail_end();
+}
+
+void ussr_zero(void* p, uint16_t n) {
+  uint8_t* b = (uint8_t*)p;
+  while (n--) *b++ = 0;
+}
