@@ -170,10 +170,34 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     out = Path(args.out or f"results/{exp.NAME}{'-quick' if args.quick else ''}")
     command = "ussr " + " ".join(args.argv)
     specs = exp.specs(trials, minutes, args.seed, quick=args.quick)
-    paths = run_trials(specs, out, workers=args.workers, progress=not args.no_progress)
+    paths = run_trials(specs, out, workers=args.workers, progress=not args.no_progress, scheduler=args.scheduler,
+                       retries=args.retries)
     summary = exp.analyse(out, paths, minutes, command)
     print(json.dumps({"experiment": exp.NAME, "out": str(out), "trials": len(paths), "summary": summary}))
     return 0 if len(paths) == len(specs) else 1
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from . import sweeps  # heavy imports (Dask, pyarrow) only here
+
+    sweep = sweeps.load_sweep(args.spec)
+    specs = sweep.trial_specs()
+    out = Path(args.out or f"results/{sweep.experiment}")
+    paths, failed = sweeps.run(specs, out, scheduler=args.scheduler, workers=args.workers, retries=args.retries,
+                               progress=not args.no_progress, sweep=sweep.as_dict())
+    (out / "report.md").write_text(sweeps.summarise(sweep, paths, failed, "ussr " + " ".join(args.argv)))
+    print(json.dumps({"sweep": sweep.experiment, "out": str(out), "trials": len(specs), "done": len(paths),
+                      "failed": len(failed)}))
+    return 0 if len(paths) == len(specs) else 1
+
+
+def _add_backend_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--workers", type=int, default=None, help="local worker processes (default: all cores)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run on the Dask scheduler at ADDRESS (host:port) instead of a local cluster")
+    p.add_argument("--retries", type=int, default=2, help="reruns of a trial whose worker died (default: 2)")
+    p.add_argument("--out", default=None, help="results directory (default: results/NAME)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
 def _terminate(signum, frame):
@@ -215,11 +239,13 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p_exp.add_argument("--trials", type=int, default=None, help="trials per setting (default: the experiment's)")
     p_exp.add_argument("--minutes", type=float, default=None, help="simulated minutes per trial")
     p_exp.add_argument("--seed", type=int, default=1, help="seed of the first trial (trial k uses seed + k)")
-    p_exp.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
-    p_exp.add_argument("--out", default=None, help="results directory (default: results/NAME)")
     p_exp.add_argument("--quick", action="store_true", help="the short version (CI)")
-    p_exp.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_backend_arguments(p_exp)
     p_exp.set_defaults(fn=_cmd_experiment)
+    p_sweep = sub.add_parser("sweep", help="run a grid of trial settings on Dask (see docs/sweeps.md)")
+    p_sweep.add_argument("spec", help="sweep spec (TOML)")
+    _add_backend_arguments(p_sweep)
+    p_sweep.set_defaults(fn=_cmd_sweep)
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
     args.argv = argv

@@ -31,8 +31,9 @@ PAPER = {"reached": "115 of 120 (96%)", "convergence_min": "< 15"}
 
 
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
+    # seed-major order: a run stopped early still has the same number of trials of every setting
     return [TrialSpec(NAME, robot, strategy=s, seed=seed + k, minutes=minutes, period=PERIOD, alpha=0.1,
-                      epsilon=0.2) for robot in ROBOTS for s in STRATEGIES for k in range(trials)]
+                      epsilon=0.2) for k in range(trials) for robot in ROBOTS for s in STRATEGIES]
 
 
 def _smoothed(r: np.ndarray) -> np.ndarray:

@@ -1,0 +1,76 @@
+# SPDX-License-Identifier: MIT
+"""Experiment sweeps on Dask: trials spread over every core here, or over a lab's cluster.
+
+``ussr sweep SPEC.toml [--scheduler ADDRESS] [--out DIR]`` runs a grid of trial settings
+(spec.py); ``ussr experiment`` runs on the same backend (backend.py) and store (store.py).
+See docs/sweeps.md.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+from typing import Callable, Iterable, Optional
+
+from ..experiments.trial import TrialSpec
+from .backend import RETRIES, Backend, run_specs
+from .spec import Sweep, load_sweep, parse_sweep
+from .store import ResultStore
+
+__all__ = ["RETRIES", "Backend", "ResultStore", "Sweep", "load_sweep", "parse_sweep", "run", "summarise"]
+
+
+def run(specs: Iterable[TrialSpec], out: Path, *, scheduler: Optional[str] = None, workers: Optional[int] = None,
+        retries: int = RETRIES, progress: bool = True, sweep: Optional[dict] = None,
+        on_done: Optional[Callable[[TrialSpec, Path], None]] = None) -> tuple[list[Path], dict[str, str]]:
+    """Run every spec not yet in the store at `out`; returns the paths of all finished trials (in
+    spec order) and {key: reason} of the failed ones. The manifest is written even on Ctrl-C."""
+    if workers is not None and workers < 1:
+        raise ValueError(f"--workers must be >= 1, got {workers}")
+    if workers is not None and scheduler:
+        raise ValueError("--workers sizes a local cluster; with --scheduler the cluster's own workers run the trials")
+    if retries < 0:
+        raise ValueError(f"--retries must be >= 0, got {retries}")
+    specs = list(specs)
+    store = ResultStore(out)
+    failed: dict[str, str] = {}
+    todo = [s for s in specs if not store.is_done(s)]
+    try:
+        if todo:
+            with Backend(scheduler, workers=min(workers or os.cpu_count() or 1, len(todo))) as b:
+                if b.dashboard:
+                    print(f"ussr: Dask dashboard at {b.dashboard}", file=sys.stderr)
+                failed = run_specs(b, todo, store, progress=progress, retries=retries, on_done=on_done)
+    finally:
+        store.write_manifest(specs, failed, sweep)
+    return [store.path(s) for s in specs if store.path(s).is_file()], failed
+
+
+def summarise(sweep: Sweep, paths: list[Path], failed: dict[str, str], command: str) -> str:
+    """A Markdown table: per grid point, the trials done and the mean and standard deviation of the
+    velocity over the last sixth of each trial."""
+    import numpy as np
+
+    from ..experiments import report
+
+    names = list(sweep.grid)
+    groups: dict[tuple, list[float]] = {}
+    for p in paths:
+        cols, meta = report.load_trial(p)
+        t, r = report.reward_trace(cols)
+        point = tuple(_value(meta[n]) for n in names)
+        tail = r[t > t.max() * 5 / 6] if len(t) else r
+        groups.setdefault(point, []).append(float(tail.mean()) if len(tail) else float("nan"))
+    rows = []
+    for point, v in sorted(groups.items(), key=lambda kv: [str(x) for x in kv[0]]):
+        rows.append([*[str(x) for x in point], len(v), f"{np.mean(v) * 100:.2f}", f"{np.std(v) * 100:.2f}"])
+    text = report.header(f"Sweep {sweep.experiment} ({sweep.source})", command)
+    text += report.markdown_table(rows, [*names, "trials", "velocity [cm/s]", "std [cm/s]"])
+    if failed:
+        text += "\nFailed trials:\n\n" + "".join(f"- {k}: {r}\n" for k, r in sorted(failed.items()))
+    return text
+
+
+def _value(v):
+    return tuple(v) if isinstance(v, list) else v
