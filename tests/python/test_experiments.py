@@ -12,6 +12,7 @@ import pytest
 from conftest import run_cli
 from ussr.experiments import TrialSpec, report
 from ussr.experiments.trial import RewardSupervisor, learner_args
+from ussr.sim import Simulation
 
 
 class FakeSim:
@@ -100,3 +101,30 @@ def test_gait_table_mode_learns_one_entry_per_row():
     qs = [q for m, q in zip(table.column("module").to_pylist(), table.column("q").to_pylist()) if m == 0]
     assert sorted(set(rows)) == [0, 1, 2, 3, 4] and len(rows) == 5 * 5  # it=0..4, 5 rows each
     assert all(len(q) == 5 for q in qs)  # set-points -60, -30, 0, 30, 60
+
+
+def test_mtran_modules_learn_one_gait_table_per_actuator():
+    from ussr.experiments import run_trial
+
+    spec = TrialSpec("t", "mtran-mini-walker", strategy="accelerated", seed=2, minutes=0.15, period=1.5,
+                     alpha=0.0333, epsilon=0.04, mode="table")
+    table = run_trial(spec)
+    cols = (table.column(c).to_pylist() for c in ("module", "row", "joint", "q"))
+    mine = [(r, j, len(q)) for m, r, j, q in zip(*cols) if m == 0]
+    # two actuators of five rows each, three set-points; logged with the first choices and after each
+    # of the five rewards that arrive before the end (the one sent at 9 s comes as the run stops)
+    assert sorted({(r, j) for r, j, _ in mine}) == [(r, j) for r in range(5) for j in range(2)]
+    assert len(mine) == 6 * 10 and {n for *_, n in mine} == {3}
+
+
+def test_mtran_gait_table_moves_both_joints_to_their_set_points():
+    from ussr.experiments.trial import build_model
+
+    spec = TrialSpec("t", "mtran-mini-walker", strategy="normal", seed=3, minutes=1.0, period=1.5,
+                     mode="table", q0=(0.0, 0.0, 1.0), alpha=0.0, epsilon=0.0)  # greedy on +30 degrees
+    with Simulation(build_model(spec), seed=3) as sim:
+        start = sim.joint_angles.copy()
+        sim.run(1.2)
+        moved = sim.joint_angles - start
+    assert moved.shape == (8,)  # four modules, two joints each
+    assert np.allclose(np.degrees(moved), 30.0, atol=3.0), np.degrees(moved)

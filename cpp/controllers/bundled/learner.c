@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT */
-/* learner: the paper's distributed learning controller for ATRON modules (Christensen, Schultz,
- * Stoy 2013). Every module runs it; all that a module knows comes through the SDK: its own joint
- * and the reward messages it receives.
+/* learner: the paper's distributed learning controller for ATRON and M-TRAN modules (Christensen,
+ * Schultz, Stoy 2013). Every module runs it; all that a module knows comes through the SDK: its own
+ * joints and the reward messages it receives. An M-TRAN module learns a gait table per actuator
+ * (Sect. 3.3: two independent tables, set-points -30,0,30 by default); action mode is ATRON's.
  *
  * Arguments (key=value):
  *   strategy=normal|accelerated|random   Algorithm 1, Algorithm 2, or random actions (default accelerated)
@@ -11,28 +12,32 @@
  *   mode=action|table                    action-based (default) or gait-table learning (Sect. 3.3)
  *   turn=full|continuous                 action mode: each rotation is a full turn per iteration
  *                                        ending at home (default), or continuous rotation
- *   period_ms=N rows=N setpoints=F,...   table mode: iteration length (7000), rows (5) and the
- *                                        set-points [deg] relative to the initial pose (-60,-30,0,30,60)
+ *   period_ms=N rows=N setpoints=F,...   table mode: iteration length (ATRON 7000, M-TRAN 1500), rows
+ *                                        (5) and the set-points [deg] relative to the initial pose
+ *                                        (ATRON -60,-30,0,30,60; M-TRAN -30,0,30)
  *   reward=radio|ir                      the reward arrives by radio to every module (default), or at
  *                                        one module and spreads over IR at 10 Hz (Sect. 5.3)
  *
  * Messages: reward 'R' u16 iteration f32 reward [m/s]; pause 'P'; learn (resume) 'L'; the IR state
  * beacon 'S' u8 learning u16 iteration f32 reward. Logs one line per iteration (per table row in
- * table mode): "it=K R=reward a=action q=Q0,Q1,..." */
+ * table mode; M-TRAN adds the actuator): "it=K R=reward [row=r [joint=j]] a=action q=Q0,Q1,..." */
 #include "ussr/learning.h"
 #include "ussr/atron.h"
+#include "ussr/mtran.h"
 #include "ussr/ussr.h"
 
 #define PI_F 3.14159265f
 #define MAX_ROWS 8
+#define MAX_JOINTS 2
 #define BEACON_MS 100
 
 enum { HOME_STOP = 0, RIGHT_ROTATE = 1, LEFT_ROTATE = 2, ACTIONS = 3 };
 
-static UssrLearner learners[MAX_ROWS];  /* action mode: learners[0]; table mode: one per row */
+/* action mode: learners[0]; table mode: one per actuator and row, learners[joint * rows + row] */
+static UssrLearner learners[MAX_JOINTS * MAX_ROWS];
 static float setpoints[USSR_LEARN_MAX_ACTIONS];
-static uint8_t rows = 1, n_choices = ACTIONS, table_mode = 0, ir_mode = 0, continuous = 0;
-static float home;                         /* initial joint angle [rad] */
+static uint8_t rows = 1, joints = 1, mtran = 0, n_choices = ACTIONS, table_mode = 0, ir_mode = 0, continuous = 0;
+static float home[MAX_JOINTS];             /* initial joint angles [rad] */
 static float plan[3];                      /* action mode: waypoints relative to home [rad] */
 static uint8_t plan_len = 0, plan_next = 0;
 static int8_t plan_dir = 0;
@@ -87,10 +92,10 @@ static float wrap(float a) {
 
 /* start an action-mode action: HomeStop, or a turn that ends at home */
 static void start_action(uint8_t a) {
-  float rel = wrap(atron_angle_rad() - home);
+  float rel = wrap(atron_angle_rad() - home[0]);
   plan_len = 0, plan_next = 0, plan_dir = 0;
   if (a == HOME_STOP) {
-    atron_rotate_to_rad(home, 0);
+    atron_rotate_to_rad(home[0], 0);
     return;
   }
   plan_dir = a == RIGHT_ROTATE ? -1 : 1;  /* right = clockwise = negative */
@@ -104,11 +109,11 @@ static void start_action(uint8_t a) {
   } else {
     plan[0] = 0.0f, plan[1] = PI_F, plan[2] = 0.0f, plan_len = 3;
   }
-  atron_rotate_to_rad(home + plan[0], plan_dir);
+  atron_rotate_to_rad(home[0] + plan[0], plan_dir);
   plan_next = 1;
 }
 
-static void log_learner(uint8_t row, const UssrLearner* l) {
+static void log_learner(uint8_t index, const UssrLearner* l) {
   char line[150];
   uint8_t i;
   UssrText t = ussr_text(line, sizeof line);
@@ -118,7 +123,11 @@ static void log_learner(uint8_t row, const UssrLearner* l) {
   ussr_text_float(&t, reward, 6);
   if (table_mode) {
     ussr_text_str(&t, " row=");
-    ussr_text_int(&t, row);
+    ussr_text_int(&t, index % rows);
+  }
+  if (mtran) {
+    ussr_text_str(&t, " joint=");
+    ussr_text_int(&t, index / rows);
   }
   ussr_text_str(&t, " a=");
   ussr_text_int(&t, l->current);
@@ -130,15 +139,35 @@ static void log_learner(uint8_t row, const UssrLearner* l) {
   ussr_log(line);
 }
 
-/* table mode: move to the set-point row r chose */
-static void apply_row(uint8_t r) { atron_rotate_to_rad(home + setpoints[learners[r].current] * (PI_F / 180.0f), 0); }
+/* move actuator j to angle [rad] (M-TRAN: within its limits) */
+static void actuate(uint8_t j, float angle) {
+  const float limit = (float)MTRAN_LIMIT_DEG * (PI_F / 180.0f);
+  if (!mtran) {
+    atron_rotate_to_rad(angle, 0);
+    return;
+  }
+  if (angle > limit) angle = limit;
+  if (angle < -limit) angle = -limit;
+  mtran_rotate_to_rad(j, angle);
+}
+
+static void go_home(void) {
+  uint8_t j;
+  for (j = 0; j < joints; ++j) actuate(j, home[j]);
+}
+
+/* table mode: each actuator to the set-point its learner of row r chose */
+static void apply_row(uint8_t r) {
+  uint8_t j;
+  for (j = 0; j < joints; ++j) actuate(j, home[j] + setpoints[learners[j * rows + r].current] * (PI_F / 180.0f));
+}
 
 static void beacon(void) {
   uint8_t msg[8], c;
   msg[0] = 'S', msg[1] = learning_state, msg[2] = (uint8_t)iteration, msg[3] = (uint8_t)(iteration >> 8);
   put_f32(msg + 4, reward);
   for (c = 0; c < ussr_connector_count(); ++c)
-    if (atron_is_nearby(c)) ussr_send(c, msg, sizeof msg);
+    if (mtran ? mtran_is_nearby(c) : atron_is_nearby(c)) ussr_send(c, msg, sizeof msg);
 }
 
 static uint8_t parse_strategy(void) {
@@ -151,35 +180,45 @@ static uint8_t parse_strategy(void) {
 
 int main(void) {
   float q0[USSR_LEARN_MAX_ACTIONS], alpha, epsilon;
-  uint8_t strategy, have_q0, r, row = 0;
+  uint8_t strategy, have_q0, r, row = 0, n_learners;
   uint32_t period, start, next_beacon;
   if (ussr_init() != USSR_OK) return 2;
-  home = atron_angle_rad();
+  mtran = ussr_family() == USSR_FAMILY_MTRAN;
+  joints = mtran ? MTRAN_JOINTS : 1;
+  for (r = 0; r < joints; ++r) home[r] = mtran ? mtran_angle_rad(r) : atron_angle_rad();
   if (ussr_arg_is("disabled", "1")) {
     /* stopped at home, deaf to rewards */
-    atron_rotate_to_rad(home, 0);
+    go_home();
     for (;;) ussr_delay(USSR_FOREVER);
   }
   strategy = parse_strategy();
   alpha = ussr_arg_float("alpha", 0.1f);
   epsilon = ussr_arg_float("epsilon", 0.2f);
   table_mode = ussr_arg_is("mode", "table");
+  if (mtran && !table_mode) {
+    /* M-TRAN's joints are limited: the paper learns gait tables for it (Sect. 6.5) */
+    if (ussr_arg_has("mode")) ussr_log("learner: M-TRAN learns gait tables, using mode=table");
+    table_mode = 1;
+  }
   ir_mode = ussr_arg_is("reward", "ir");
   continuous = ussr_arg_is("turn", "continuous");
-  period = (uint32_t)ussr_arg_int("period_ms", 7000);
+  period = (uint32_t)ussr_arg_int("period_ms", mtran ? 1500 : 7000);
   if (table_mode) {
-    static const float defaults[5] = {-60.0f, -30.0f, 0.0f, 30.0f, 60.0f};
+    static const float atron_points[5] = {-60.0f, -30.0f, 0.0f, 30.0f, 60.0f};
+    static const float mtran_points[3] = {-30.0f, 0.0f, 30.0f};
     rows = (uint8_t)ussr_arg_int("rows", 5);
     if (rows < 1 || rows > MAX_ROWS) rows = 5;
     n_choices = ussr_arg_floats("setpoints", setpoints, USSR_LEARN_MAX_ACTIONS);
     if (n_choices == 0)
-      for (n_choices = 0; n_choices < 5; ++n_choices) setpoints[n_choices] = defaults[n_choices];
+      for (n_choices = 0; n_choices < (mtran ? 3 : 5); ++n_choices)
+        setpoints[n_choices] = mtran ? mtran_points[n_choices] : atron_points[n_choices];
   }
+  n_learners = (uint8_t)(joints * rows);
   have_q0 = ussr_arg_floats("q0", q0, USSR_LEARN_MAX_ACTIONS) == n_choices;
-  for (r = 0; r < rows; ++r)
+  for (r = 0; r < n_learners; ++r)
     ussr_learn_init(&learners[r], n_choices, strategy, alpha, epsilon, have_q0 ? q0 : 0, ussr_random_u32);
   ussr_set_message_handler(on_message);
-  for (r = 0; r < rows; ++r) log_learner(r, &learners[r]);  /* it=0: the first choices */
+  for (r = 0; r < n_learners; ++r) log_learner(r, &learners[r]);  /* it=0: the first choices */
 
   start = ussr_time_ms();
   next_beacon = start + BEACON_MS;
@@ -191,7 +230,7 @@ int main(void) {
       /* a new reward: learn from the iteration that ended, start the next one */
       pending = 0;
       if (!paused) {
-        for (r = 0; r < rows; ++r) {
+        for (r = 0; r < n_learners; ++r) {
           ussr_learn_reward(&learners[r], reward, ussr_random_u32);
           log_learner(r, &learners[r]);
         }
@@ -202,7 +241,7 @@ int main(void) {
     }
     if (paused) {
       plan_len = 0;
-      atron_rotate_to_rad(home, 0);
+      go_home();
     } else if (resumed) {
       /* learning goes on: the iteration restarts with the action it had */
       resumed = 0, start = now, row = 0;
@@ -222,7 +261,7 @@ int main(void) {
     if (!table_mode && plan_next < plan_len) {
       /* on to the next waypoint once the last is reached (or the next reward comes) */
       if (atron_wait_idle(wake == USSR_FOREVER ? USSR_FOREVER : wake - now) == USSR_OK && !pending) {
-        atron_rotate_to_rad(home + plan[plan_next], plan_dir);
+        atron_rotate_to_rad(home[0] + plan[plan_next], plan_dir);
         ++plan_next;
       }
     } else {

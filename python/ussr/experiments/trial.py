@@ -24,7 +24,8 @@ from ..robots import load
 HOME_STOP, RIGHT_ROTATE, LEFT_ROTATE = 0, 1, 2
 ACTION_NAMES = ("HomeStop", "RightRotate", "LeftRotate")
 
-_LOG = re.compile(r"it=(\d+) R=(\S+)(?: row=(\d+))? a=(\d+) q=(\S+)")
+_LOG = re.compile(r"it=(?P<it>\d+) R=(?P<reward>\S+)(?: row=(?P<row>\d+))?(?: joint=(?P<joint>\d+))? "
+                  r"a=(?P<action>\d+) q=(?P<q>\S+)")
 
 
 @dataclass(frozen=True)
@@ -133,12 +134,13 @@ def run_trial(spec: TrialSpec) -> pa.Table:
     if faults:
         raise RuntimeError(f"trial {spec.key}: controller faults: {faults[:3]}")
     rewards = {k: (t, r) for k, t, r in sup.records}
-    cols = {c: [] for c in ("iteration", "time", "reward", "module", "name", "labels", "row", "action", "q")}
+    cols = {c: [] for c in ("iteration", "time", "reward", "module", "name", "labels", "row", "joint", "action",
+                            "q")}
     for module, text in logs:
         m = _LOG.match(text)
         if not m:
             continue
-        k = int(m.group(1))
+        k = int(m["it"])
         t, r = rewards.get(k, (0.0, 0.0))
         cols["iteration"].append(k)
         cols["time"].append(t)
@@ -146,12 +148,13 @@ def run_trial(spec: TrialSpec) -> pa.Table:
         cols["module"].append(module)
         cols["name"].append(names[module])
         cols["labels"].append(labels[module])
-        cols["row"].append(int(m.group(3) or 0))
-        cols["action"].append(int(m.group(4)))
-        cols["q"].append([float(x) for x in m.group(5).split(",")])
+        cols["row"].append(int(m["row"] or 0))
+        cols["joint"].append(int(m["joint"] or 0))
+        cols["action"].append(int(m["action"]))
+        cols["q"].append([float(x) for x in m["q"].split(",")])
     # the reward trace itself, one row per iteration with module -1, so disabled-only robots keep it
     for k, (t, r) in rewards.items():
-        for c, v in zip(cols, (k, t, r, -1, "", "", 0, -1, [])):
+        for c, v in zip(cols, (k, t, r, -1, "", "", 0, 0, -1, [])):
             cols[c].append(v)
     table = pa.table({
         "iteration": pa.array(cols["iteration"], pa.int32()),
@@ -161,6 +164,7 @@ def run_trial(spec: TrialSpec) -> pa.Table:
         "name": pa.array(cols["name"], pa.string()),
         "labels": pa.array(cols["labels"], pa.string()),
         "row": pa.array(cols["row"], pa.int8()),
+        "joint": pa.array(cols["joint"], pa.int8()),  # M-TRAN: the actuator whose table the row is
         "action": pa.array(cols["action"], pa.int8()),
         "q": pa.array(cols["q"], pa.list_(pa.float32())),
     })
