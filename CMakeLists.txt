@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.18)
-project(ussr VERSION 0.1.0 LANGUAGES C CXX)
+project(ussr VERSION 0.1.0 LANGUAGES C)
 
 option(USSR_BUILD_TESTS "Build the C++ tests (ctest)" ${PROJECT_IS_TOP_LEVEL})
 option(USSR_BUILD_PYTHON "Build the pybind11 extension ussr._core" OFF)
@@ -20,6 +20,13 @@ endif()
 
 include(cmake/warnings.cmake)
 
+# under an MCU toolchain file (cmake/toolchains/): the controller side only, as firmware
+if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(cpp/controllers)
+  return()
+endif()
+enable_language(CXX)
+
 # dependencies of the core: ODE (double precision, Debian libode-dev), Eigen, pugixml
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -28,6 +35,7 @@ find_package(pugixml REQUIRED)
 
 add_subdirectory(cpp/controllers)
 add_subdirectory(cpp/ussr)
+add_subdirectory(cpp/fil)
 
 if(SKBUILD OR USSR_BUILD_PYTHON)
   add_subdirectory(cpp/bindings)

@@ -14,6 +14,7 @@
 #include "ussr/model.h"
 #include "ussr/host.h"
 #include "ussr/module_types.h"
+#include "ussr/parameters.h"
 #include "ussr/world.h"
 
 namespace py = pybind11;
@@ -94,11 +95,12 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("name", &Material::name)
       .def_readwrite("friction", &Material::friction)
       .def_readwrite("bounce", &Material::bounce);
-  m.def("material_by_name", &material_by_name, py::arg("name"));
+  m.def("material_by_name", py::overload_cast<const std::string&>(&material_by_name), py::arg("name"));
   m.def("material_names", &material_names);
 
+  // configs start from the calibrated defaults (calibration/parameters/world.toml)
   py::class_<WorldConfig>(m, "WorldConfig")
-      .def(py::init<>())
+      .def(py::init([] { return default_parameters().world; }))
       .def_readwrite("dt", &WorldConfig::dt)
       .def_readwrite("solver_iterations", &WorldConfig::solver_iterations)
       .def_readwrite("erp", &WorldConfig::erp)
@@ -109,11 +111,12 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("linear_damping", &WorldConfig::linear_damping)
       .def_readwrite("angular_damping", &WorldConfig::angular_damping)
       .def_readwrite("max_contacts", &WorldConfig::max_contacts)
+      .def_readwrite("contact_surface_layer", &WorldConfig::contact_surface_layer)
       .def_readwrite("rigid", &WorldConfig::rigid)
       .def_readwrite("shape", &WorldConfig::shape);
 
   py::class_<CommConfig>(m, "CommConfig")
-      .def(py::init<>())
+      .def(py::init([] { return default_parameters().comm; }))
       .def_readwrite("ir_range", &CommConfig::ir_range)
       .def_readwrite("ir_cone_deg", &CommConfig::ir_cone_deg)
       .def_readwrite("baud", &CommConfig::baud)
@@ -123,6 +126,23 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("ir_loss", &CommConfig::ir_loss)
       .def_readwrite("radio_loss", &CommConfig::radio_loss)
       .def_readwrite("radio", &CommConfig::radio);
+
+  // the calibrated parameters, addressed by key ("atron.max_torque", ...)
+  py::class_<Parameters>(m, "Parameters")
+      .def(py::init([] { return default_parameters(); }))
+      .def_readwrite("world", &Parameters::world)
+      .def_readwrite("comm", &Parameters::comm)
+      .def_readonly("materials", &Parameters::materials)
+      .def_readonly("sources", &Parameters::sources)
+      .def("get", &Parameters::get, py::arg("key"))
+      .def("set", &Parameters::set, py::arg("key"), py::arg("value"))
+      .def("keys", &Parameters::keys)
+      .def("__repr__", [](const Parameters& p) { return cat("Parameters(", p.sources.size(), " sources)"); });
+  m.def("default_parameters", [] { return default_parameters(); });
+  m.def("embedded_parameter_files", &embedded_parameter_files);
+  m.def("parse_parameters", &parse_parameters, py::arg("text"), py::arg("name") = "<string>",
+        py::arg("base") = default_parameters());
+  m.def("load_parameters", &load_parameters, py::arg("path"), py::arg("base") = default_parameters());
 
   py::class_<Pose>(m, "Pose")
       .def(py::init<>())
@@ -168,6 +188,7 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<Model>(m, "Model")
       .def(py::init<>())
+      .def_readwrite("params", &Model::params)
       .def_readwrite("world", &Model::world)
       .def_readwrite("comm", &Model::comm)
       .def_readwrite("modules", &Model::modules)
@@ -214,6 +235,16 @@ PYBIND11_MODULE(_core, m) {
         return cat("Connection(", c.module_a, ":", c.connector_a, " - ", c.module_b, ":", c.connector_b, ")");
       });
 
+  py::class_<PartShape>(m, "PartShape")
+      .def_readonly("name", &PartShape::name)
+      .def_readonly("points", &PartShape::points)
+      .def_readonly("faces", &PartShape::faces);
+  py::class_<ConnectorGeometry>(m, "ConnectorGeometry")
+      .def_readonly("part", &ConnectorGeometry::part)
+      .def_readonly("pos", &ConnectorGeometry::pos)
+      .def_readonly("normal", &ConnectorGeometry::normal)
+      .def_readonly("male", &ConnectorGeometry::male);
+
   py::class_<World>(m, "World")
       .def(py::init<const Model&, std::uint64_t>(), py::arg("model"), py::arg("seed") = 0)
       .def_property_readonly("model", &World::model)
@@ -255,6 +286,33 @@ PYBIND11_MODULE(_core, m) {
       .def("connections", &World::connections)
       .def("connector_position", &World::connector_position, py::arg("m"), py::arg("c"))
       .def("connector_normal", &World::connector_normal, py::arg("m"), py::arg("c"))
+      .def("keep_frames", &World::keep_frames, py::arg("interval"))
+      .def("take_frames",
+           [](World& w) {
+             Frames f = w.take_frames();
+             const py::ssize_t n = static_cast<py::ssize_t>(f.time.size()), parts = w.num_parts_total();
+             auto array = [n](const std::vector<float>& v, std::vector<py::ssize_t> shape) {
+               shape.insert(shape.begin(), n);
+               py::array_t<float> a(shape);
+               std::copy(v.begin(), v.end(), a.mutable_data());
+               return a;
+             };
+             py::list changes;
+             for (const ConnectionChange& c : f.connection_changes)
+               changes.append(py::make_tuple(c.time, c.connected, c.connection.module_a, c.connection.connector_a,
+                                             c.connection.module_b, c.connection.connector_b));
+             py::dict d;
+             d["time"] = py::array_t<double>(n, f.time.data());
+             d["part_pos"] = array(f.part_pos, {parts, 3});
+             d["part_quat"] = array(f.part_quat, {parts, 4});
+             d["joint_angle"] = array(f.joint_angle, {static_cast<py::ssize_t>(w.num_joints_total())});
+             d["connection_changes"] = changes;
+             return d;
+           },
+           "The frames kept since the last call as numpy arrays (time, part_pos, part_quat, joint_angle) and "
+           "connection_changes, a list of (time, connected, module_a, connector_a, module_b, connector_b).")
+      .def("part_shape", &World::part_shape, py::arg("m"), py::arg("p"))
+      .def("connector_geometry", &World::connector_geometry, py::arg("m"), py::arg("c"))
       .def("proximity", &World::proximity, py::arg("m"), py::arg("c"), py::arg("range") = 0.3)
       .def("set_behaviour", &World::set_behaviour, py::arg("m"), py::arg("spec"))
       .def("state_hash", &World::state_hash)

@@ -9,9 +9,6 @@ option(USSR_INSTALL_CONTROLLERS "Install the controllers and SDK as in the wheel
 set(USSR_SDK_HEADERS include/ussr/ussr.h include/ussr/atron.h include/ussr/learning.h include/ussr/mtran.h)
 set(USSR_SDK_SOURCES protocol/protocol.c src/session.c src/args.c src/text.c src/random.c src/atron.c src/learning.c
     src/mtran.c)
-set(USSR_SDK_PORTABLE_SOURCES ${USSR_SDK_SOURCES})
-list(TRANSFORM USSR_SDK_PORTABLE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set(USSR_SDK_PORTABLE_SOURCES ${USSR_SDK_PORTABLE_SOURCES} CACHE INTERNAL "portable SDK sources, for MCU checks")
 set(USSR_C_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion -Wstrict-prototypes
     -Wmissing-prototypes -ffp-contract=off $<$<BOOL:${USSR_WARNINGS_AS_ERRORS}>:-Werror>)
 
@@ -21,6 +18,15 @@ function(ussr_c99 target)
                         POSITION_INDEPENDENT_CODE ON)
   target_compile_options(${target} PRIVATE ${USSR_C_WARNINGS})
 endfunction()
+
+# the bundled controllers that are firmware too (the others exist to test the host's fault handling)
+set(USSR_FIRMWARE_CONTROLLERS car walker snake idle learner)
+
+# under an MCU toolchain file (cmake/toolchains/), the firmware build instead
+if(CMAKE_CROSSCOMPILING)
+  include(backends/firmware.cmake)
+  return()
+endif()
 
 # the portable library
 add_library(ussr_controller STATIC ${USSR_SDK_SOURCES})
@@ -66,4 +72,12 @@ if(SKBUILD OR USSR_INSTALL_CONTROLLERS)
   install(FILES ${USSR_SDK_HEADERS} DESTINATION ussr/sdk/include/ussr)
   install(FILES protocol/protocol.h DESTINATION ussr/sdk/include)
   install(TARGETS ussr_controller_host ARCHIVE DESTINATION ussr/sdk/lib)
+  # for MCU builds (ussr compile-controller, firmware in the loop): the portable sources, the board
+  # layers with targets.json, and the sources of the firmware-capable bundled controllers
+  install(FILES ${USSR_SDK_SOURCES} src/sdk.h src/transport.h DESTINATION ussr/sdk/src)
+  install(DIRECTORY backends/board backends/atmega128 backends/cortex-m3 DESTINATION ussr/sdk/backends)
+  install(FILES backends/targets.json DESTINATION ussr/sdk)
+  list(TRANSFORM USSR_FIRMWARE_CONTROLLERS APPEND .c OUTPUT_VARIABLE firmware_sources)
+  list(TRANSFORM firmware_sources PREPEND bundled/)
+  install(FILES ${firmware_sources} DESTINATION ussr/controllers/src)
 endif()

@@ -13,9 +13,12 @@ from pathlib import Path
 from typing import Optional, Sequence
 
 from . import _core
+from .calibration.cli import add_calibrate_parser
 from .errors import ControllerError, Error
+from .firmware.cli import add_compile_parser
 from .robots import bundled_robots, find_description, generate
 from .sim import Simulation
+from .viewer.commands import add_subcommands as add_viewer_commands
 
 
 def _progress_bar(enabled: bool, after: float = 2.0):
@@ -56,8 +59,9 @@ class _EventPrinter:
 def run_description(description: str, duration: Optional[float], seed: Optional[int], progress: bool,
                     controllers: bool = True, extern: bool = False, strict: bool = False,
                     endpoint: Optional[str] = None, turn_timeout: float = 5.0, show_logs: bool = True,
-                    legs: Optional[int] = None) -> dict:
-    """Run a description headless and return the summary as a dict. `legs` sizes a generated millipede."""
+                    legs: Optional[int] = None, record: Optional[str] = None) -> dict:
+    """Run a description headless and return the summary as a dict. `legs` sizes a generated millipede;
+    `record` names a recording file to write (docs/recording.md)."""
     model = generate(description, legs=legs)  # None unless a generated robot ("millipede")
     path = find_description(description) if model is None else model.source
     if duration is not None and duration <= 0:
@@ -65,9 +69,12 @@ def run_description(description: str, duration: Optional[float], seed: Optional[
     printer = _EventPrinter(show_logs)
     source = path if model is None else model
     with Simulation(source, seed=seed, controllers=controllers, extern=extern, strict=strict,
-                    endpoint=endpoint, turn_timeout=turn_timeout, on_event=printer) as sim:
+                    endpoint=endpoint, turn_timeout=turn_timeout, on_event=printer, record=record) as sim:
         printer.names = [m.name for m in sim.modules]
-        return _run_and_summarise(sim, path, sim.model.duration if duration is None else duration, progress)
+        summary = _run_and_summarise(sim, path, sim.model.duration if duration is None else duration, progress)
+    if record is not None:
+        summary["recording"] = str(record)
+    return summary
 
 
 def _run_and_summarise(sim: Simulation, path, end: float, progress: bool) -> dict:
@@ -115,6 +122,8 @@ def _print_summary(s: dict) -> None:
         p = s["packets"]
         print(f"  {s['controllers']} controllers, {len(s['controller_faults'])} faults; packets sent {p['sent']}, "
               f"received {p['received']}, dropped {p['dropped']}")
+    if "recording" in s:
+        print(f"  recorded to {s['recording']} (replay: ussr view {s['recording']})")
 
 
 def _add_run_arguments(p: argparse.ArgumentParser) -> None:
@@ -134,13 +143,15 @@ def _add_run_arguments(p: argparse.ArgumentParser) -> None:
                    help="wall seconds a controller may take for one turn before it is killed (default 5)")
     p.add_argument("--legs", type=int, default=None,
                    help="legs of the generated robot 'millipede': 4 to 36 in steps of 4 (default 16)")
+    p.add_argument("--record", default=None, metavar="FILE",
+                   help="record the run (25 frames per simulated second) for 'ussr view' and 'ussr render'")
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
     summary = run_description(args.description, args.duration, args.seed, progress=not args.quiet,
                               controllers=not args.no_controllers, extern=args.extern, strict=args.strict,
                               endpoint=args.endpoint, turn_timeout=args.turn_timeout, show_logs=not args.quiet,
-                              legs=args.legs)
+                              legs=args.legs, record=args.record)
     if args.json:
         print(json.dumps(summary))
     else:
@@ -171,7 +182,7 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     command = "ussr " + " ".join(args.argv)
     specs = exp.specs(trials, minutes, args.seed, quick=args.quick)
     paths = run_trials(specs, out, workers=args.workers, progress=not args.no_progress, scheduler=args.scheduler,
-                       retries=args.retries)
+                       retries=args.retries, record=args.record_trials)
     summary = exp.analyse(out, paths, minutes, command)
     print(json.dumps({"experiment": exp.NAME, "out": str(out), "trials": len(paths), "summary": summary}))
     return 0 if len(paths) == len(specs) else 1
@@ -184,7 +195,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     specs = sweep.trial_specs()
     out = Path(args.out or f"results/{sweep.experiment}")
     paths, failed = sweeps.run(specs, out, scheduler=args.scheduler, workers=args.workers, retries=args.retries,
-                               progress=not args.no_progress, sweep=sweep.as_dict())
+                               progress=not args.no_progress, sweep=sweep.as_dict(), record=args.record_trials)
     (out / "report.md").write_text(sweeps.summarise(sweep, paths, failed, "ussr " + " ".join(args.argv)))
     print(json.dumps({"sweep": sweep.experiment, "out": str(out), "trials": len(specs), "done": len(paths),
                       "failed": len(failed)}))
@@ -198,6 +209,8 @@ def _add_backend_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--retries", type=int, default=2, help="reruns of a trial whose worker died (default: 2)")
     p.add_argument("--out", default=None, help="results directory (default: results/NAME)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--record-trials", action="store_true",
+                   help="record every trial into OUT/recordings/KEY.rec (for ussr view / render)")
 
 
 def _terminate(signum, frame):
@@ -242,10 +255,13 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p_exp.add_argument("--quick", action="store_true", help="the short version (CI)")
     _add_backend_arguments(p_exp)
     p_exp.set_defaults(fn=_cmd_experiment)
+    add_compile_parser(sub)
     p_sweep = sub.add_parser("sweep", help="run a grid of trial settings on Dask (see docs/sweeps.md)")
     p_sweep.add_argument("spec", help="sweep spec (TOML)")
     _add_backend_arguments(p_sweep)
     p_sweep.set_defaults(fn=_cmd_sweep)
+    add_viewer_commands(sub)  # view, render
+    add_calibrate_parser(sub)  # calibrate
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
     args.argv = argv

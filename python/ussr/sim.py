@@ -15,8 +15,9 @@ from typing import Callable, List, Optional, Union
 import numpy as np
 
 from . import _core
-from .controllers import resolve_controller
+from .controllers import controller_command
 from .errors import ControllerError, description_error
+from .recording import DEFAULT_FPS, Recorder
 from .robots import load
 
 Description = Union[str, "os.PathLike[str]", _core.Model]
@@ -132,6 +133,8 @@ class Simulation:
         turn_timeout: wall seconds a controller may take for one turn before it is killed as hung.
         hello_timeout: wall seconds to wait for every controller to connect.
         on_event: called with every controller event (logs, faults) as it is collected.
+        record: write a recording of the run to this file (see ussr.recording, docs/recording.md),
+            record_fps frames per simulated second; the file is written by close().
 
     Example:
         >>> with Simulation("two-wheeler", seed=1) as sim:
@@ -142,7 +145,8 @@ class Simulation:
     def __init__(self, description: Description, seed: Optional[int] = None, *, controllers: bool = True,
                  extern: bool = False, strict: bool = False, endpoint: Optional[str] = None,
                  turn_timeout: float = 5.0, hello_timeout: Optional[float] = None,
-                 on_event: Optional[Callable[[_core.HostEvent], None]] = None):
+                 on_event: Optional[Callable[[_core.HostEvent], None]] = None,
+                 record: Optional[Union[str, "os.PathLike[str]"]] = None, record_fps: float = DEFAULT_FPS):
         self.model = description if isinstance(description, _core.Model) else load(description)
         self.world = _core.World(self.model, self.model.seed if seed is None else int(seed))
         self.modules = [ModuleHandle(self.world, i, self) for i in range(self.world.num_modules())]
@@ -152,10 +156,17 @@ class Simulation:
         self._periodic: List[_Periodic] = []
         self._tmpdir: Optional[str] = None
         self._finalizer = None
+        self.recorder: Optional[Recorder] = None
         wanted = [m for m in self.modules if m.controller] if controllers else []
         if wanted:
             self._start_controllers(wanted, extern, strict, endpoint, turn_timeout,
                                     hello_timeout if hello_timeout is not None else (300.0 if extern else 10.0))
+        if record is not None:
+            try:
+                self.record(record, record_fps)
+            except BaseException:
+                self.close()
+                raise
 
     # ---- controllers ----------------------------------------------------------------------
 
@@ -167,7 +178,7 @@ class Simulation:
             base = os.path.dirname(self.model.source) or "."
             for m in wanted:
                 try:
-                    programs[m.index] = resolve_controller(m.controller, base)
+                    programs[m.index] = controller_command(m.controller, base, self.dt)
                 except ControllerError as e:
                     where = self.model.modules[m.index].where
                     raise description_error(where.file or self.model.source, where.line,
@@ -190,7 +201,7 @@ class Simulation:
                 if extern:
                     self.host.expect(m.index, args)
                 else:
-                    self.host.launch(m.index, [str(programs[m.index])], args)
+                    self.host.launch(m.index, programs[m.index], args)
             if extern:
                 names = ", ".join(f"{m.index}={m.name}" for m in wanted)
                 print(f"ussr: waiting for {len(wanted)} external controllers on {self.host.endpoint} "
@@ -231,11 +242,15 @@ class Simulation:
                 self._on_event(e)
 
     def close(self) -> None:
-        """Stop the controller processes and remove the socket (idempotent)."""
-        if self._finalizer is not None:
-            self._finalizer()
-            self._finalizer = None
-        self._remove_tmpdir()
+        """Write the recording, if any, stop the controller processes and remove the socket (idempotent)."""
+        try:
+            if self.recorder is not None:
+                self.recorder.close()
+        finally:
+            if self._finalizer is not None:
+                self._finalizer()
+                self._finalizer = None
+            self._remove_tmpdir()
 
     @property
     def logs(self) -> List[_core.HostEvent]:
@@ -259,11 +274,25 @@ class Simulation:
             raise ControllerError("this simulation has no controllers to send to")
         self.host.send_to(int(module), bytes(data))
 
-    def every(self, period: float, fn: Callable[["Simulation"], None]) -> None:
-        """Call fn(sim) every period [s] of simulated time from now on, between physics steps."""
+    def every(self, period: float, fn: Callable[["Simulation"], None]) -> Callable[[], None]:
+        """Call fn(sim) every period [s] of simulated time from now on, between physics steps.
+        Returns a function that stops the calls."""
         if not period > 0:
             raise ValueError(f"period must be positive, got {period}")
-        self._periodic.append(_Periodic(float(period), fn, self.time + float(period)))
+        p = _Periodic(float(period), fn, self.time + float(period))
+        self._periodic.append(p)
+
+        def cancel() -> None:
+            self._periodic = [q for q in self._periodic if q is not p]
+        return cancel
+
+    def record(self, path: Union[str, "os.PathLike[str]"], fps: float = DEFAULT_FPS) -> Recorder:
+        """Record the run from now on into `path` at `fps` frames per simulated second (docs/recording.md);
+        close() writes the file. One recording at a time."""
+        if self.recorder is not None and not self.recorder.closed:
+            raise ValueError(f"this simulation is already recording to {self.recorder.path}")
+        self.recorder = Recorder(self, path, fps)
+        return self.recorder
 
     # ---- lifetime and stepping ------------------------------------------------------------
 
@@ -332,6 +361,8 @@ class Simulation:
 
     def reset(self, seed: Optional[int] = None) -> None:
         """Rebuild the initial state (same seed unless given)."""
+        if self.recorder is not None and not self.recorder.closed:
+            raise ValueError(f"reset() while recording to {self.recorder.path}: close the recording first")
         self.world.reset(self.world.seed if seed is None else int(seed))
 
     @property

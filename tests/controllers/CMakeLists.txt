@@ -49,17 +49,23 @@ add_test(NAME sdk_user_build
                  -I${USSR_SDK_BUILD_DIR}/include -L${USSR_SDK_BUILD_DIR}/lib -lussr_controller_host
                  -o ${CMAKE_CURRENT_BINARY_DIR}/user_controller)
 
-# the portable core and the bundled controllers compile and link for the ATRON's MCU (ATmega128),
-# with a stub transport, if avr-gcc is installed
-find_program(USSR_AVR_GCC avr-gcc)
-if(USSR_AVR_GCC)
-  set(sdk ${PROJECT_SOURCE_DIR}/cpp/controllers)
-  foreach(name car walker snake idle learner)
-    add_test(NAME sdk_avr_${name}
-             COMMAND ${USSR_AVR_GCC} -mmcu=atmega128 -Os -std=c99 -Wall -Wextra -Wpedantic -Wshadow
-                     -Wdouble-promotion -Werror -DUSSR_DIAGNOSTICS=0 -ffunction-sections -fdata-sections
-                     -Wl,--gc-sections -I${sdk}/protocol -I${sdk}/include -I${sdk}/src
-                     ${USSR_SDK_PORTABLE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/avr_stub_transport.c
-                     ${sdk}/bundled/${name}.c -o ${CMAKE_CURRENT_BINARY_DIR}/${name}.avr.elf)
-  endforeach()
-endif()
+# the SDK, the board layers and the firmware-capable bundled controllers build as firmware with
+# each MCU toolchain file whose compiler is installed: a configure and a build of their own, which
+# also fails if a controller does not fit its part (backends/check_size.cmake)
+foreach(pair "atmega128;avr-atmega128;avr-gcc" "cortex-m3;arm-cortex-m3;arm-none-eabi-gcc")
+  list(GET pair 0 target)
+  list(GET pair 1 toolchain)
+  list(GET pair 2 cc)
+  find_program(USSR_CC_${toolchain} ${cc})
+  if(NOT USSR_CC_${toolchain})
+    continue()
+  endif()
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/firmware-${target})
+  add_test(NAME firmware_configure_${target}
+           COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${dir} -G ${CMAKE_GENERATOR}
+                   -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/toolchains/${toolchain}.cmake
+                   -DUSSR_WARNINGS_AS_ERRORS=ON)
+  add_test(NAME firmware_build_${target} COMMAND ${CMAKE_COMMAND} --build ${dir})
+  set_tests_properties(firmware_configure_${target} PROPERTIES FIXTURES_SETUP firmware_${target})
+  set_tests_properties(firmware_build_${target} PROPERTIES FIXTURES_REQUIRED firmware_${target})
+endforeach()

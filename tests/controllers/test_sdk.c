@@ -44,6 +44,14 @@ static void test_text(void) {
   ussr_text_str(&t, " ");
   ussr_text_float(&t, 7.0f, 0);
   CHECK(strcmp(buf, "-1.3 3.000 7") == 0 || strcmp(buf, "-1.2 3.000 7") == 0);
+  /* fractions keep their leading zeros, integers have none */
+  t = ussr_text(buf, sizeof buf);
+  ussr_text_float(&t, 0.004659f, 6);
+  ussr_text_str(&t, " ");
+  ussr_text_int(&t, 0);
+  ussr_text_str(&t, " ");
+  ussr_text_int(&t, 1000000007);
+  CHECK(strcmp(buf, "0.004659 0 1000000007") == 0);
   /* full buffers cut and stay terminated */
   t = ussr_text(small, sizeof small);
   ussr_text_str(&t, "abcdefgh");

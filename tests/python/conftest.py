@@ -14,9 +14,9 @@ def data_dir() -> Path:
     return DATA
 
 
-def run_cli(*args: str, cwd=None) -> subprocess.CompletedProcess:
-    """Run the installed CLI (python -m ussr.cli) in a subprocess."""
-    env = dict(os.environ, PYTHONWARNINGS="error")
+def run_cli(*args: str, cwd=None, env=None) -> subprocess.CompletedProcess:
+    """Run the installed CLI (python -m ussr.cli) in a subprocess, with `env` added to the environment."""
+    env = dict(os.environ, PYTHONWARNINGS="error", **(env or {}))
     return subprocess.run([sys.executable, "-m", "ussr.cli", *args], capture_output=True, text=True,
                           cwd=cwd, env=env, timeout=300)
 

@@ -186,3 +186,13 @@ def test_an_interrupted_sweep_resumes_with_only_what_is_missing(tmp_path):
     assert r.returncode == 0, r.stderr
     after = {p.name: p.stat().st_mtime_ns for p in (out / "trials").glob("*.parquet")}
     assert len(after) == 4 and all(after[n] == m for n, m in first.items())
+
+
+def test_trials_can_be_recorded_for_the_viewer(tmp_path):
+    from ussr.recording import load_recording
+
+    spec = TrialSpec("rec", "two-wheeler", seed=1, minutes=0.1, period=1.5)
+    paths, failed = sweeps.run([spec], tmp_path, workers=1, progress=False, record=True)
+    assert not failed and len(paths) == 1
+    rec = load_recording(tmp_path / "recordings" / f"{spec.key}.rec")
+    assert rec.frames == 6 * 25 + 1   # 6 simulated seconds at 25 frames per second, both ends

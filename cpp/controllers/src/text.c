@@ -21,18 +21,25 @@ void ussr_text_str(UssrText* t, const char* s) {
   while (*s) put(t, *s++);
 }
 
-/* the decimal digits of u */
-static void put_unsigned(UssrText* t, uint32_t u) {
-  char digits[10];
-  uint8_t n = 0;
-  do digits[n++] = (char)('0' + u % 10u), u /= 10u;
-  while (u);
-  while (n) put(t, digits[--n]);
+/* ten_to[k] = 10^k */
+static const uint32_t ten_to[10] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u, 10000000u,
+                                    100000000u, 1000000000u};
+
+/* the decimal digits of u, at least min_digits of them (zero-padded); by subtracting powers of
+ * ten, as an 8-bit MCU has no divider (a 32-bit division costs about 600 cycles on an AVR) */
+static void put_decimal(UssrText* t, uint32_t u, uint8_t min_digits) {
+  uint8_t i, started = 0;
+  for (i = 9; i > 0; --i) {
+    char d = '0';
+    while (u >= ten_to[i]) u -= ten_to[i], ++d;
+    if (d != '0' || started || i < min_digits) put(t, d), started = 1;
+  }
+  put(t, (char)('0' + u));
 }
 
 void ussr_text_int(UssrText* t, int32_t v) {
   if (v < 0) put(t, '-');
-  put_unsigned(t, v < 0 ? 0u - (uint32_t)v : (uint32_t)v);
+  put_decimal(t, v < 0 ? 0u - (uint32_t)v : (uint32_t)v, 0);
 }
 
 void ussr_text_hex(UssrText* t, uint32_t v, uint8_t digits) {
@@ -45,8 +52,7 @@ void ussr_text_hex(UssrText* t, uint32_t v, uint8_t digits) {
 }
 
 void ussr_text_float(UssrText* t, float v, uint8_t decimals) {
-  uint32_t scale = 1, whole, frac;
-  uint8_t i;
+  uint32_t scale, whole, frac;
   if (v != v) {
     ussr_text_str(t, "nan");
     return;
@@ -57,13 +63,13 @@ void ussr_text_float(UssrText* t, float v, uint8_t decimals) {
     return;
   }
   if (decimals > 6) decimals = 6;
-  for (i = 0; i < decimals; ++i) scale *= 10u;
+  scale = ten_to[decimals];
   /* the whole part is exact; round the fraction and carry */
   whole = (uint32_t)v;
   frac = (uint32_t)((v - (float)whole) * (float)scale + 0.5f);
   if (frac >= scale) frac -= scale, ++whole;
-  put_unsigned(t, whole);
+  put_decimal(t, whole, 0);
   if (!decimals) return;
   put(t, '.');
-  for (scale /= 10u; scale; scale /= 10u) put(t, (char)('0' + frac / scale % 10u));
+  put_decimal(t, frac, decimals);
 }

@@ -3,6 +3,7 @@
 #include "ussr/description.h"
 
 #include <algorithm>
+#include <fstream>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -35,7 +36,7 @@ double num_attr(const XmlSource& src, const pugi::xml_node& n, const char* name)
   return parse_number(src, n, cat("<", n.name(), "> ", name), attr(n, name));
 }
 
-void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w) {
+void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w, const Parameters& params) {
   check_attributes(src, n, {"dt", "gravity", "erp", "cfm", "solver_iterations", "ground", "friction",
                             "module_friction", "linear_damping", "angular_damping", "max_contacts", "rigid",
                             "collision"});
@@ -46,7 +47,7 @@ void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w) {
   if (has_attr(n, "solver_iterations")) w.solver_iterations = static_cast<int>(num_attr(src, n, "solver_iterations"));
   if (has_attr(n, "ground")) {
     try {
-      w.ground = material_by_name(attr(n, "ground"));
+      w.ground = material_by_name(attr(n, "ground"), params.materials);
     } catch (const std::invalid_argument& e) {
       src.fail(n, e.what());
     }
@@ -243,7 +244,7 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
       const ModuleDef& m = model.modules[i];
       double r = 0;
       try {
-        r = rest_depth(build_module_spec(parse_module_type(m.type)), m);
+        r = rest_depth(build_module_spec(parse_module_type(m.type, m.legacy_type, model.params)), m);
       } catch (const std::invalid_argument&) {
         // reported with its line by validate
       }
@@ -259,14 +260,28 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
   check_attributes(src, root, {"version", "name"});
   if (has_attr(root, "version") && attr(root, "version") != "1")
     src.fail(root, cat("unsupported description version '", attr(root, "version"), "' (this ussr reads version 1)"));
-  bool have_world = false, have_run = false, have_comm = false;
+  bool have_world = false, have_run = false, have_comm = false, have_robot = false, have_params = false;
   for (auto n : root.children()) {
     if (n.type() != pugi::node_element) continue;
     std::string tag = n.name();
-    if (tag == "world") {
+    if (tag == "parameters") {
+      // a parameter file overlaid on the calibrated ones; first, since the world, comm and module
+      // types are built from it
+      if (have_params) src.fail(n, "more than one <parameters>");
+      if (have_world || have_comm || have_robot) src.fail(n, "<parameters> must come before <world>, <comm> and <robot>");
+      have_params = true;
+      check_attributes(src, n, {"file"});
+      std::string file = attr(n, "file");
+      if (file.empty()) src.fail(n, "<parameters> needs file=\"PATH.toml\"");
+      std::string path = file[0] == '/' ? file : src.base_dir + "/" + file;
+      if (!std::ifstream(path)) src.fail(n, cat("<parameters> file '", file, "': cannot open ", path));
+      model.params = load_parameters(path, model.params);
+      model.world = model.params.world;
+      model.comm = model.params.comm;
+    } else if (tag == "world") {
       if (have_world) src.fail(n, "more than one <world>");
       have_world = true;
-      read_world(src, n, model.world);
+      read_world(src, n, model.world, model.params);
     } else if (tag == "run") {
       if (have_run) src.fail(n, "more than one <run>");
       have_run = true;
@@ -278,13 +293,14 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
         model.seed = static_cast<std::uint64_t>(s);
       }
     } else if (tag == "robot") {
+      have_robot = true;
       read_robot(src, n, model);
     } else if (tag == "comm") {
       if (have_comm) src.fail(n, "more than one <comm>");
       have_comm = true;
       read_comm(src, n, model.comm);
     } else {
-      src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <world>, <comm>, <run> or <robot>)"));
+      src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <parameters>, <world>, <comm>, <run> or <robot>)"));
     }
   }
   if (model.modules.empty()) src.fail(root, "the description has no <robot> with modules");

@@ -83,7 +83,7 @@ void validate(const Model& model) {
     if (m.name.empty()) fail(model, m.where, "a module has an empty name");
     if (!names.insert(m.name).second) fail(model, m.where, cat("duplicate module name '", m.name, "'"));
     try {
-      specs.push_back(build_module_spec(parse_module_type(m.type, m.legacy_type)));
+      specs.push_back(build_module_spec(parse_module_type(m.type, m.legacy_type, model.params)));
       parse_behaviour(m.behaviour);
     } catch (const std::invalid_argument& e) {
       fail(model, m.where, cat("module '", m.name, "': ", e.what()));

@@ -84,7 +84,7 @@ ModuleSpec atron_spec(const ModuleType& type) {
   }
   s.joints.push_back(j);
   // connectors 0-3 north, 4-7 south at 45 degrees latitude, azimuth 45 + k*90; even = male
-  const double c = 0.04;  // half the lattice unit: connectors of neighbours coincide
+  const double c = kAtronUnit / 2;  // half the lattice unit (lattice structure, not calibrated): neighbours' connectors coincide
   const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
   for (int i = 0; i < 8; ++i) {
     ConnectorSpec k;
@@ -99,6 +99,7 @@ ModuleSpec atron_spec(const ModuleType& type) {
   s.rest_on_radius = true;
   s.connect_time = a.connect_time, s.disconnect_time = a.disconnect_time, s.connect_distance = a.connect_distance;
   s.align_force = a.align_force, s.align_capture = a.align_capture, s.align_tolerance = a.align_tolerance;
+  s.align_depth = a.align_depth;
   return s;
 }
 
@@ -233,6 +234,7 @@ ModuleSpec mtran_spec(const ModuleType& type) {
   s.min_centre_distance = 0.9 * p.size;
   s.connect_time = p.connect_time, s.disconnect_time = p.disconnect_time, s.connect_distance = p.connect_distance;
   s.align_force = p.align_force, s.align_capture = p.align_capture, s.align_tolerance = p.align_tolerance;
+  s.align_depth = p.align_depth;
   return s;
 }
 

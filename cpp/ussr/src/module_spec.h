@@ -62,8 +62,8 @@ struct ModuleSpec {
   double min_centre_distance = 0.1;  // closer overlap points of two modules overlap [m]
   std::vector<Eigen::Vector3d> overlap_points{Eigen::Vector3d::Zero()};  // module frame [m]
   bool rest_on_radius = false;       // rest on the ground by the ATRON rule (centre one radius up)
-  double connect_time = 3, disconnect_time = 2, connect_distance = 0.03;
-  double align_force = 10, align_capture = 0.02, align_tolerance = 0.01;
+  double connect_time = 0, disconnect_time = 0, connect_distance = 0;
+  double align_force = 0, align_capture = 0, align_tolerance = 0, align_depth = 0;  // from the type's parameters
 };
 
 /// Build the spec of a parsed module type.

@@ -7,6 +7,7 @@
 
 #include "ussr/config.h"
 #include "ussr/error.h"
+#include "ussr/parameters.h"
 
 namespace ussr {
 
@@ -24,6 +25,8 @@ bool has(const std::vector<std::string>& v, const char* w) {
 }
 }  // namespace
 
+const std::vector<std::string>& atron_variant_words() { return kAtronWords; }
+
 std::vector<std::string> known_module_types() {
   std::vector<std::string> out{"ATRON"};
   for (const auto& w : kAtronWords) out.push_back("ATRON " + w);
@@ -32,6 +35,10 @@ std::vector<std::string> known_module_types() {
 }
 
 ModuleType parse_module_type(const std::string& text, bool legacy) {
+  return parse_module_type(text, legacy, default_parameters());
+}
+
+ModuleType parse_module_type(const std::string& text, bool legacy, const Parameters& params) {
   std::istringstream in(text);
   std::vector<std::string> words;
   for (std::string w; in >> w;) words.push_back(w);
@@ -42,6 +49,8 @@ ModuleType parse_module_type(const std::string& text, bool legacy) {
                     "'; known types: ATRON, MTRAN; ATRON variant words: ", join(kAtronWords, ", "));
   ModuleType t;
   t.text = text;
+  t.atron = params.atron;
+  t.mtran = params.mtran;
   if (family == "MTRAN") {
     // M-TRAN III has no variants (legacy ";key=value" properties are dropped)
     t.kind = ModuleKind::mtran;
@@ -60,47 +69,34 @@ ModuleType parse_module_type(const std::string& text, bool legacy) {
                       "'; known words: ", join(kAtronWords, ", "));
     t.words.push_back(w);
   }
-  AtronParams& p = t.atron;
-  // motor variants, USSR precedence super > realistic > gentle > plain (ussr-facts 2.4)
+  // the variant words' fields from the parameters: one motor word by USSR precedence
+  // super > realistic > gentle > plain (ussr-facts 2.4), then smooth, rubberRing, limited
+  auto apply = [&](const char* word) {
+    for (const auto& v : params.atron_variants)
+      if (v.word == word) apply_atron_variant(t.atron, v);
+  };
   bool plain = has(t.words, "plain") || (legacy && !has(t.words, "super") && !has(t.words, "realistic") &&
                                           !has(t.words, "gentle"));
-  if (has(t.words, "super")) {
-    p.max_torque = 500.0, p.max_speed = 2.0, p.brake_torque = 500.0;
-  } else if (has(t.words, "realistic")) {
-    // defaults of AtronParams are the realistic model
-  } else if (has(t.words, "gentle")) {
-    p.max_torque = 1.0, p.brake_torque = 1.0;
-  } else if (plain) {
-    p.max_torque = 500.0, p.max_speed = 4.0, p.brake_torque = 500.0;
-  }
-  if (has(t.words, "smooth")) {
-    // glass surface and the smaller mesh radius (0.9 instead of 0.935)
-    p.friction_scale = 0.1;
-    p.ring_scale = p.south_scale = 0.9 / 0.935;
-  }
-  if (has(t.words, "rubberRing")) p.ring_scale = 1.05, p.south_scale = 0.95;
-  // joint stops +-90 degrees around the initial angle (paper Sect. 5.2: gait tables of such modules)
-  if (has(t.words, "limited")) p.limit_deg = 90.0;
+  for (const char* motor : {"super", "realistic", "gentle"})
+    if (has(t.words, motor)) {
+      apply(motor);
+      plain = false;
+      break;
+    }
+  if (plain) apply("plain");
+  for (const char* word : {"smooth", "rubberRing", "limited"})
+    if (has(t.words, word)) apply(word);
   t.radio = has(t.words, "radio");
   t.half_duplex = has(t.words, "halfDuplex");
   return t;
 }
 
-Material material_by_name(const std::string& name) {
-  // ATRON-versus-plane friction: USSR overrides rubber to mu 1; other entries from the jME table
-  struct Entry { const char* name; double mu, bounce; };
-  static const Entry table[] = {{"rubber", 1.0, 0.01}, {"concrete", 1.0, 0.01}, {"wood", 0.65, 0.01},
-                                {"ice", 0.002, 0.01},  {"glass", 0.1, 0.01},    {"iron", 0.5, 0.01},
-                                {"granite", 0.3, 0.01}, {"default", 1.0, 0.01}};
-  std::string low = name;
-  std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return std::tolower(c); });
-  for (const auto& e : table)
-    if (low == e.name) return Material{e.name, e.mu, e.bounce};
-  throw std::invalid_argument(cat("unknown ground material '", name, "'; known: ", join(material_names(), ", ")));
-}
+Material material_by_name(const std::string& name) { return material_by_name(name, default_parameters().materials); }
 
 std::vector<std::string> material_names() {
-  return {"rubber", "concrete", "wood", "ice", "glass", "iron", "granite", "default"};
+  std::vector<std::string> out;
+  for (const auto& m : default_parameters().materials) out.push_back(m.name);
+  return out;
 }
 
 }  // namespace ussr

@@ -73,6 +73,7 @@ void World::Impl::build(std::uint64_t s) {
   seed = s;
   time = 0;
   stats = WorldStats{};
+  frame_interval = 0, frames = Frames{};
   broken = false;
   rand_state = static_cast<unsigned long>(s ^ (s >> 32));
   const WorldConfig& wc = model.world;
@@ -84,7 +85,7 @@ void World::Impl::build(std::uint64_t s) {
   dWorldSetQuickStepNumIterations(world, wc.solver_iterations);
   dWorldSetLinearDamping(world, wc.linear_damping);
   dWorldSetAngularDamping(world, wc.angular_damping);
-  dWorldSetContactSurfaceLayer(world, 0.001);
+  dWorldSetContactSurfaceLayer(world, wc.contact_surface_layer);
   space = dHashSpaceCreate(nullptr);
   contacts = dJointGroupCreate(0);
   ground = dCreatePlane(space, 0, 0, 1, 0);
@@ -96,7 +97,7 @@ void World::Impl::build(std::uint64_t s) {
   for (int m = 0; m < nm; ++m) {
     const ModuleDef& def = model.modules[m];
     ModuleRt& mod = modules[m];
-    mod.spec = build_module_spec(parse_module_type(def.type, def.legacy_type));
+    mod.spec = build_module_spec(parse_module_type(def.type, def.legacy_type, model.params));
     // ranges given around the initial angle (ATRON limited) become absolute
     for (size_t j = 0; j < mod.spec.joints.size(); ++j) {
       JointSpec& js = mod.spec.joints[j];
@@ -566,7 +567,10 @@ void World::Impl::apply_motors() {
         if (jr.dir == Direction::negative && err > 0 && err > 0.2 * M_PI) err -= 2 * M_PI;
       }
       double turns = err / (2 * M_PI);
-      if (std::abs(turns) < js.hold_threshold) {
+      // arrived: from then on the holding servo keeps the target (re-engaging the move with its
+      // braking rule under load made a chain held out horizontally chatter and sag by up to 14
+      // degrees; docs/calibration.md, target hold_horizontal)
+      if (!jr.active || std::abs(turns) < js.hold_threshold) {
         if (js.rigid_when_held && jr.active) recluster_pending = true;
         jr.active = false;
       } else {
@@ -661,9 +665,9 @@ std::pair<int, int> World::Impl::nearest_partner(int m, int c) const {
   return best;
 }
 
-// two point pairs per connector pair: the connector points, and points 2 cm inside along the normals
+// two point pairs per connector pair: the connector points, and points align_depth inside along the normals
 void World::Impl::alignment_points(int m, int c, int o, int k, Vector3d (&a)[2], Vector3d (&b)[2]) const {
-  const double d = 0.02;
+  const double d = modules[m].spec.align_depth;
   a[0] = connector_world(m, c), b[0] = connector_world(o, k);
   a[1] = a[0] - d * connector_normal_world(m, c);
   b[1] = b[0] + d * connector_normal_world(o, k);
@@ -749,7 +753,10 @@ void World::step(int n) {
   // each world keeps its own copy of ODE's global random state (QuickStep reorders with it)
   dRandSetSeed(impl_->rand_state);
   try {
-    for (int i = 0; i < n; ++i) impl_->step_once(*this);
+    for (int i = 0; i < n; ++i) {
+      impl_->step_once(*this);
+      if (impl_->frame_interval > 0 && impl_->stats.steps >= impl_->next_frame_step) impl_->keep_frame();
+    }
   } catch (...) {
     impl_->broken = true;
     impl_->rand_state = dRandGetSeed();
@@ -961,6 +968,19 @@ Eigen::Vector3d World::connector_position(int m, int c) const {
 Eigen::Vector3d World::connector_normal(int m, int c) const {
   USSR_CHECK_INDEX(c, num_connectors(m), "connector");
   return impl_->connector_normal_world(m, c);
+}
+
+PartShape World::part_shape(int m, int p) const {
+  USSR_CHECK_INDEX(p, num_parts(m), "part");
+  const PartSpec& part = impl_->modules[m].spec.parts[p];
+  return PartShape{part.name, part.shape.points, part.shape.faces};
+}
+
+ConnectorGeometry World::connector_geometry(int m, int c) const {
+  USSR_CHECK_INDEX(c, num_connectors(m), "connector");
+  // part frames coincide with the module frame at joint angle 0, where the spec gives connectors
+  const ConnectorSpec& k = impl_->modules[m].spec.connectors[c];
+  return ConnectorGeometry{k.part, k.pos, k.normal, k.male};
 }
 
 namespace {

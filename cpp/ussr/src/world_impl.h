@@ -100,6 +100,13 @@ struct World::Impl {
 
   std::vector<double> view_part_pos, view_part_quat, view_module_pos, view_joint_angle;
 
+  // frames kept for recordings (frames.cpp)
+  int frame_interval = 0;               // steps between frames, 0: none
+  std::int64_t next_frame_step = 0;
+  Frames frames;
+  std::vector<Connection> frame_links;  // latches at the last frame
+  int frame_latch_changes = 0;          // stats.connects + stats.disconnects at the last frame
+
   void build(std::uint64_t seed);
   void destroy();
   void make_geom(PartRt& part);
@@ -126,6 +133,7 @@ struct World::Impl {
 
   void refresh_poses();
   void refresh_views();
+  void keep_frame();
   void apply_behaviours(World& w);
   void apply_motors();
   void update_connectors();

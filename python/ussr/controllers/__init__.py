@@ -7,7 +7,9 @@ A module's ``controller`` attribute names one of:
 - a path to an executable built against the SDK;
 - a path to a ``.c`` file, compiled with the host C compiler against the installed SDK and cached
   under ``$XDG_CACHE_HOME/ussr/controllers`` (``~/.cache`` by default), keyed by the source, the SDK
-  and the compiler, so an edit recompiles and nothing else does.
+  and the compiler, so an edit recompiles and nothing else does;
+- ``fil:`` and one of the above (a bundled name, a ``.c`` file, or an AVR ``.elf``): the controller's
+  ATmega128 firmware on a simulated MCU, firmware in the loop (``ussr.firmware.fil``).
 
 Relative paths are relative to the description file's directory.
 """
@@ -28,7 +30,10 @@ PACKAGE_DIR = Path(__file__).resolve().parent
 BIN_DIR = PACKAGE_DIR / "bin"
 SDK_DIR = PACKAGE_DIR.parent / "sdk"
 
-__all__ = ["BIN_DIR", "SDK_DIR", "bundled_controllers", "compile_controller", "resolve_controller"]
+HOST_CFLAGS = ("-std=c99", "-O2", "-Wall", "-Wextra")
+
+__all__ = ["BIN_DIR", "SDK_DIR", "bundled_controllers", "compile_controller", "controller_command",
+           "resolve_controller"]
 
 
 def bundled_controllers() -> dict[str, Path]:
@@ -60,7 +65,7 @@ def compile_controller(source: Path, cache: Optional[Path] = None) -> Path:
     if not lib.is_file():
         raise ControllerError(f"the controller SDK is not installed ({lib} is missing); reinstall ussr")
     cc = _compiler()
-    flags = ["-std=c99", "-O2", "-Wall", "-Wextra"]
+    flags = list(HOST_CFLAGS)
     key = hashlib.sha256()
     key.update(source.read_bytes())
     key.update(lib.read_bytes())
@@ -103,3 +108,13 @@ def resolve_controller(program: str, base_dir: str | os.PathLike = ".") -> Path:
     known = ", ".join(bundled) or "none installed"
     raise ControllerError(f"controller '{program}': not a bundled controller ({known}), "
                           f"and no executable or .c file at {path}")
+
+
+def controller_command(program: str, base_dir: str | os.PathLike = ".", step: float = 0.005) -> list:
+    """The command line of a description's controller program: its executable, or for ``fil:...``
+    the firmware-in-the-loop bridge with the firmware (step: the physics step [s], its turn budget)."""
+    if program.startswith("fil:"):
+        from ..firmware.fil import fil_command  # cross-compiles: only when asked for
+
+        return fil_command(program[4:], base_dir, step)
+    return [str(resolve_controller(program, base_dir))]

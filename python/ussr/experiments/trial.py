@@ -9,7 +9,6 @@ supervisor broadcasts every T seconds (Eq. 5: horizontal centre-of-mass displace
 from __future__ import annotations
 
 import json
-import re
 import struct
 from dataclasses import asdict, dataclass, field
 from typing import Optional
@@ -17,15 +16,12 @@ from typing import Optional
 import numpy as np
 import pyarrow as pa
 
+from ..recording import ACTION_NAMES, LEARNER_LOG as _LOG  # noqa: F401  (ACTION_NAMES: re-exported)
 from ..sim import Simulation
 from ..robots import load
 
 # learner actions (action mode)
 HOME_STOP, RIGHT_ROTATE, LEFT_ROTATE = 0, 1, 2
-ACTION_NAMES = ("HomeStop", "RightRotate", "LeftRotate")
-
-_LOG = re.compile(r"it=(?P<it>\d+) R=(?P<reward>\S+)(?: row=(?P<row>\d+))?(?: joint=(?P<joint>\d+))? "
-                  r"a=(?P<action>\d+) q=(?P<q>\S+)")
 
 
 @dataclass(frozen=True)
@@ -103,6 +99,9 @@ class RewardSupervisor:
         self.last = now
         k = len(self.records) + 1
         self.records.append((k, sim.time, reward))
+        recorder = getattr(sim, "recorder", None)  # a Simulation that records (tests pass stand-ins)
+        if recorder is not None:
+            recorder.reward(reward, k)
         if self.mode == "ir":
             sim.send_to(self.entry, b"S" + struct.pack("<BHf", 1, k & 0xFFFF, reward))
         else:
@@ -119,11 +118,12 @@ def build_model(spec: TrialSpec):
     return model
 
 
-def run_trial(spec: TrialSpec) -> pa.Table:
+def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
     """Run one trial and return its tidy per-iteration table (one row per iteration, module and
-    table row), with the spec in the table's metadata."""
+    table row), with the spec in the table's metadata. `record` names a file to record the trial into
+    (docs/recording.md), rewards included."""
     model = build_model(spec)
-    with Simulation(model, seed=spec.seed) as sim:
+    with Simulation(model, seed=spec.seed, record=record) as sim:
         sup = RewardSupervisor(sim, spec.period, spec.reward)
         sim.every(spec.period, sup)
         sim.run(spec.minutes * 60.0)

@@ -22,10 +22,11 @@ __all__ = ["RETRIES", "Backend", "ResultStore", "Sweep", "load_sweep", "parse_sw
 
 
 def run(specs: Iterable[TrialSpec], out: Path, *, scheduler: Optional[str] = None, workers: Optional[int] = None,
-        retries: int = RETRIES, progress: bool = True, sweep: Optional[dict] = None,
+        retries: int = RETRIES, progress: bool = True, sweep: Optional[dict] = None, record: bool = False,
         on_done: Optional[Callable[[TrialSpec, Path], None]] = None) -> tuple[list[Path], dict[str, str]]:
     """Run every spec not yet in the store at `out`; returns the paths of all finished trials (in
-    spec order) and {key: reason} of the failed ones. The manifest is written even on Ctrl-C."""
+    spec order) and {key: reason} of the failed ones. With `record`, each trial is also recorded
+    into out/recordings/KEY.rec (docs/recording.md). The manifest is written even on Ctrl-C."""
     if workers is not None and workers < 1:
         raise ValueError(f"--workers must be >= 1, got {workers}")
     if workers is not None and scheduler:
@@ -41,7 +42,8 @@ def run(specs: Iterable[TrialSpec], out: Path, *, scheduler: Optional[str] = Non
             with Backend(scheduler, workers=min(workers or os.cpu_count() or 1, len(todo))) as b:
                 if b.dashboard:
                     print(f"ussr: Dask dashboard at {b.dashboard}", file=sys.stderr)
-                failed = run_specs(b, todo, store, progress=progress, retries=retries, on_done=on_done)
+                failed = run_specs(b, todo, store, progress=progress, retries=retries, on_done=on_done,
+                                   record=record)
     finally:
         store.write_manifest(specs, failed, sweep)
     return [store.path(s) for s in specs if store.path(s).is_file()], failed

@@ -26,11 +26,20 @@ from .store import ResultStore
 RETRIES = 2  # resubmissions after a worker died during the trial
 
 
-def _execute(spec: TrialSpec):
-    """Runs on a worker: the trial's table and the wall time it took."""
+def _execute(spec: TrialSpec, record: bool = False):
+    """Runs on a worker: the trial's table, its recording (bytes, or None) and the wall time it took.
+    The recording travels back with the table, so workers need no shared file system."""
+    import tempfile
+
     t0 = time.perf_counter()
-    table = run_trial(spec)
-    return table, time.perf_counter() - t0
+    if not record:
+        return run_trial(spec), None, time.perf_counter() - t0
+    with tempfile.TemporaryDirectory(prefix="ussr-trial-") as d:
+        path = os.path.join(d, "trial.rec")
+        table = run_trial(spec, record=path)
+        with open(path, "rb") as f:
+            data = f.read()
+    return table, data, time.perf_counter() - t0
 
 
 def _worker_version() -> str:
@@ -134,10 +143,11 @@ class Backend:
 
 
 def run_specs(backend: Backend, specs: list[TrialSpec], store: ResultStore, progress: bool = True,
-              retries: int = RETRIES, on_done: Optional[Callable[[TrialSpec, "object"], None]] = None
-              ) -> dict[str, str]:
+              retries: int = RETRIES, on_done: Optional[Callable[[TrialSpec, "object"], None]] = None,
+              record: bool = False) -> dict[str, str]:
     """Run every spec the store does not hold yet; returns {key: reason} of the trials that failed.
-    Each finished trial is written to the store as soon as it arrives."""
+    Each finished trial is written to the store as soon as it arrives (with its recording, if
+    `record`)."""
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
 
@@ -157,7 +167,7 @@ def run_specs(backend: Backend, specs: list[TrialSpec], store: ResultStore, prog
     def submit(spec: TrialSpec):
         attempts[spec.key] += 1
         # the attempt is part of the task key: a resubmission is a new task, never a cached failure
-        return client.submit(_execute, spec, key=f"trial-{spec.key}-a{attempts[spec.key]}", pure=False)
+        return client.submit(_execute, spec, record, key=f"trial-{spec.key}-a{attempts[spec.key]}", pure=False)
 
     running = {}  # task key -> (future, trial key)
     for s in todo:
@@ -169,7 +179,7 @@ def run_specs(backend: Backend, specs: list[TrialSpec], store: ResultStore, prog
             _, key = running.pop(f.key)
             spec = by_key[key]
             try:
-                table, _ = f.result()
+                table, recording, _ = f.result()
             except KilledWorker as e:
                 if attempts[key] <= retries:
                     print(f"ussr: a worker died during trial {key}; running it again "
@@ -182,6 +192,8 @@ def run_specs(backend: Backend, specs: list[TrialSpec], store: ResultStore, prog
             except Exception as e:  # noqa: BLE001 - one failed trial must not stop the rest
                 failed[key] = f"{type(e).__name__}: {e}"
             else:
+                if recording is not None:
+                    store.write_recording(spec, recording)  # first: a trial on file is complete
                 store.write(spec, table)
                 if on_done:
                     on_done(spec, store.path(spec))

@@ -71,6 +71,17 @@ class ResultStore:
         os.replace(tmp, path)
         return path
 
+    def recording_path(self, spec: TrialSpec) -> Path:
+        return self.out / "recordings" / f"{spec.key}.rec"
+
+    def write_recording(self, spec: TrialSpec, data: bytes) -> Path:
+        path = self.recording_path(spec)
+        path.parent.mkdir(exist_ok=True)
+        tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
+        tmp.write_bytes(data)
+        os.replace(tmp, path)
+        return path
+
     def write_manifest(self, specs: Iterable[TrialSpec], failed: dict[str, str],
                        sweep: Optional[dict] = None) -> Path:
         rows = []

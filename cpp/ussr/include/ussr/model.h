@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ussr/config.h"
+#include "ussr/parameters.h"
 
 namespace ussr {
 
@@ -49,8 +50,9 @@ struct ConnectionDef {
 
 /// Everything needed to build a world; plain data, cheap to copy.
 struct Model {
-  WorldConfig world;
-  CommConfig comm;
+  Parameters params = default_parameters();  ///< Module and material parameters its types are built with.
+  WorldConfig world = params.world;
+  CommConfig comm = params.comm;
   std::vector<ModuleDef> modules;
   std::vector<ConnectionDef> connections;  ///< Explicit connections (made at start).
   bool infer_connections = true;           ///< Also connect coincident male/female connectors.

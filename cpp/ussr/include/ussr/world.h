@@ -30,6 +30,37 @@ struct Connection {
   int module_a = -1, connector_a = -1, module_b = -1, connector_b = -1;
 };
 
+/// The collision shape of one part in its part frame: a convex polyhedron (for drawing it).
+struct PartShape {
+  std::string name;                     ///< ATRON: north, south; M-TRAN: link, north, south.
+  std::vector<Eigen::Vector3d> points;  ///< Vertices [m].
+  std::vector<std::vector<int>> faces;  ///< Vertex indices of each face, counter-clockwise seen from outside.
+};
+
+/// Where a connector sits on its part, in the part frame.
+struct ConnectorGeometry {
+  int part = 0;                                        ///< Part of the module that carries it.
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();       ///< Position [m].
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();   ///< Outward direction (unit).
+  bool male = false;                                   ///< True for male (active) connectors.
+};
+
+/// A latch that closed or opened, as seen at the first kept frame after it.
+struct ConnectionChange {
+  double time = 0;         ///< Time of that frame [s].
+  bool connected = false;  ///< True: the latch closed; false: it opened.
+  Connection connection;
+};
+
+/// Copies of the state kept inside World::step for recordings; parts and joints in module order.
+struct Frames {
+  std::vector<double> time;        ///< [frames] simulated time [s].
+  std::vector<float> part_pos;     ///< [frames x parts x 3] part frame positions [m].
+  std::vector<float> part_quat;    ///< [frames x parts x 4] part orientations (w, x, y, z).
+  std::vector<float> joint_angle;  ///< [frames x joints] joint angles [rad].
+  std::vector<ConnectionChange> connection_changes;  ///< In time order.
+};
+
 /// Counters kept by the world (warnings are counted, not printed).
 struct WorldStats {
   std::int64_t steps = 0;          ///< Physics steps since reset.
@@ -132,11 +163,20 @@ class World {
   Eigen::Vector3d connector_position(int m, int c) const;
   /// World direction a connector faces (unit, outward).
   Eigen::Vector3d connector_normal(int m, int c) const;
+  /// Collision shape of part p of module m, in the part frame (the frame of part_pose).
+  PartShape part_shape(int m, int p) const;
+  /// Connector c of module m in the frame of the part that carries it.
+  ConnectorGeometry connector_geometry(int m, int c) const;
   /// Distance from a connector along its normal to the nearest other surface within range [m], or -1 if none.
   double proximity(int m, int c, double range) const;
 
   /// Replace module m's built-in behaviour ("" = none; see docs/description-format.md).
   void set_behaviour(int m, const std::string& spec);
+
+  /// Keep a frame of the state now and then every `interval` physics steps inside step(); 0 stops (so does reset).
+  void keep_frames(int interval);
+  /// The frames kept since the last call, which the world then forgets.
+  Frames take_frames();
 
   /// FNV-1a hash of time and every part's pose and velocity bits.
   std::uint64_t state_hash() const;

@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: MIT
+# Shared part of the MCU toolchain files: set USSR_TARGET (a key of targets.json), then include
+# this. It takes the compiler prefix and the CPU flags from cpp/controllers/backends/targets.json,
+# the one description of each target that the CMake build and `ussr compile-controller` share.
+if(CMAKE_VERSION VERSION_LESS 3.19)
+  message(FATAL_ERROR "the MCU toolchain files need CMake 3.19 or newer (string(JSON))")
+endif()
+set(USSR_TARGETS_JSON ${CMAKE_CURRENT_LIST_DIR}/../../cpp/controllers/backends/targets.json)
+file(READ ${USSR_TARGETS_JSON} _ussr_json)
+string(JSON _ussr_prefix GET ${_ussr_json} targets ${USSR_TARGET} tool_prefix)
+string(JSON _ussr_cpu GET ${_ussr_json} targets ${USSR_TARGET} cpu)
+string(JSON _ussr_debian GET ${_ussr_json} targets ${USSR_TARGET} debian)
+string(JSON _ussr_n LENGTH ${_ussr_cpu})
+set(_ussr_cpu_flags "")
+math(EXPR _ussr_last "${_ussr_n} - 1")
+foreach(i RANGE ${_ussr_last})
+  string(JSON _flag GET ${_ussr_cpu} ${i})
+  string(APPEND _ussr_cpu_flags " ${_flag}")
+endforeach()
+
+set(CMAKE_SYSTEM_NAME Generic)
+find_program(USSR_MCU_CC ${_ussr_prefix}gcc)
+if(NOT USSR_MCU_CC)
+  message(FATAL_ERROR "${_ussr_prefix}gcc not found: install the ${USSR_TARGET} toolchain (Debian: ${_ussr_debian}; scripts/setup.sh does)")
+endif()
+set(CMAKE_C_COMPILER ${USSR_MCU_CC})
+set(CMAKE_ASM_COMPILER ${USSR_MCU_CC})
+find_program(CMAKE_OBJCOPY ${_ussr_prefix}objcopy)
+find_program(CMAKE_SIZE ${_ussr_prefix}size)
+set(CMAKE_C_FLAGS_INIT "${_ussr_cpu_flags}")
+set(CMAKE_EXE_LINKER_FLAGS_INIT "${_ussr_cpu_flags}")
+set(CMAKE_EXECUTABLE_SUFFIX_C .elf)
+# a test program cannot link without the board's startup code and memory map
+set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// The calibrated model parameters: the TOML files in calibration/parameters/, embedded in the core
+// at build time, and overlays of them (docs/calibration.md).
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ussr/config.h"
+#include "ussr/module_types.h"
+
+namespace ussr {
+
+/// The fields an ATRON variant word sets on top of the base parameters.
+struct AtronVariant {
+  std::string word;                                  ///< Variant word, e.g. "super".
+  std::vector<std::pair<std::string, double>> set;   ///< (AtronParams field, value) in file order.
+};
+
+/// Every calibrated number the models use; plain data, cheap to copy.
+struct Parameters {
+  WorldConfig world;                         ///< Defaults of a model's world.
+  CommConfig comm;                           ///< Defaults of a model's IR and radio model.
+  std::vector<Material> materials;           ///< Ground materials, in file order.
+  AtronParams atron;                         ///< ATRON before variant words.
+  std::vector<AtronVariant> atron_variants;  ///< What each ATRON variant word changes.
+  MtranParams mtran;                         ///< M-TRAN III.
+  std::vector<std::string> sources;          ///< Files the values came from (embedded ones first).
+
+  /// Value of a parameter by its key, e.g. "atron.max_torque", "world.dt", "material.concrete.friction",
+  /// "atron.variant.super.max_torque" (booleans 0 or 1); throws std::out_of_range for an unknown key.
+  double get(const std::string& key) const;
+  /// Set a parameter by its key (checked against the field's range); throws std::out_of_range for an
+  /// unknown key and std::invalid_argument for a value outside the field's range.
+  void set(const std::string& key, double value);
+  /// Every key get() accepts, in file order (variant keys only for the fields a variant sets).
+  std::vector<std::string> keys() const;
+};
+
+/// The parameters embedded at build time from calibration/parameters/*.toml (loaded once).
+const Parameters& default_parameters();
+
+/// The embedded parameter files as (path relative to the repository, text), for reports.
+std::vector<std::pair<std::string, std::string>> embedded_parameter_files();
+
+/// Overlay TOML text onto base: the keys the text gives replace base's; name is used in errors.
+/// Throws DescriptionError with the file and line of a syntax error, unknown key or bad value.
+Parameters parse_parameters(const std::string& text, const std::string& name, const Parameters& base);
+
+/// Overlay a TOML file onto base (see parse_parameters); throws DescriptionError if unreadable.
+Parameters load_parameters(const std::string& path, const Parameters& base);
+
+/// Look up a ground material by name (any case) in a table; throws std::invalid_argument listing the names.
+Material material_by_name(const std::string& name, const std::vector<Material>& table);
+
+/// Set the fields a variant word names on ATRON parameters.
+void apply_atron_variant(AtronParams& atron, const AtronVariant& variant);
+
+/// Parse a type string with these parameters (see parse_module_type(text, legacy)).
+ModuleType parse_module_type(const std::string& text, bool legacy, const Parameters& params);
+
+}  // namespace ussr

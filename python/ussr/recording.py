@@ -1,0 +1,392 @@
+# SPDX-License-Identifier: MIT
+"""Recording runs: part poses, joint angles, connections, packet counts and learning events at a fixed
+rate of simulated time, in one compact file that ``ussr view`` and ``ussr render`` replay.
+
+The file (format ``ussr-recording`` version 1, docs/recording.md) is a ZIP archive that
+``numpy.load`` opens as it is:
+
+=================  =============  ===========================================================
+``header.json``    JSON           format, version, fps, dt, seed, the description (source and
+                                  text), every module (name, type, kind, labels, controller,
+                                  parts with their shapes, connectors), the shapes
+``time.npy``       float64 [F]    simulated time of each frame [s]
+``part_pos.npy``   float32 [F,P,3]  part frame positions [m], parts in module order
+``part_quat.npy``  int16 [F,P,4]  part orientations (w, x, y, z) times 32767
+``joint_angle.npy`` float32 [F,J]  joint angles [rad], joints in module order
+``message_time.npy`` float64 [K]  times the packet counters were read: the start, then every
+                                  5 simulated seconds, and the end [s]
+``messages.npy``   int32 [K,M,3]  packets sent, received, dropped by each module since the
+                                  recording started, at those times
+``events.json``    JSON           connections at the start and their changes, controller log
+                                  lines, faults, learner iterations, supervisor rewards
+=================  =============  ===========================================================
+
+The world copies the state into memory inside its step loop (``World.keep_frames``); every 5
+simulated seconds the recorder appends the copies to temporary files next to the output, so memory
+stays flat however long the run. The archive is assembled when the recorder closes (also when the
+run ends with an exception or Ctrl-C inside ``with Simulation(...)``).
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import re
+import shutil
+import tempfile
+import zipfile
+from array import array
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Optional, Union
+
+import numpy as np
+
+from . import _core
+from .errors import Error
+
+if TYPE_CHECKING:
+    from .sim import Simulation
+
+FORMAT, VERSION = "ussr-recording", 1
+DEFAULT_FPS = 25.0  # USSR renders 25 frames per simulated second
+QUAT_SCALE = 32767.0
+
+#: The learner controller's per-iteration log line (cpp/controllers/bundled/learner.c):
+#: iteration, reward received, table row (gait-table mode only), action now chosen, Q values.
+LEARNER_LOG = re.compile(r"it=(?P<it>\d+) R=(?P<reward>\S+)(?: row=(?P<row>\d+))?(?: joint=(?P<joint>\d+))? "
+                         r"a=(?P<action>\d+) q=(?P<q>\S+)")
+#: Names of the learner's actions in action mode (Sect. 5.2 of the paper).
+ACTION_NAMES = ("HomeStop", "RightRotate", "LeftRotate")
+
+# frame arrays: name -> dtype; shapes are [frames] + per-frame shape
+_ARRAYS = {"part_pos": "<f4", "part_quat": "<i2", "joint_angle": "<f4", "messages": "<i4"}
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+class RecordingError(Error):
+    """A recording file that cannot be read, or a recorder that cannot be started."""
+
+
+def _module_table(world: _core.World) -> tuple[list[dict], list[dict]]:
+    """Per-module header entries and the distinct part shapes they refer to."""
+    shapes: list[dict] = []
+    index: dict[tuple, int] = {}
+    modules = []
+    part = joint = 0
+    for m, d in enumerate(world.model.modules):
+        parts = []
+        for p in range(world.num_parts(m)):
+            s = world.part_shape(m, p)
+            points = np.round(np.asarray(s.points), 7).ravel().tolist()
+            key = (tuple(points), tuple(map(tuple, s.faces)))
+            if key not in index:
+                index[key] = len(shapes)
+                shapes.append({"points": points, "faces": [list(f) for f in s.faces]})
+            parts.append({"name": s.name, "shape": index[key]})
+        connectors = []
+        for c in range(world.num_connectors(m)):
+            g = world.connector_geometry(m, c)
+            connectors.append({"part": g.part, "pos": [round(float(v), 7) for v in g.pos],
+                               "normal": [round(float(v), 7) for v in g.normal], "male": bool(g.male)})
+        modules.append({"name": d.name, "type": d.type, "kind": world.module_kind(m).name,
+                        "labels": list(d.labels), "controller": d.controller,
+                        "controller_args": d.controller_args, "first_part": part, "parts": parts,
+                        "first_joint": joint, "joints": world.num_joints(m), "connectors": connectors})
+        part += len(parts)
+        joint += world.num_joints(m)
+    return modules, shapes
+
+
+def _description(model: _core.Model) -> dict:
+    """Where the model came from and, if that is a readable file, its text."""
+    text = None
+    try:
+        if model.source and os.path.isfile(model.source):
+            text = Path(model.source).read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        pass
+    return {"source": model.source, "text": text}
+
+
+class Recorder:
+    """Records a Simulation from now on at `fps` frames per simulated second into `path`.
+
+    Made by ``Simulation(..., record=path)`` or ``sim.record(path)``. The world itself copies the state
+    every 1/fps of simulated time, rounded to whole physics steps (8 at 25 fps and dt = 5 ms), inside
+    its step loop; every FLUSH_PERIOD of simulated time the recorder moves the copies to disk and
+    samples the packet counters. Call ``reward()`` to store a supervisor's reward; ``close()`` (done
+    by ``Simulation.close``) writes the file. Recording never changes the run.
+    """
+
+    # simulated seconds between moves to disk and packet-counter samples: a move costs 0.1-0.4 ms,
+    # about 1% of 5 s of the cheapest robot's physics (the two-wheeler: 1000 steps of 10-50 us)
+    FLUSH_PERIOD = 5.0
+
+    def __init__(self, sim: "Simulation", path: PathLike, fps: float = DEFAULT_FPS):
+        fps = float(fps)
+        if not (fps > 0 and fps * sim.dt <= 1.0 + 1e-9):
+            raise ValueError(f"record fps must be in (0, {1.0 / sim.dt:g}] (one frame per physics step "
+                             f"at most), got {fps:g}")
+        self.path = Path(path)
+        if self.path.is_dir():
+            raise RecordingError(f"{self.path}: is a directory, not a recording file name")
+        parent = self.path.parent
+        if not parent.is_dir():
+            raise RecordingError(f"{self.path}: directory {parent} does not exist")
+        interval = max(1, round(1.0 / (fps * sim.dt)))
+        self.fps = 1.0 / (interval * sim.dt)
+        self._sim, self._world, self._host = sim, sim.world, sim.host
+        self._start = sim.time
+        modules, shapes = _module_table(self._world)
+        self._header = {"format": FORMAT, "version": VERSION, "fps": self.fps, "dt": sim.dt, "seed": sim.seed,
+                        "start_time": self._start, "ussr_version": _core.__version__,
+                        "description": _description(sim.model),
+                        "world": {"gravity": sim.model.world.gravity, "ground": sim.model.world.ground.name},
+                        "modules": modules, "shapes": shapes}
+        n = self._world.num_modules()
+        self._controlled = [m for m in range(n) if self._host is not None and self._host.has_controller(m)]
+        self._counts0 = self._counts()
+        self._tmp = tempfile.mkdtemp(prefix=f".{self.path.name}.", dir=parent)
+        self._files = {k: open(os.path.join(self._tmp, k), "wb") for k in _ARRAYS}
+        self._times = array("d")
+        self._message_times = array("d")
+        self._events: dict[str, list] = {
+            "initial_connections": sorted([c.module_a, c.connector_a, c.module_b, c.connector_b]
+                                          for c in self._world.connections()),
+            "connections": [], "rewards": []}
+        self._closed = False
+        self._sample_messages()
+        self._world.keep_frames(interval)  # the first frame is taken now
+        self._cancel = sim.every(self.FLUSH_PERIOD, self._flush)
+
+    @property
+    def frames(self) -> int:
+        """Frames moved to disk so far."""
+        return len(self._times)
+
+    @property
+    def closed(self) -> bool:
+        return self._closed
+
+    def _counts(self) -> np.ndarray:
+        c = np.zeros((self._world.num_modules(), 3), np.int32)
+        for m in self._controlled:
+            k = self._host.counters(m)
+            c[m] = (k.sent, k.received, k.dropped)
+        return c
+
+    def _sample_messages(self) -> None:
+        if self._message_times and self._message_times[-1] == self._world.time:
+            return  # nothing can have been sent since
+        self._message_times.append(self._world.time)
+        self._files["messages"].write((self._counts() - self._counts0).tobytes())
+
+    def _flush(self, sim: Optional["Simulation"] = None) -> None:
+        """Move the frames the world kept to disk, and sample the packet counters."""
+        f = self._world.take_frames()
+        self._times.extend(f["time"])
+        self._files["part_pos"].write(f["part_pos"].tobytes())
+        self._files["part_quat"].write(np.rint(f["part_quat"] * QUAT_SCALE).astype(np.int16).tobytes())
+        self._files["joint_angle"].write(f["joint_angle"].tobytes())
+        for t, connected, *k in f["connection_changes"]:
+            self._events["connections"].append([t, "connect" if connected else "disconnect", *k])
+        self._sample_messages()
+
+    def reward(self, value: float, iteration: Optional[int] = None, time: Optional[float] = None) -> None:
+        """Store a reward given at `time` (default: now), e.g. by an experiment's supervisor."""
+        t = self._world.time if time is None else float(time)
+        self._events["rewards"].append([t, None if iteration is None else int(iteration), float(value)])
+
+    def _controller_events(self) -> dict[str, list]:
+        logs, faults, learning = [], [], []
+        for e in self._sim.events:
+            if e.time < self._start - 1e-9:
+                continue
+            if e.kind == _core.HostEventKind.log:
+                logs.append([e.time, e.module, e.text])
+                m = LEARNER_LOG.match(e.text)
+                if m:
+                    learning.append([e.time, e.module, int(m["it"]), int(m["row"] or 0),
+                                     int(m["action"]), float(m["reward"])])
+            elif e.fault or e.kind == _core.HostEventKind.refused:
+                faults.append([e.time, e.module, e.kind.name, e.text])
+        return {"logs": logs, "faults": faults, "learning": learning}
+
+    def close(self) -> Path:
+        """Stop recording and write the file (idempotent); returns its path."""
+        if self._closed:
+            return self.path
+        self._closed = True
+        self._cancel()
+        try:
+            self._world.keep_frames(0)
+            self._flush()
+            for fh in self._files.values():
+                fh.close()
+            w = self._world
+            frames, samples = len(self._times), len(self._message_times)
+            shapes = {"part_pos": (frames, w.num_parts_total(), 3), "part_quat": (frames, w.num_parts_total(), 4),
+                      "joint_angle": (frames, w.num_joints_total()), "messages": (samples, w.num_modules(), 3)}
+            partial = self.path.with_name(self.path.name + ".partial")
+            with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED, compresslevel=6) as z:
+                z.writestr("header.json", json.dumps({**self._header, "frames": frames}))
+                _write_npy(z, "time", np.frombuffer(self._times, np.float64))
+                _write_npy(z, "message_time", np.frombuffer(self._message_times, np.float64))
+                for name, dtype in _ARRAYS.items():
+                    _write_npy_file(z, name, os.path.join(self._tmp, name), dtype, shapes[name])
+                z.writestr("events.json", json.dumps({**self._events, **self._controller_events()}))
+            os.replace(partial, self.path)
+        finally:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+        return self.path
+
+
+def _write_npy(z: zipfile.ZipFile, name: str, a: np.ndarray) -> None:
+    buf = io.BytesIO()
+    np.save(buf, a)
+    z.writestr(name + ".npy", buf.getvalue())
+
+
+def _write_npy_file(z: zipfile.ZipFile, name: str, raw: str, dtype: str, shape: tuple) -> None:
+    """Stream a raw little-endian file into the archive as a .npy array of this shape."""
+    expected = int(np.prod(shape)) * np.dtype(dtype).itemsize
+    if os.path.getsize(raw) != expected:
+        raise RecordingError(f"{raw}: {os.path.getsize(raw)} bytes recorded, expected {expected}")
+    with z.open(name + ".npy", "w", force_zip64=True) as out, open(raw, "rb") as src:
+        np.lib.format.write_array_header_1_0(out, {"descr": dtype, "fortran_order": False, "shape": shape})
+        shutil.copyfileobj(src, out, 1 << 20)
+
+
+# ---- reading ------------------------------------------------------------------------------------
+
+@dataclass
+class Recording:
+    """A recording loaded into memory (see the module docstring for the fields' meaning)."""
+
+    path: Path
+    header: dict
+    time: np.ndarray          # [F] s
+    part_pos: np.ndarray      # [F, P, 3] m (float32)
+    part_quat: np.ndarray     # [F, P, 4] unit quaternions (w, x, y, z) (float32)
+    joint_angle: np.ndarray   # [F, J] rad
+    message_time: np.ndarray  # [K] s
+    messages: np.ndarray      # [K, M, 3] packets sent, received, dropped since the recording started
+    events: dict
+
+    @property
+    def fps(self) -> float:
+        return float(self.header["fps"])
+
+    @property
+    def modules(self) -> list[dict]:
+        return self.header["modules"]
+
+    @property
+    def frames(self) -> int:
+        return len(self.time)
+
+    @property
+    def duration(self) -> float:
+        """Simulated time from the first frame to the last [s]."""
+        return float(self.time[-1] - self.time[0])
+
+    def frame_at(self, t: float) -> int:
+        """Index of the last frame at or before simulated time t (clamped to the recording)."""
+        i = int(np.searchsorted(self.time, t + 1e-9, side="right")) - 1
+        return min(max(i, 0), self.frames - 1)
+
+    def module_positions(self, frame: int) -> np.ndarray:
+        """[M x 3] position of each module's part 0 at a frame [m]."""
+        first = [m["first_part"] for m in self.modules]
+        return self.part_pos[frame, first].astype(np.float64)
+
+    def connections_at(self, t: float) -> set[tuple[int, int, int, int]]:
+        """Latched connections (module a, connector a, module b, connector b) at simulated time t."""
+        now = {tuple(c) for c in self.events["initial_connections"]}
+        for tc, kind, *k in self.events["connections"]:
+            if tc > t + 1e-9:
+                break
+            (now.add if kind == "connect" else now.discard)(tuple(k))
+        return now
+
+
+def load_recording(path: PathLike) -> Recording:
+    """Read a recording file; raises RecordingError saying what is wrong with it."""
+    path = Path(path)
+    if not path.is_file():
+        raise RecordingError(f"{path}: no such recording file")
+    try:
+        with zipfile.ZipFile(path) as z:
+            names = set(z.namelist())
+            for need in ("header.json", "events.json", "time.npy", "message_time.npy",
+                         *(k + ".npy" for k in _ARRAYS)):
+                if need not in names:
+                    raise RecordingError(f"{path}: not a ussr recording (no {need} in the archive)")
+            header = _json(path, z, "header.json")
+            if header.get("format") != FORMAT:
+                raise RecordingError(f"{path}: header.json: format is {header.get('format')!r}, not {FORMAT!r}")
+            if header.get("version") != VERSION:
+                raise RecordingError(f"{path}: header.json: version {header.get('version')!r} is not "
+                                     f"supported (this ussr reads version {VERSION})")
+            events = _json(path, z, "events.json")
+            arrays = {k: _npy(path, z, k) for k in ("time", "message_time", *_ARRAYS)}
+    except zipfile.BadZipFile as e:
+        raise RecordingError(f"{path}: not a ussr recording (not a ZIP archive: {e})") from None
+    _check(path, header, events, arrays)
+    quat = arrays["part_quat"].astype(np.float32) / np.float32(QUAT_SCALE)
+    return Recording(path, header, arrays["time"], arrays["part_pos"], quat, arrays["joint_angle"],
+                     arrays["message_time"], arrays["messages"], events)
+
+
+def _json(path: Path, z: zipfile.ZipFile, name: str) -> dict:
+    try:
+        value = json.loads(z.read(name).decode("utf-8"))
+    except (ValueError, UnicodeDecodeError) as e:
+        raise RecordingError(f"{path}: {name}: not valid JSON ({e})") from None
+    if not isinstance(value, dict):
+        raise RecordingError(f"{path}: {name}: expected a JSON object")
+    return value
+
+
+def _npy(path: Path, z: zipfile.ZipFile, name: str) -> np.ndarray:
+    try:
+        with z.open(name + ".npy") as f:
+            return np.lib.format.read_array(f, allow_pickle=False)
+    except (ValueError, OSError, zipfile.BadZipFile, EOFError) as e:
+        raise RecordingError(f"{path}: {name}.npy: unreadable ({e})") from None
+
+
+def _check(path: Path, header: dict, events: dict, a: dict) -> None:
+    """Every field the readers rely on is there and the array shapes agree with the header."""
+    for key in ("fps", "dt", "frames", "modules", "shapes"):
+        if key not in header:
+            raise RecordingError(f"{path}: header.json: missing field '{key}'")
+    for key in ("initial_connections", "connections", "logs", "faults", "learning", "rewards"):
+        if not isinstance(events.get(key), list):
+            raise RecordingError(f"{path}: events.json: missing list '{key}'")
+    modules, shapes = header["modules"], header["shapes"]
+    try:
+        parts = sum(len(m["parts"]) for m in modules)
+        joints = sum(int(m["joints"]) for m in modules)
+        for i, m in enumerate(modules):
+            for p in m["parts"]:
+                if not 0 <= p["shape"] < len(shapes):
+                    raise RecordingError(f"{path}: header.json: modules[{i}] ({m['name']}): part shape "
+                                         f"{p['shape']} is not one of the {len(shapes)} shapes")
+    except (KeyError, TypeError) as e:
+        raise RecordingError(f"{path}: header.json: malformed module entry ({e!r})") from None
+    frames, samples = int(header["frames"]), len(a["message_time"])
+    want = {"time": (frames,), "part_pos": (frames, parts, 3), "part_quat": (frames, parts, 4),
+            "joint_angle": (frames, joints), "messages": (samples, len(modules), 3)}
+    for name, shape in want.items():
+        if a[name].shape != shape:
+            raise RecordingError(f"{path}: {name}.npy: shape {a[name].shape}, expected {shape} "
+                                 f"from header.json ({frames} frames, {len(modules)} modules, {parts} parts)")
+    if frames == 0:
+        raise RecordingError(f"{path}: the recording has no frames")
+    for name in ("time", "message_time"):
+        if not np.all(np.diff(a[name]) > 0):
+            raise RecordingError(f"{path}: {name}.npy: times are not increasing")

@@ -1,0 +1,164 @@
+# SPDX-License-Identifier: MIT
+"""Recordings: what a run writes, that reading it back gives the same state, and clear errors for bad files."""
+
+import json
+import zipfile
+
+import numpy as np
+import pytest
+
+import ussr
+from conftest import run_cli
+from ussr.experiments.trial import TrialSpec, run_trial
+from ussr.recording import RecordingError, load_recording
+
+
+def test_round_trip_gives_the_state_of_the_run(tmp_path):
+    path = tmp_path / "q.rec"
+    with ussr.Simulation("quadruped", seed=1, record=path) as sim:  # with its 8 controller processes
+        sim.run(2.0)
+        end_pos, end_quat = sim.part_positions.copy(), sim.part_quaternions.copy()
+        end_joints, names = sim.joint_angles.copy(), [m.name for m in sim.modules]
+        assert not path.exists()  # written when the simulation closes
+    rec = load_recording(path)
+    assert rec.frames == 51 and rec.fps == 25.0
+    assert np.allclose(rec.time, np.arange(51) * 0.04)
+    assert [m["name"] for m in rec.modules] == names
+    assert rec.header["description"]["source"].endswith("quadruped.xml")
+    assert "<ussr" in rec.header["description"]["text"]
+    assert all(m["kind"] == "atron" and len(m["parts"]) == 2 and len(m["connectors"]) == 8 for m in rec.modules)
+    assert np.allclose(rec.part_pos[-1], end_pos, atol=1e-6)
+    assert np.allclose(rec.part_quat[-1], end_quat, atol=1e-4)
+    assert np.allclose(rec.joint_angle[-1], end_joints, atol=1e-6)
+    assert not np.allclose(rec.joint_angle[0], rec.joint_angle[-1])  # the legs turned
+    assert np.allclose(np.linalg.norm(rec.part_quat, axis=2), 1.0, atol=1e-4)
+    assert len(rec.events["initial_connections"]) == 8 and rec.events["connections"] == []
+    # numpy opens the file as it is
+    with np.load(path) as z:
+        assert z["part_pos"].shape == (51, 16, 3) and z["part_quat"].dtype == np.int16
+        assert json.loads(z["header.json"])["format"] == "ussr-recording"
+
+
+def test_recording_does_not_change_the_run(tmp_path):
+    hashes = []
+    for record in (None, tmp_path / "run.rec"):
+        with ussr.Simulation("two-wheeler", seed=5, record=record) as sim:
+            sim.run(3.0)
+            hashes.append(sim.state_hash())
+    assert hashes[0] == hashes[1]
+
+
+def test_frame_rate_is_whole_physics_steps(tmp_path):
+    with ussr.Simulation("snake", controllers=False, record=tmp_path / "a.rec", record_fps=10) as sim:
+        sim.run(1.0)
+    assert np.allclose(load_recording(tmp_path / "a.rec").time, np.arange(11) * 0.1)
+    with ussr.Simulation("snake", controllers=False, record=tmp_path / "b.rec", record_fps=30) as sim:
+        sim.run(0.07)
+    rec = load_recording(tmp_path / "b.rec")
+    assert rec.fps == pytest.approx(1 / 0.035)  # 7 steps of 5 ms
+    assert np.allclose(rec.time, [0.0, 0.035, 0.07])
+    with ussr.Simulation("snake", controllers=False) as sim:
+        with pytest.raises(ValueError, match="fps must be in"):
+            sim.record(tmp_path / "c.rec", fps=1000)
+
+
+def test_recording_started_later_and_partial_runs_are_kept(tmp_path):
+    path = tmp_path / "late.rec"
+    with pytest.raises(RuntimeError, match="stop here"):
+        with ussr.Simulation("snake", controllers=False) as sim:
+            sim.run(1.0)
+            rec = sim.record(path)
+            with pytest.raises(ValueError, match="already recording"):
+                sim.record(tmp_path / "other.rec")
+            with pytest.raises(ValueError, match="close the recording first"):
+                sim.reset()
+            sim.run(0.48)
+            assert rec.frames == 0  # moved to disk every 5 simulated seconds
+            raise RuntimeError("stop here")
+    rec = load_recording(path)
+    assert rec.time[0] == pytest.approx(1.0) and rec.time[-1] == pytest.approx(1.48) and rec.frames == 13
+    assert not list(tmp_path.glob(".late.rec.*")) and not list(tmp_path.glob("*.partial"))  # no leftovers
+
+
+def test_connection_changes_are_recorded(tmp_path):
+    path = tmp_path / "loss.rec"
+    with ussr.Simulation("quadruped-limb-loss", controllers=False, record=path) as sim:
+        leg, hip = sim.world.module_index("leg_fl"), sim.world.module_index("hip_front")
+        assert sim.world.disconnect(leg, 4)
+        sim.run(2.5)
+    rec = load_recording(path)
+    assert rec.events["connections"] == [[pytest.approx(2.0, abs=0.041), "disconnect", leg, 4, hip, 7]]
+    assert (leg, 4, hip, 7) in rec.connections_at(1.9)
+    assert (leg, 4, hip, 7) not in rec.connections_at(2.1)
+
+
+def test_trial_records_learning_rewards_and_messages(tmp_path):
+    path = tmp_path / "trial.rec"
+    spec = TrialSpec(experiment="t", robot="two-wheeler", seed=2, minutes=0.25, period=7.0, reward="ir")
+    table = run_trial(spec, record=str(path))
+    rec = load_recording(path)
+    assert rec.frames == 15 * 25 + 1
+    rewards = rec.events["rewards"]
+    assert [r[1] for r in rewards] == [1, 2] and [r[0] for r in rewards] == pytest.approx([7.0, 14.0])
+    rows = table.to_pydict()  # the supervisor's reward trace is the rows of module -1
+    assert [r[2] for r in rewards] == [r for m, r in zip(rows["module"], rows["reward"]) if m == -1]
+    learning = rec.events["learning"]
+    assert {e[1] for e in learning} == {0, 1, 2}  # every module logged its iterations
+    assert all(e[4] in (0, 1, 2) for e in learning)
+    assert len(rec.events["logs"]) >= len(learning)
+    # in IR mode the modules pass the reward on as beacons: packets sent, counted every 5 s
+    assert rec.message_time == pytest.approx([0, 5, 10, 15])
+    assert rec.messages[-1, :, 0].sum() > 0 and rec.messages[0].sum() == 0
+
+
+def test_ussr_run_records_and_says_so(tmp_path):
+    r = run_cli("run", "two-wheeler", "--duration", "1", "--quiet", "--record", "tw.rec", "--json", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["recording"] == "tw.rec"
+    assert load_recording(tmp_path / "tw.rec").frames == 26
+
+
+def test_bad_record_paths_are_clear_errors(tmp_path):
+    r = run_cli("run", "snake", "--duration", "0.1", "--record", str(tmp_path / "no" / "such" / "x.rec"))
+    assert r.returncode == 2 and "does not exist" in r.stderr and "Traceback" not in r.stderr
+    r = run_cli("run", "snake", "--duration", "0.1", "--record", str(tmp_path))
+    assert r.returncode == 2 and "is a directory" in r.stderr
+
+
+def _good(tmp_path):
+    path = tmp_path / "good.rec"
+    with ussr.Simulation("snake", controllers=False, record=path) as sim:
+        sim.run(0.2)
+    return path
+
+
+def _rewrite(src, dst, change):
+    """Copy a recording, passing each member's bytes through change(name, data) (None drops it)."""
+    with zipfile.ZipFile(src) as a, zipfile.ZipFile(dst, "w") as b:
+        for name in a.namelist():
+            data = change(name, a.read(name))
+            if data is not None:
+                b.writestr(name, data)
+    return dst
+
+
+def test_bad_recording_files_are_clear_errors(tmp_path):
+    good = _good(tmp_path)
+    (tmp_path / "text.rec").write_text("hello")
+    cases = {
+        tmp_path / "missing.rec": "no such recording file",
+        tmp_path / "text.rec": "not a ZIP archive",
+        _rewrite(good, tmp_path / "nohead.rec", lambda n, d: None if n == "header.json" else d): "no header.json",
+        _rewrite(good, tmp_path / "json.rec", lambda n, d: b"{oops" if n == "events.json" else d):
+            "events.json: not valid JSON",
+        _rewrite(good, tmp_path / "ver.rec", lambda n, d: d.replace(b'"version": 1', b'"version": 9')
+                 if n == "header.json" else d): "version 9 is not supported",
+        _rewrite(good, tmp_path / "frames.rec", lambda n, d: d.replace(b'"frames": 6', b'"frames": 7')
+                 if n == "header.json" else d): r"time.npy: shape \(6,\), expected \(7,\) from header.json",
+        _rewrite(good, tmp_path / "npy.rec", lambda n, d: d[:60] if n == "part_pos.npy" else d): "part_pos.npy: unreadable",
+    }
+    for path, message in cases.items():
+        with pytest.raises(RecordingError, match=message):
+            load_recording(path)
+    r = run_cli("view", str(tmp_path / "ver.rec"), "-o", str(tmp_path / "x.html"))
+    assert r.returncode == 2 and "version 9 is not supported" in r.stderr and "Traceback" not in r.stderr
