@@ -208,8 +208,8 @@ def test_the_local_transport_keeps_time_with_the_boards_timer(tmp_path):
     assert awake < 10.0, r.stderr
 
 
-def learning_run(fil: bool, robot: str, seconds: float):
-    spec = TrialSpec(experiment="fil", robot=robot, seed=3, minutes=seconds / 60.0)
+def learning_run(fil: bool, robot: str, seconds: float, mode: str = "action"):
+    spec = TrialSpec(experiment="fil", robot=robot, seed=3, minutes=seconds / 60.0, mode=mode)
     model = build_model(spec)
     modules = list(model.modules)
     if fil:
@@ -225,11 +225,14 @@ def learning_run(fil: bool, robot: str, seconds: float):
     return logs, [r for _, _, r in sup.records]
 
 
-def test_the_learners_firmware_learns_like_its_host_build():
-    host_logs, host_rewards = learning_run(False, "two-wheeler", 22.0)
-    fil_logs, fil_rewards = learning_run(True, "two-wheeler", 22.0)
-    host_actions, fil_actions = ([(m, re.search(r"it=(\d+) .*a=(\d)", t).groups()) for m, t in logs]
-                                 for logs in (host_logs, fil_logs))
-    assert len(host_rewards) == 3 and len(host_actions) == 3 * 4  # it=0..3 on each of the 3 modules
+@pytest.mark.parametrize("mode, rows", [("action", 1), ("table", 5)])
+def test_the_learners_firmware_learns_like_its_host_build(mode, rows):
+    host_logs, host_rewards = learning_run(False, "two-wheeler", 22.0, mode)
+    fil_logs, fil_rewards = learning_run(True, "two-wheeler", 22.0, mode)
+    # per module, in the order each logged them (lines of different modules in one step may interleave)
+    host_actions, fil_actions = (sorted(((m, re.search(r"it=(\d+) .*a=(\d)", t).groups()) for m, t in logs),
+                                        key=lambda x: x[0]) for logs in (host_logs, fil_logs))
+    # it=0..3 on each of the 3 modules, one line per table row
+    assert len(host_rewards) == 3 and len(host_actions) == 3 * 4 * rows
     assert fil_actions == host_actions
     assert fil_rewards == pytest.approx(host_rewards, abs=1e-4)

@@ -218,25 +218,24 @@ int main(void) {
   for (r = 0; r < n_learners; ++r)
     ussr_learn_init(&learners[r], n_choices, strategy, alpha, epsilon, have_q0 ? q0 : 0, ussr_random_u32);
   ussr_set_message_handler(on_message);
-  for (r = 0; r < n_learners; ++r) log_learner(r, &learners[r]);  /* it=0: the first choices */
 
+  /* move first, log after: on an MCU the log lines take time the joints should not wait for */
   start = ussr_time_ms();
   next_beacon = start + BEACON_MS;
   if (table_mode) apply_row(0);
   else start_action(learners[0].current);
+  for (r = 0; r < n_learners; ++r) log_learner(r, &learners[r]);  /* it=0: the first choices */
   for (;;) {
     uint32_t now = ussr_time_ms(), wake = USSR_FOREVER;
     if (pending) {
       /* a new reward: learn from the iteration that ended, start the next one */
       pending = 0;
       if (!paused) {
-        for (r = 0; r < n_learners; ++r) {
-          ussr_learn_reward(&learners[r], reward, ussr_random_u32);
-          log_learner(r, &learners[r]);
-        }
+        for (r = 0; r < n_learners; ++r) ussr_learn_reward(&learners[r], reward, ussr_random_u32);
         start = now, row = 0;
         if (table_mode) apply_row(0);
         else start_action(learners[0].current);
+        for (r = 0; r < n_learners; ++r) log_learner(r, &learners[r]);
       }
     }
     if (paused) {
