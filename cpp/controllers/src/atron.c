@@ -52,13 +52,6 @@ static int8_t ready(void) {
   return ussr_session.family == USSR_FAMILY_ATRON ? USSR_OK : USSR_E_FAMILY;
 }
 
-/* queue a motion command, after which the sensors are stale until the next tick */
-static int8_t motion_end(void) {
-  int8_t s = ussr_out_end();
-  if (s == USSR_OK) ussr_session.motion = 1;
-  return s;
-}
-
 static int8_t sign(int32_t v) { return (int8_t)(v > 0 ? 1 : v < 0 ? -1 : 0); }
 
 int8_t atron_rotate_to_rad(float rad, int8_t dir) {
@@ -76,7 +69,7 @@ int8_t atron_rotate_to_rad(float rad, int8_t dir) {
   ussr_put_u8(c, 0);
   ussr_put_f32(c, rad);
   ussr_put_i8(c, sign(dir));
-  return motion_end();
+  return ussr_out_end_motion();
 }
 
 int8_t atron_rotate_to_deg_dir(int16_t deg, int8_t dir) {
@@ -115,14 +108,14 @@ int8_t atron_rotate_continuous(float speed) {
   c = ussr_out_begin(USSR_OP_ROTATE_CONTINUOUS);
   ussr_put_u8(c, 0);
   ussr_put_f32(c, speed);
-  return motion_end();
+  return ussr_out_end_motion();
 }
 
 int8_t atron_stop(void) {
   int8_t s = ready();
   if (s != USSR_OK) return s;
   ussr_put_u8(ussr_out_begin(USSR_OP_STOP), 0);
-  return motion_end();
+  return ussr_out_end_motion();
 }
 
 /* CONNECT or DISCONNECT of a male connector */
@@ -131,7 +124,7 @@ static int8_t latch(UssrOpcode op, uint8_t c) {
   if (s != USSR_OK) return s;
   if (c >= ussr_session.connectors || !atron_is_male(c)) return USSR_E_ARG;
   ussr_put_u8(ussr_out_begin(op), c);
-  return motion_end();
+  return ussr_out_end_motion();
 }
 
 int8_t atron_connect(uint8_t c) { return latch(USSR_OP_CONNECT, c); }

@@ -53,13 +53,6 @@ static int8_t ready(void) {
   return ussr_session.family == USSR_FAMILY_MTRAN ? USSR_OK : USSR_E_FAMILY;
 }
 
-/* queue a motion command, after which the sensors are stale until the next tick */
-static int8_t motion_end(void) {
-  int8_t s = ussr_out_end();
-  if (s == USSR_OK) ussr_session.motion = 1;
-  return s;
-}
-
 int8_t mtran_rotate_to_rad(uint8_t j, float rad) {
   UssrCursor* c;
   int8_t s = ready();
@@ -70,7 +63,7 @@ int8_t mtran_rotate_to_rad(uint8_t j, float rad) {
   ussr_put_u8(c, j);
   ussr_put_f32(c, rad);
   ussr_put_i8(c, 0); /* the shortest way is the only way inside the range */
-  return motion_end();
+  return ussr_out_end_motion();
 }
 
 int8_t mtran_rotate_to_deg(uint8_t j, int16_t deg) {
@@ -92,7 +85,7 @@ int8_t mtran_rotate_continuous(uint8_t j, float speed) {
   c = ussr_out_begin(USSR_OP_ROTATE_CONTINUOUS);
   ussr_put_u8(c, j);
   ussr_put_f32(c, speed);
-  return motion_end();
+  return ussr_out_end_motion();
 }
 
 int8_t mtran_stop(uint8_t j) {
@@ -100,7 +93,7 @@ int8_t mtran_stop(uint8_t j) {
   if (s != USSR_OK) return s;
   if (j >= MTRAN_JOINTS) return USSR_E_ARG;
   ussr_put_u8(ussr_out_begin(USSR_OP_STOP), j);
-  return motion_end();
+  return ussr_out_end_motion();
 }
 
 /* CONNECT or DISCONNECT of a male connector */
@@ -109,7 +102,7 @@ static int8_t latch(UssrOpcode op, uint8_t c) {
   if (s != USSR_OK) return s;
   if (c >= ussr_session.connectors || !mtran_is_male(c)) return USSR_E_ARG;
   ussr_put_u8(ussr_out_begin(op), c);
-  return motion_end();
+  return ussr_out_end_motion();
 }
 
 int8_t mtran_connect(uint8_t c) { return latch(USSR_OP_CONNECT, c); }

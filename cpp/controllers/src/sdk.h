@@ -49,6 +49,8 @@ extern UssrSession ussr_session;
 UssrCursor* ussr_out_begin(UssrOpcode op);
 /// Close the frame and queue it for the simulator; returns USSR_OK, USSR_E_SIZE or USSR_E_CLOSED.
 int8_t ussr_out_end(void);
+/* ussr_out_end for a motion command: the sensors are stale until the next tick */
+int8_t ussr_out_end_motion(void);
 
 /* ---- turns -------------------------------------------------------------------------------- */
 

@@ -150,6 +150,12 @@ static int8_t out_queue(void) {
 
 int8_t ussr_out_end(void) { return ussr_session.open ? out_queue() : USSR_E_CLOSED; }
 
+int8_t ussr_out_end_motion(void) {
+  int8_t s = ussr_out_end();
+  if (s == USSR_OK) ussr_session.motion = 1;
+  return s;
+}
+
 /* ---- session ------------------------------------------------------------------------------ */
 
 /* the simulator said no: report its reason */
