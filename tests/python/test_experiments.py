@@ -55,6 +55,16 @@ def test_preferred_controllers_convergence_and_transitions():
     assert report.transitions(pref) == [1, 1]
 
 
+def test_time_to_reach_uses_the_smoothed_reward():
+    t = np.arange(1, 11) * 7.0
+    r = np.array([0, 0, 0, 5, 0, 5, 5, 5, 5, 5], dtype=float)
+    # a single good iteration is not enough: the 3-iteration mean first reaches 4 at t[7]
+    assert report.time_to_reach(t, r, 4.0, smooth=3) == t[7]
+    assert report.time_to_reach(t, r, 6.0, smooth=3) is None
+    assert report.time_to_reach(t[:2], r[:2] + 5, 4.0, smooth=5) == t[1]
+    assert report.time_to_reach(t[:0], r[:0], 1.0) is None
+
+
 def test_quick_two_wheeler_learns_to_drive_faster_than_random(tmp_path):
     out = tmp_path / "tw"
     r = run_cli("experiment", "two-wheeler", "--quick", "--out", str(out), "--no-progress")

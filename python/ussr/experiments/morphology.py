@@ -36,10 +36,6 @@ def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[T
                       epsilon=0.2) for k in range(trials) for robot in ROBOTS for s in STRATEGIES]
 
 
-def _smoothed(r: np.ndarray) -> np.ndarray:
-    return np.convolve(r, np.ones(SMOOTH) / SMOOTH, mode="valid") if len(r) >= SMOOTH else r
-
-
 def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     import matplotlib
 
@@ -61,11 +57,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
             tr = data.get((robot, s), [])
             v = [float(r[t > tail].mean()) for t, r in tr]
             fig8[(robot, s)] = (np.mean(v) if v else np.nan, np.std(v) if v else np.nan)
-            hits = []
-            for t, r in tr:
-                sm = _smoothed(r)
-                idx = np.nonzero(sm >= LEVEL * best)[0]
-                hits.append(float(t[idx[0] + min(SMOOTH, len(r)) - 1]) / 60 if len(idx) else np.nan)
+            hits = [report.time_to_reach(t, r, LEVEL * best, SMOOTH) for t, r in tr]
+            hits = [np.nan if h is None else h / 60 for h in hits]
             if robot != "snake" and s != "random":
                 reached += int(np.sum(~np.isnan(hits)))
                 total += len(hits)

@@ -6,8 +6,9 @@
 Convergence of the two-wheeler is as in the paper, the first time its preferred controller drives
 forward or backward: one of the fixed controllers whose velocity in a systematic search of all
 3^3 is within 90 percent of the best. For the quadruped, 3^8 fixed controllers are too many to
-search, so convergence is the first time the reward, smoothed over 5 iterations, reaches 90
-percent of the trial's final level (its mean over the last quarter). See docs/REPRODUCTION.md.
+search, so its best-known gait is found as in Sect. 6.2: convergence is the first time the reward,
+smoothed over 5 iterations, reaches 90 percent of the best final level (mean over the last
+quarter) of any of its trials. See docs/REPRODUCTION.md.
 """
 
 from __future__ import annotations
@@ -52,32 +53,31 @@ def wheeler_optima(paths: list[Path]) -> tuple[set, dict]:
     return {c for c, v in land.items() if v >= LEVEL * best}, land
 
 
-def convergence(t: np.ndarray, r: np.ndarray) -> tuple[float, float]:
-    """(time [s] the smoothed reward first reaches LEVEL of the final level, final level [m/s])."""
-    final = float(r[int(len(r) * 0.75):].mean())
-    smooth = np.convolve(r, np.ones(SMOOTH) / SMOOTH, mode="valid")
-    hit = np.nonzero(smooth >= LEVEL * final)[0]
-    return (float(t[hit[0] + SMOOTH - 1]) if len(hit) else float("nan")), final
+def final_level(r: np.ndarray) -> float:
+    """A trial's final velocity [m/s]: its mean reward over the last quarter."""
+    return float(r[int(len(r) * 0.75):].mean())
 
 
 def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     rows, summary = [], {}
     optima, land = wheeler_optima(paths)
     for robot in ROBOTS:
-        conv, final = [], []
-        for p in paths:
-            if not p.name.startswith(robot + "-accelerated-"):
-                continue
-            cols = report.load_trial(p)[0]
-            t, r = report.reward_trace(cols)
-            c, f = convergence(t, r)
+        traces = {p: report.reward_trace(report.load_trial(p)[0])
+                  for p in paths if p.name.startswith(robot + "-accelerated-")}
+        final = [final_level(r) for _, r in traces.values()]
+        best = max(final, default=0.0)
+        conv = []
+        for p, (t, r) in traces.items():
             if robot == "two-wheeler":
+                cols = report.load_trial(p)[0]
                 names = {n: m for m, n in zip(cols["module"], cols["name"]) if m >= 0}
                 tc = report.convergence_time(report.preferred(cols, [names[n] for n in WHEELER]), optima, PERIOD)
-                c = float("nan") if tc is None else tc
-            conv.append(c), final.append(f)
+            else:
+                tc = report.time_to_reach(t, r, LEVEL * best, SMOOTH)
+            conv.append(np.nan if tc is None else tc)
         c = np.array(conv)
-        rows.append([robot, len(c), f"{np.nanmean(c):.0f} +- {np.nanstd(c):.0f}" if len(c) else "-",
+        done = int(np.sum(~np.isnan(c)))
+        rows.append([robot, len(c), f"{done}/{len(c)}", f"{np.nanmean(c):.0f} +- {np.nanstd(c):.0f}" if done else "-",
                      f"{PAPER[robot]:.0f}", f"{np.mean(final) * 100:.2f}" if final else "-"])
         summary[robot] = {"convergence_s": float(np.nanmean(c)) if len(c) else None,
                           "final_velocity": float(np.mean(final)) if final else None}
@@ -86,9 +86,9 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
              "1 RightRotate, 2 LeftRotate) is one of " + ", ".join(
                  f"{''.join(map(str, c))} ({land[c] * 100:.2f} cm/s)" for c in sorted(optima, key=land.get, reverse=True))
              + ", the fixed controllers within 90% of the best of the 27 (search: 3 trials each). Quadruped: ")
-    text += (f"the reward smoothed over {SMOOTH} iterations first reaches {LEVEL:.0%} of the "
-             f"trial's final level (mean of its last quarter).\n\n")
-    text += report.markdown_table(rows, ["robot", "trials", "convergence [s] (ours)", "paper, simulation [s]",
+    text += (f"the reward smoothed over {SMOOTH} iterations first reaches {LEVEL:.0%} of the best final level "
+             f"(mean of the last quarter) of any of its trials, the best-known gait as in Sect. 6.2.\n\n")
+    text += report.markdown_table(rows, ["robot", "trials", "converged", "convergence [s] (ours)", "paper, simulation [s]",
                                          "final velocity [cm/s]"])
     (out / "report.md").write_text(text)
     return summary

@@ -21,7 +21,7 @@ from .trial import ACTION_NAMES, TrialSpec
 
 NAME = "quadruped"
 TITLE = "Sect. 6.1: a typical ATRON robot (quadruped, four active legs)"
-FULL = {"trials": 10, "minutes": 60.0, "search_trials": 5, "search_iterations": 3}
+FULL = {"trials": 10, "minutes": 60.0, "search_trials": 10, "search_iterations": 3}
 QUICK = {"trials": 2, "minutes": 5.0, "search_trials": 1, "search_iterations": 2}
 LEGS = ("leg_fl", "leg_fr", "leg_bl", "leg_br")
 STRATEGIES = ("normal", "accelerated")

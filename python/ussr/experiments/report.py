@@ -48,6 +48,16 @@ def convergence_time(pref: dict[int, tuple], optimal: set, period: float) -> Opt
     return None
 
 
+def time_to_reach(t: np.ndarray, r: np.ndarray, level: float, smooth: int = 5) -> Optional[float]:
+    """Time [s] at which the reward, smoothed over `smooth` iterations, first reaches `level`."""
+    if len(r) == 0:
+        return None
+    n = min(smooth, len(r))
+    sm = np.convolve(r, np.ones(n) / n, mode="valid")
+    idx = np.nonzero(sm >= level)[0]
+    return float(t[idx[0] + n - 1]) if len(idx) else None
+
+
 def transitions(pref: dict[int, tuple], until: Optional[int] = None) -> list[int]:
     """Step sizes (modules that changed) of every change of the preferred controller."""
     steps, last = [], None
