@@ -30,6 +30,8 @@ FULL = {"trials": 10, "minutes": 30.0}
 QUICK = {"trials": 2, "minutes": 8.0}
 ROBOTS = ("two-wheeler", "quadruped")
 PAPER = {"two-wheeler": 225.0, "quadruped": 701.0}
+# Table 3: convergence times [s] of the paper's five trials on physical robots
+PAPER_PHYSICAL = {"two-wheeler": (28, 35, 567, 28, 798), "quadruped": (1680, 1232, 448, 700, 336)}
 PERIOD = 7.0
 SMOOTH = 5
 LEVEL = 0.9
@@ -59,9 +61,16 @@ def final_level(r: np.ndarray) -> float:
 
 
 def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from scipy import stats
+
     rows, summary = [], {}
     optima, land = wheeler_optima(paths)
-    for robot in ROBOTS:
+    fig, axes = plt.subplots(1, len(ROBOTS), figsize=(10, 3.5))
+    for robot, ax in zip(ROBOTS, axes):
         traces = {p: report.reward_trace(report.load_trial(p)[0])
                   for p in paths if p.name.startswith(robot + "-accelerated-")}
         final = [final_level(r) for _, r in traces.values()]
@@ -76,19 +85,40 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
                 tc = report.time_to_reach(t, r, LEVEL * best, SMOOTH)
             conv.append(np.nan if tc is None else tc)
         c = np.array(conv)
-        done = int(np.sum(~np.isnan(c)))
-        rows.append([robot, len(c), f"{done}/{len(c)}", f"{np.nanmean(c):.0f} +- {np.nanstd(c):.0f}" if done else "-",
-                     f"{PAPER[robot]:.0f}", f"{np.mean(final) * 100:.2f}" if final else "-"])
-        summary[robot] = {"convergence_s": float(np.nanmean(c)) if len(c) else None,
+        done = c[~np.isnan(c)]
+        # the paper compares simulated and physical convergence times with a t-test (P = 0.36, 0.29)
+        p_phys = float(stats.ttest_ind(done, PAPER_PHYSICAL[robot]).pvalue) if len(done) > 1 else float("nan")
+        rows.append([robot, len(c), f"{len(done)}/{len(c)}",
+                     f"{done.mean():.0f} +- {done.std():.0f}" if len(done) else "-", f"{PAPER[robot]:.0f}",
+                     f"{np.mean(PAPER_PHYSICAL[robot]):.0f}", f"{p_phys:.2g}",
+                     f"{np.mean(final) * 100:.2f}" if final else "-"])
+        summary[robot] = {"convergence_s": float(done.mean()) if len(done) else None,
+                          "converged": f"{len(done)}/{len(c)}", "p_vs_physical": p_phys,
                           "final_velocity": float(np.mean(final)) if final else None}
+        if traces:
+            m, v = report.per_minute(list(traces.values()), minutes)
+            ax.plot(m, v * 100)
+        ax.set_title(f"{robot} (simulation, {len(traces)} trials)")
+        ax.set_xlabel("time [min]")
+        ax.set_ylabel("velocity [cm/s]")
+        ax.set_ylim(bottom=0)
+    fig.suptitle("Accelerated learning, mean velocity per minute (Fig. 9, simulated curves)")
+    fig.tight_layout()
+    (out / "figures").mkdir(exist_ok=True)
+    fig.savefig(out / "figures" / "fig9_velocity.png", dpi=120)
+    plt.close(fig)
     text = report.header(TITLE, command)
     text += ("Two-wheeler: converged when its preferred controller (driver, left wheel, right wheel; 0 HomeStop, "
              "1 RightRotate, 2 LeftRotate) is one of " + ", ".join(
                  f"{''.join(map(str, c))} ({land[c] * 100:.2f} cm/s)" for c in sorted(optima, key=land.get, reverse=True))
              + ", the fixed controllers within 90% of the best of the 27 (search: 3 trials each). Quadruped: ")
     text += (f"the reward smoothed over {SMOOTH} iterations first reaches {LEVEL:.0%} of the best final level "
-             f"(mean of the last quarter) of any of its trials, the best-known gait as in Sect. 6.2.\n\n")
-    text += report.markdown_table(rows, ["robot", "trials", "converged", "convergence [s] (ours)", "paper, simulation [s]",
+             f"(mean of the last quarter) of any of its trials, the best-known gait as in Sect. 6.2. "
+             "Means and std are over the trials that converged; P is Student's t-test of ours against the "
+             "paper's five physical trials (Table 3).\n\n")
+    text += report.markdown_table(rows, ["robot", "trials", "converged", "convergence [s] (ours)",
+                                         "paper, simulation [s]", "paper, physical [s]", "P (ours vs physical)",
                                          "final velocity [cm/s]"])
+    text += "\nFigure: figures/fig9_velocity.png\n"
     (out / "report.md").write_text(text)
     return summary

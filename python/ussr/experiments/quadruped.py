@@ -28,6 +28,8 @@ STRATEGIES = ("normal", "accelerated")
 OPTIMA = 4           # the paper's landscape has four optimal controllers (the robot's symmetry axes)
 PERIOD = 7.0
 PAPER = {"accelerated": 19.0, "normal": 32.0, "p": 0.0023}
+# Table 2 of the paper: transitions per trial (mean, std), then % of 1-, 2-, 3- and 4-step transitions
+PAPER_TABLE2 = {"normal": (4.4, 1.17, 87, 13, 0, 0), "accelerated": (4.0, 0.94, 90, 6, 4, 0)}
 
 
 def _code(c) -> str:
@@ -131,11 +133,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     for s in STRATEGIES:
         if not traces[s]:
             continue
-        edges = np.arange(0, minutes + 1e-9, 1.0)
-        means = []
-        for a, b in zip(edges[:-1], edges[1:]):
-            means.append(np.mean([r[(t / 60 > a) & (t / 60 <= b)].mean() for t, r in traces[s]]))
-        line, = ax.plot(edges[1:], np.array(means) * 100, label=s)
+        m, v = report.per_minute(traces[s], minutes)
+        line, = ax.plot(m, v * 100, label=s)
         c = np.array(conv[s])
         c = c[~np.isnan(c)]
         if len(c):
@@ -170,13 +169,16 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     rows = []
     for s in STRATEGIES:
         all_steps = [x for st in steps[s] for x in st]
-        per_trial = np.mean([len(st) for st in steps[s]]) if steps[s] else float("nan")
-        share1 = 100.0 * np.mean([x == 1 for x in all_steps]) if all_steps else float("nan")
-        sizes = {k: sum(x == k for x in all_steps) for k in range(1, 5)}
-        rows.append([s, f"{per_trial:.1f}", f"{share1:.0f}%"] + [str(sizes[k]) for k in range(1, 5)])
-    text += "Table 2: controller transitions before convergence (paper: 4-5 per trial, about 90% change one module).\n\n"
-    text += report.markdown_table(rows, ["strategy", "transitions per trial", "one-module steps",
-                                         "size 1", "size 2", "size 3", "size 4"])
+        per_trial = [len(st) for st in steps[s]]
+        share = [100.0 * np.mean([x == k for x in all_steps]) if all_steps else float("nan") for k in range(1, 5)]
+        paper = PAPER_TABLE2[s]
+        rows.append([s, f"{np.mean(per_trial):.1f} ({np.std(per_trial, ddof=1) if len(per_trial) > 1 else 0:.2f})",
+                     f"{paper[0]:.1f} ({paper[1]:.2f})"]
+                    + [f"{ours:.0f}% / {theirs}%" for ours, theirs in zip(share, paper[2:])])
+    text += ("Table 2: changes of the preferred controller before convergence, per trial (mean, sample std), "
+             "and the share that change 1, 2, 3 or 4 legs at once (ours / paper).\n\n")
+    text += report.markdown_table(rows, ["strategy", "transitions per trial (ours)", "paper", "1-step",
+                                         "2-step", "3-step", "4-step"])
     text += "\nFigures: figures/fig5b_landscape.png, fig5c_normal_trace.png, fig5d_accelerated_trace.png, fig6_velocity.png\n"
     (out / "report.md").write_text(text)
     return {"convergence_min": mean_conv, "p": p, "optimal": [_code(c) for c in ranked[:OPTIMA]],

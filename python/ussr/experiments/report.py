@@ -58,6 +58,14 @@ def time_to_reach(t: np.ndarray, r: np.ndarray, level: float, smooth: int = 5) -
     return float(t[idx[0] + n - 1]) if len(idx) else None
 
 
+def per_minute(traces: list[tuple[np.ndarray, np.ndarray]], minutes: float) -> tuple[np.ndarray, np.ndarray]:
+    """(end of each minute, mean over trials of each trial's mean reward in that minute [m/s])."""
+    edges = np.arange(0, minutes + 1e-9, 1.0)
+    means = [np.mean([r[(t / 60 > a) & (t / 60 <= b)].mean() for t, r in traces])
+             for a, b in zip(edges[:-1], edges[1:])]
+    return edges[1:], np.array(means)
+
+
 def transitions(pref: dict[int, tuple], until: Optional[int] = None) -> list[int]:
     """Step sizes (modules that changed) of every change of the preferred controller."""
     steps, last = [], None
