@@ -3,6 +3,7 @@
 two-wheeler experiment that must learn to drive (faster than random actions)."""
 
 import json
+from pathlib import Path
 import struct
 
 import numpy as np
@@ -138,3 +139,30 @@ def test_mtran_gait_table_moves_both_joints_to_their_set_points():
         moved = sim.joint_angles - start
     assert moved.shape == (8,)  # four modules, two joints each
     assert np.allclose(np.degrees(moved), 30.0, atol=3.0), np.degrees(moved)
+
+
+RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
+
+
+@pytest.mark.parametrize("name,minutes,pattern", [
+    ("quadruped", 60.0, "quadruped-*-s1*.parquet"),
+    ("physical", 30.0, "*-s[12]*.parquet"),
+    ("morphology", 60.0, "*-s1.parquet"),
+])
+def test_analysis_of_committed_trials(tmp_path, name, minutes, pattern):
+    """Each experiment's analysis remakes its report and figures from stored trial tables."""
+    import importlib
+
+    paths = sorted((RESULTS / name / "trials").glob(pattern))
+    if not paths:
+        pytest.skip(f"no committed trials under docs/results/{name}")
+    module = importlib.import_module(f"ussr.experiments.{name}")
+    summary = module.analyse(tmp_path, paths, minutes, "test")
+    text = (tmp_path / "report.md").read_text()
+    assert "Made by `test`" in text and "| --- |" not in text
+    assert list((tmp_path / "figures").glob("*.png"))
+    if name == "physical":
+        assert summary["two-wheeler"]["final_velocity"] > 0.01
+        assert "paper, physical [s]" in text
+    if name == "quadruped":
+        assert "4.4 (1.17)" in text and len(summary["optimal"]) == 4

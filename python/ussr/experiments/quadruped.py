@@ -125,7 +125,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
             ax.set_xlabel("time [min]")
             ax.set_ylabel("reward [cm/s]")
             ax.set_title(f"{s.capitalize()} learning, one trial (Fig. 5{letter})")
-            ax.legend(loc="lower right")
+            if ranked:
+                ax.legend(loc="lower right")
             fig.tight_layout()
             fig.savefig(figs / f"fig5{letter}_{s}_trace.png", dpi=120)
             plt.close(fig)
