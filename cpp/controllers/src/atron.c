@@ -15,33 +15,20 @@ static struct {
   float angle;                        /* joint angle [rad, (-pi, pi]] */
   float speed;                        /* joint speed [rad/s] */
   uint8_t flags;                      /* USSR_ATRON_ROTATING */
-  uint8_t connected;                  /* bit c: connector c connected */
-  uint8_t latch;                      /* bit c: latch c connecting or disconnecting */
-  uint8_t nearby;                     /* bit c: another connector within reach of c */
-  int8_t tilt[3];                     /* tilt x, y, z [deg] */
-  uint8_t sense;                      /* USSR_SENSE_* bits asked for with SENSE */
-  uint8_t proximity[ATRON_CONNECTORS]; /* per connector, 0 nothing .. 255 touching */
+  UssrContacts contacts;             /* connectors, tilt and proximity */
 } atron;
 
 /* the fields of the block must add up to protocol.h's size (a C99 static assertion) */
-typedef char atron_block_size_check[4 + 4 + 1 + 1 + 1 + 1 + 3 == USSR_ATRON_SENSOR_BYTES ? 1 : -1];
+typedef char atron_block_size_check[4 + 4 + 1 + USSR_CONTACTS_BYTES == USSR_ATRON_SENSOR_BYTES ? 1 : -1];
 
 void ussr_atron_reset(void) { ussr_zero(&atron, (uint16_t)sizeof atron); }
 
 void ussr_atron_sensors(UssrCursor* c, uint8_t length) {
-  uint8_t n = ussr_session.connectors, i;
   ussr_check_sensor_length(length, USSR_ATRON_SENSOR_BYTES, USSR_DIAG("an ATRON"));
   atron.angle = ussr_get_f32(c);
   atron.speed = ussr_get_f32(c);
   atron.flags = ussr_get_u8(c);
-  atron.connected = ussr_get_u8(c);
-  atron.latch = ussr_get_u8(c);
-  atron.nearby = ussr_get_u8(c);
-  for (i = 0; i < 3; ++i) atron.tilt[i] = ussr_get_i8(c);
-  for (i = 0; i < n; ++i) atron.proximity[i] = length > USSR_ATRON_SENSOR_BYTES ? ussr_get_u8(c) : 0;
-  /* a connected partner counts as a receiver even if the simulator calls it not nearby */
-  ussr_session.reach = (uint8_t)(atron.nearby | atron.connected);
-  ussr_session.reach_known = 1;
+  ussr_contacts_decode(&atron.contacts, c, length, USSR_ATRON_SENSOR_BYTES);
 }
 
 /* ---- commands ----------------------------------------------------------------------------- */
@@ -158,7 +145,7 @@ int8_t atron_wait_idle(uint32_t timeout) {
   ussr_session.woken = 0;
   for (;;) {
     if (ussr_session.woken) return ussr_take_woken();
-    if (!ussr_session.motion && !(atron.flags & USSR_ATRON_ROTATING) && !atron.latch) return USSR_OK;
+    if (!ussr_session.motion && !(atron.flags & USSR_ATRON_ROTATING) && !atron.contacts.latch) return USSR_OK;
     if (deadline != USSR_FOREVER && ussr_session.time >= deadline) return USSR_E_TIMEOUT;
     ussr_turn_end(deadline, (uint8_t)(USSR_SLEEP_WAKE_ON_IDLE | ussr_wake_flags()));
   }
@@ -166,25 +153,15 @@ int8_t atron_wait_idle(uint32_t timeout) {
 
 /* ---- connectors and sensors --------------------------------------------------------------- */
 
-/* bit c of a connector mask, 0 for a connector that does not exist */
-static uint8_t bit(uint8_t mask, uint8_t c) {
-  return (uint8_t)(c < ussr_session.connectors && c < ATRON_CONNECTORS ? (mask >> c) & 1u : 0);
-}
-
 uint8_t atron_is_male(uint8_t c) { return (uint8_t)(c < ATRON_CONNECTORS && c % 2 == 0); }
-uint8_t atron_is_connected(uint8_t c) { return bit(atron.connected, c); }
-uint8_t atron_is_latch_busy(uint8_t c) { return bit(atron.latch, c); }
-uint8_t atron_is_nearby(uint8_t c) { return bit((uint8_t)(atron.nearby | atron.connected), c); }
-
-int8_t atron_tilt_x(void) { return atron.tilt[0]; }
-int8_t atron_tilt_y(void) { return atron.tilt[1]; }
-int8_t atron_tilt_z(void) { return atron.tilt[2]; }
-
-uint8_t atron_proximity(uint8_t c) {
-  /* turn the sensor on once; readings come with the next tick */
-  if (!(atron.sense & USSR_SENSE_PROXIMITY) && ready() == USSR_OK) {
-    ussr_put_u8(ussr_out_begin(USSR_OP_SENSE), (uint8_t)(atron.sense | USSR_SENSE_PROXIMITY));
-    if (ussr_out_end() == USSR_OK) atron.sense |= USSR_SENSE_PROXIMITY;
-  }
-  return c < ussr_session.connectors && c < ATRON_CONNECTORS ? atron.proximity[c] : 0;
+uint8_t atron_is_connected(uint8_t c) { return ussr_contacts_bit(atron.contacts.connected, c, ATRON_CONNECTORS); }
+uint8_t atron_is_latch_busy(uint8_t c) { return ussr_contacts_bit(atron.contacts.latch, c, ATRON_CONNECTORS); }
+uint8_t atron_is_nearby(uint8_t c) {
+  return ussr_contacts_bit((uint8_t)(atron.contacts.nearby | atron.contacts.connected), c, ATRON_CONNECTORS);
 }
+
+int8_t atron_tilt_x(void) { return atron.contacts.tilt[0]; }
+int8_t atron_tilt_y(void) { return atron.contacts.tilt[1]; }
+int8_t atron_tilt_z(void) { return atron.contacts.tilt[2]; }
+
+uint8_t atron_proximity(uint8_t c) { return ussr_contacts_proximity(&atron.contacts, c, ATRON_CONNECTORS, ready()); }

@@ -14,35 +14,21 @@ static struct {
   float angle[MTRAN_JOINTS];           /* joint angles [rad] */
   float speed[MTRAN_JOINTS];           /* joint speeds [rad/s] */
   uint8_t flags;                       /* USSR_MTRAN_ROTATING_0, USSR_MTRAN_ROTATING_1 */
-  uint8_t connected;                   /* bit c: connector c connected */
-  uint8_t latch;                       /* bit c: latch c connecting or disconnecting */
-  uint8_t nearby;                      /* bit c: another connector within reach of c */
-  int8_t tilt[3];                      /* tilt x, y, z of the link [deg] */
-  uint8_t sense;                       /* USSR_SENSE_* bits asked for with SENSE */
-  uint8_t proximity[MTRAN_CONNECTORS]; /* per connector, 0 nothing .. 255 touching */
+  UssrContacts contacts;             /* connectors, tilt and proximity */
 } mtran;
 
 /* the fields of the block must add up to protocol.h's size (a C99 static assertion) */
-typedef char mtran_block_size_check[4 * MTRAN_JOINTS * 2 + 1 + 1 + 1 + 1 + 3 == USSR_MTRAN_SENSOR_BYTES ? 1 : -1];
+typedef char mtran_block_size_check[4 * MTRAN_JOINTS * 2 + 1 + USSR_CONTACTS_BYTES == USSR_MTRAN_SENSOR_BYTES ? 1 : -1];
 
 void ussr_mtran_reset(void) { ussr_zero(&mtran, (uint16_t)sizeof mtran); }
 
 void ussr_mtran_sensors(UssrCursor* c, uint8_t length) {
-  uint8_t n = ussr_session.connectors, i;
+  uint8_t i;
   ussr_check_sensor_length(length, USSR_MTRAN_SENSOR_BYTES, USSR_DIAG("an M-TRAN"));
   for (i = 0; i < MTRAN_JOINTS; ++i) mtran.angle[i] = ussr_get_f32(c);
   for (i = 0; i < MTRAN_JOINTS; ++i) mtran.speed[i] = ussr_get_f32(c);
   mtran.flags = ussr_get_u8(c);
-  mtran.connected = ussr_get_u8(c);
-  mtran.latch = ussr_get_u8(c);
-  mtran.nearby = ussr_get_u8(c);
-  for (i = 0; i < 3; ++i) mtran.tilt[i] = ussr_get_i8(c);
-  /* WELCOME has checked n <= MTRAN_CONNECTORS */
-  for (i = 0; i < n && i < MTRAN_CONNECTORS; ++i)
-    mtran.proximity[i] = length > USSR_MTRAN_SENSOR_BYTES ? ussr_get_u8(c) : 0;
-  /* a connected partner counts as a receiver even if the simulator calls it not nearby */
-  ussr_session.reach = (uint8_t)(mtran.nearby | mtran.connected);
-  ussr_session.reach_known = 1;
+  ussr_contacts_decode(&mtran.contacts, c, length, USSR_MTRAN_SENSOR_BYTES);
 }
 
 /* ---- commands ----------------------------------------------------------------------------- */
@@ -132,7 +118,7 @@ int8_t mtran_wait_idle(uint32_t timeout) {
   deadline = timeout == USSR_FOREVER ? USSR_FOREVER : ussr_time_add(ussr_session.time, timeout);
   /* at least one step after a motion command, then until the simulator reports idle */
   for (;;) {
-    if (!ussr_session.motion && !(mtran.flags & (USSR_MTRAN_ROTATING_0 | USSR_MTRAN_ROTATING_1)) && !mtran.latch)
+    if (!ussr_session.motion && !(mtran.flags & (USSR_MTRAN_ROTATING_0 | USSR_MTRAN_ROTATING_1)) && !mtran.contacts.latch)
       return USSR_OK;
     if (deadline != USSR_FOREVER && ussr_session.time >= deadline) return USSR_E_TIMEOUT;
     ussr_turn_end(deadline, (uint8_t)(USSR_SLEEP_WAKE_ON_IDLE | ussr_wake_flags()));
@@ -141,25 +127,15 @@ int8_t mtran_wait_idle(uint32_t timeout) {
 
 /* ---- connectors and sensors --------------------------------------------------------------- */
 
-/* bit c of a connector mask, 0 for a connector that does not exist */
-static uint8_t bit(uint8_t mask, uint8_t c) {
-  return (uint8_t)(c < ussr_session.connectors && c < MTRAN_CONNECTORS ? (mask >> c) & 1u : 0);
-}
-
 uint8_t mtran_is_male(uint8_t c) { return (uint8_t)(c < MTRAN_CONNECTORS / 2); }
-uint8_t mtran_is_connected(uint8_t c) { return bit(mtran.connected, c); }
-uint8_t mtran_is_latch_busy(uint8_t c) { return bit(mtran.latch, c); }
-uint8_t mtran_is_nearby(uint8_t c) { return bit((uint8_t)(mtran.nearby | mtran.connected), c); }
-
-int8_t mtran_tilt_x(void) { return mtran.tilt[0]; }
-int8_t mtran_tilt_y(void) { return mtran.tilt[1]; }
-int8_t mtran_tilt_z(void) { return mtran.tilt[2]; }
-
-uint8_t mtran_proximity(uint8_t c) {
-  /* turn the sensor on once; readings come with the next tick */
-  if (!(mtran.sense & USSR_SENSE_PROXIMITY) && ready() == USSR_OK) {
-    ussr_put_u8(ussr_out_begin(USSR_OP_SENSE), (uint8_t)(mtran.sense | USSR_SENSE_PROXIMITY));
-    if (ussr_out_end() == USSR_OK) mtran.sense |= USSR_SENSE_PROXIMITY;
-  }
-  return c < ussr_session.connectors && c < MTRAN_CONNECTORS ? mtran.proximity[c] : 0;
+uint8_t mtran_is_connected(uint8_t c) { return ussr_contacts_bit(mtran.contacts.connected, c, MTRAN_CONNECTORS); }
+uint8_t mtran_is_latch_busy(uint8_t c) { return ussr_contacts_bit(mtran.contacts.latch, c, MTRAN_CONNECTORS); }
+uint8_t mtran_is_nearby(uint8_t c) {
+  return ussr_contacts_bit((uint8_t)(mtran.contacts.nearby | mtran.contacts.connected), c, MTRAN_CONNECTORS);
 }
+
+int8_t mtran_tilt_x(void) { return mtran.contacts.tilt[0]; }
+int8_t mtran_tilt_y(void) { return mtran.contacts.tilt[1]; }
+int8_t mtran_tilt_z(void) { return mtran.contacts.tilt[2]; }
+
+uint8_t mtran_proximity(uint8_t c) { return ussr_contacts_proximity(&mtran.contacts, c, MTRAN_CONNECTORS, ready()); }

@@ -82,6 +82,27 @@ void ussr_mtran_sensors(UssrCursor* c, uint8_t length);
 /// Forget the M-TRAN state of a previous session.
 void ussr_mtran_reset(void);
 
+/* The connector part of a family's sensor block, after its joint part: connected, latch and
+ * nearby masks, tilt x, y, z, then (once asked for with SENSE) a proximity byte per connector. */
+#define USSR_MAX_CONNECTORS 8
+#define USSR_CONTACTS_BYTES 6
+typedef struct {
+  uint8_t connected;                      /* bit c: connector c connected */
+  uint8_t latch;                          /* bit c: latch c connecting or disconnecting */
+  uint8_t nearby;                         /* bit c: another connector within reach of c */
+  int8_t tilt[3];                         /* tilt x, y, z [deg] */
+  uint8_t sense;                          /* USSR_SENSE_* bits asked for with SENSE */
+  uint8_t proximity[USSR_MAX_CONNECTORS]; /* per connector, 0 nothing .. 255 touching */
+} UssrContacts;
+
+/// Decode the connector part from c (a block of length bytes whose base size is base) and set
+/// the session's reach from it.
+void ussr_contacts_decode(UssrContacts* s, UssrCursor* c, uint8_t length, uint8_t base);
+/// Bit c of a connector mask; 0 for a connector the module does not have (count: the family's).
+uint8_t ussr_contacts_bit(uint8_t mask, uint8_t c, uint8_t count);
+/// Connector c's proximity reading; the first call turns the sensor on if ready is USSR_OK.
+uint8_t ussr_contacts_proximity(UssrContacts* s, uint8_t c, uint8_t count, int8_t ready);
+
 /// End the program with a protocol error unless a TICK sensor block of length bytes is base
 /// bytes, or base plus one proximity byte per connector (family names the family for the message).
 void ussr_check_sensor_length(uint8_t length, uint8_t base, const char* family);
