@@ -23,3 +23,18 @@ def run_cli(*args: str, cwd=None, env=None) -> subprocess.CompletedProcess:
 
 def robot_xml(modules: str, world: str = "", robot: str = "", run: str = "") -> str:
     return (f'<ussr version="1"><world {world}/>{run}<robot {robot}>{modules}</robot></ussr>')
+
+
+def one_robot(sim) -> bool:
+    """True if the latched connections join every module into one robot."""
+    n = len(sim.modules)
+    adj = {i: set() for i in range(n)}
+    for c in sim.world.connections():
+        adj[c.module_a].add(c.module_b)
+        adj[c.module_b].add(c.module_a)
+    seen, todo = {0}, [0]
+    while todo:
+        for j in adj[todo.pop()] - seen:
+            seen.add(j)
+            todo.append(j)
+    return len(seen) == n

@@ -8,23 +8,9 @@ import numpy as np
 import pytest
 
 import ussr
+from conftest import one_robot
 
 MTRAN_ROBOTS = {"mtran-mini-walker": 4, "mtran-caterpillar": 6, "mtran-walker": 8}
-
-
-def connected(sim: ussr.Simulation) -> bool:
-    """True if the latched connections join every module into one robot."""
-    n = len(sim.modules)
-    adj = {i: set() for i in range(n)}
-    for c in sim.world.connections():
-        adj[c.module_a].add(c.module_b)
-        adj[c.module_b].add(c.module_a)
-    seen, todo = {0}, [0]
-    while todo:
-        for j in adj[todo.pop()] - seen:
-            seen.add(j)
-            todo.append(j)
-    return len(seen) == n
 
 
 @pytest.mark.parametrize("name", sorted(MTRAN_ROBOTS))
@@ -35,7 +21,7 @@ def test_mtran_robot_loads_is_connected_and_stands_idle(name):
         assert all(sim.world.num_joints(i) == 2 for i in range(len(sim.modules)))
         # a tree: one latch fewer than modules, joining them all
         assert len(sim.world.connections()) == len(sim.modules) - 1
-        assert connected(sim)
+        assert one_robot(sim)
         latches = sim.world.connections()
         com0, parts0 = sim.center_of_mass.copy(), sim.part_positions.copy()
         angles0 = sim.joint_angles.copy()

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import ussr
-from conftest import run_cli
+from conftest import one_robot, run_cli
 from ussr.generators import millipede_pairs_xml
 
 # Module count of every bundled robot, from the paper (Christensen, Schultz, Stoy 2013) and docs/robots.md.
@@ -52,21 +52,6 @@ MOVES = {
 }
 
 ATRON_RADIUS = 0.055
-
-
-def graph_spans(sim: ussr.Simulation) -> bool:
-    """True if the latched connections join every module into one robot."""
-    n = len(sim.modules)
-    adj = {i: set() for i in range(n)}
-    for c in sim.world.connections():
-        adj[c.module_a].add(c.module_b)
-        adj[c.module_b].add(c.module_a)
-    seen, todo = {0}, [0]
-    while todo:
-        for j in adj[todo.pop()] - seen:
-            seen.add(j)
-            todo.append(j)
-    return len(seen) == n
 
 
 def elevations(sim: ussr.Simulation) -> np.ndarray:
@@ -121,7 +106,7 @@ def test_every_bundled_robot_has_a_paper_module_count():
 def test_bundled_robot_loads_is_connected_and_stands(name):
     with ussr.Simulation(name, controllers=False) as sim:
         assert len(sim.modules) == PAPER_MODULES.get(name), "module count differs from the paper's"
-        assert graph_spans(sim), "the latched connections do not join all modules"
+        assert one_robot(sim), "the latched connections do not join all modules"
         check_stands(sim, 10.0)
 
 
@@ -188,7 +173,7 @@ def test_crawler_reconfiguration_plan_gives_the_quadruped():
         for module, connector in (("hip_front", 4), ("leg_br", 4), ("leg_br", 6)):
             assert sim.module(module).disconnect(connector), (module, connector)
         sim.run(2.5)
-        assert len(sim.world.connections()) == 8 and graph_spans(sim)
+        assert len(sim.world.connections()) == 8 and one_robot(sim)
         sim.module("hip_back").rotate_to(math.radians(-90))
         sim.run(6.0)
         assert sim.module("hip_back").joint_angle == pytest.approx(math.radians(-90), abs=0.01)
@@ -215,7 +200,7 @@ def test_millipede_counts_connection_and_standing(legs):
     assert len(model.modules) == legs * 5 // 2  # five modules per leg pair
     assert sum("leg" in m.labels for m in model.modules) == legs
     with ussr.Simulation(model) as sim:
-        assert graph_spans(sim)
+        assert one_robot(sim)
         check_stands(sim, 10.0 if legs < 36 else 4.0)  # 90 modules: the long case, shorter
 
 
