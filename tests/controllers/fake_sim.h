@@ -9,17 +9,12 @@
 #include <stdio.h>
 #include <sys/types.h>
 
+#include "check.h"
 #include "protocol.h"
 
 extern int fake_failures;
 
-#define CHECK(cond)                                                                    \
-  do {                                                                                 \
-    if (!(cond)) {                                                                     \
-      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);         \
-      ++fake_failures;                                                                 \
-    }                                                                                  \
-  } while (0)
+#define CHECK(cond) CHECK_INTO(fake_failures, "CHECK", cond)
 
 /** One fake simulator with one controller. */
 typedef struct {

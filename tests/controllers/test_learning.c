@@ -4,16 +4,11 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "check.h"
 #include "ussr/learning.h"
 
 static int failures = 0;
-#define CHECK(cond)                                                             \
-  do {                                                                          \
-    if (!(cond)) {                                                              \
-      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                               \
-    }                                                                           \
-  } while (0)
+#define CHECK(cond) CHECK_INTO(failures, "CHECK", cond)
 #define NEAR(a, b) (fabsf((a) - (b)) < 1e-6f)
 
 /* a scripted random source: each value is a fraction in [0, 1) turned into 32 bits */

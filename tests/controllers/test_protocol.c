@@ -3,16 +3,11 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check.h"
 #include "protocol.h"
 
 static int failures = 0;
-#define CHECK(cond)                                                   \
-  do {                                                                \
-    if (!(cond)) {                                                    \
-      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                     \
-    }                                                                 \
-  } while (0)
+#define CHECK(cond) CHECK_INTO(failures, "CHECK", cond)
 
 static void test_layout_is_little_endian(void) {
   uint8_t buf[16];

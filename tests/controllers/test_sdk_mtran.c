@@ -18,13 +18,7 @@
 
 /* the child reports its own check failures in its last LOG line */
 static int child_failures = 0;
-#define CHILD_CHECK(cond)                                                              \
-  do {                                                                                 \
-    if (!(cond)) {                                                                     \
-      fprintf(stderr, "%s:%d: child CHECK failed: %s\n", __FILE__, __LINE__, #cond);   \
-      ++child_failures;                                                                \
-    }                                                                                  \
-  } while (0)
+#define CHILD_CHECK(cond) CHECK_INTO(child_failures, "child CHECK", cond)
 
 /* ---- calls without a session fail softly -------------------------------------------------- */
 
