@@ -3,10 +3,12 @@
 accelerated and random strategies (10 trials of 60 minutes each in the paper).
 
 Fig. 8 is the mean velocity from minute 50 to 60 (here: the last sixth of each trial) with its
-standard deviation. A trial "reaches the best-known gait" when its reward, smoothed over 5
+standard deviation. A trial "reaches the best-known gait" when its reward, smoothed over 10
 iterations, comes within 90 percent of the best final velocity any trial of that robot reached
 (the paper's best-known gaits are not in its text); the paper: 115 of 120 non-snake trials
-(96 percent) within 60 minutes, in under 15 minutes on average.
+(96 percent) within 60 minutes, in under 15 minutes on average. The random strategy is the
+criterion's control: the report shows how often random actions "reach" the gait for several
+smoothing windows.
 """
 
 from __future__ import annotations
@@ -25,7 +27,8 @@ QUICK = {"trials": 1, "minutes": 5.0}
 ROBOTS = ("two-wheeler", "snake", "bipedal", "tripedal", "quadrupedal", "crawler", "walker")
 STRATEGIES = ("normal", "accelerated", "random")
 PERIOD = 7.0
-SMOOTH = 5
+SMOOTH = 10           # iterations (70 s): a shorter window lets streaks of random actions pass
+WINDOWS = (5, 10, 20)  # smoothing windows of the criterion's sensitivity table
 LEVEL = 0.9
 PAPER = {"reached": "115 of 120 (96%)", "convergence_min": "< 15"}
 
@@ -47,24 +50,29 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         cols, meta = report.load_trial(p)
         data.setdefault((meta["robot"], meta["strategy"]), []).append(report.reward_trace(cols))
     tail = minutes * 60 * 5 / 6
+    best = {robot: max((float(r[t > tail].mean()) for s in STRATEGIES for t, r in data.get((robot, s), [])),
+                       default=float("nan")) for robot in ROBOTS}
+
+    def reach_times(robot: str, s: str, window: int) -> list[float]:
+        """Minutes until each trial reached the robot's best-known gait (NaN: never)."""
+        hits = [report.time_to_reach(t, r, LEVEL * best[robot], window) for t, r in data.get((robot, s), [])]
+        return [np.nan if h is None else h / 60 for h in hits]
+
+    def share(window: int, strategies) -> tuple[int, int, list[float]]:
+        """(trials that reached it, trials, their times) over the non-snake robots."""
+        times = [h for robot in ROBOTS if robot != "snake" for s in strategies for h in reach_times(robot, s, window)]
+        done = [h for h in times if not np.isnan(h)]
+        return len(done), len(times), done
+
     rows, fig8 = [], {}
-    reached = total = 0
-    conv_times = []
     for robot in ROBOTS:
-        finals = [float(r[t > tail].mean()) for s in STRATEGIES for t, r in data.get((robot, s), [])]
-        best = max(finals) if finals else float("nan")
         for s in STRATEGIES:
-            tr = data.get((robot, s), [])
-            v = [float(r[t > tail].mean()) for t, r in tr]
+            v = [float(r[t > tail].mean()) for t, r in data.get((robot, s), [])]
             fig8[(robot, s)] = (np.mean(v) if v else np.nan, np.std(v) if v else np.nan)
-            hits = [report.time_to_reach(t, r, LEVEL * best, SMOOTH) for t, r in tr]
-            hits = [np.nan if h is None else h / 60 for h in hits]
-            if robot != "snake" and s != "random":
-                reached += int(np.sum(~np.isnan(hits)))
-                total += len(hits)
-                conv_times += [h for h in hits if not np.isnan(h)]
+            done = [h for h in reach_times(robot, s, SMOOTH) if not np.isnan(h)]
             rows.append([robot, s, len(v), f"{fig8[(robot, s)][0] * 100:.2f} +- {fig8[(robot, s)][1] * 100:.2f}",
-                         f"{int(np.sum(~np.isnan(hits)))}/{len(hits)}"])
+                         f"{len(done)}/{len(v)}", f"{np.mean(done):.1f} +- {np.std(done):.1f}" if done else "-"])
+    reached, total, conv_times = share(SMOOTH, ("normal", "accelerated"))
     figs = out / "figures"
     figs.mkdir(exist_ok=True)
     fig, ax = plt.subplots(figsize=(9, 4))
@@ -82,10 +90,19 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     plt.close(fig)
     text = report.header(TITLE, command)
     text += report.markdown_table(rows, ["robot", "strategy", "trials", "velocity [cm/s] (Fig. 8)",
-                                         "reached best-known"])
-    share = f"{reached} of {total} ({100 * reached / total:.0f}%)" if total else "-"
+                                         "reached best-known", "time to reach it [min]"])
+    share_text = f"{reached} of {total} ({100 * reached / total:.0f}%)" if total else "-"
     mean_c = f"{np.mean(conv_times):.1f}" if conv_times else "-"
-    text += (f"\nNon-snake trials (normal and accelerated) reaching the best-known gait: {share} "
+    text += (f"\nNon-snake trials (normal and accelerated) reaching the best-known gait: {share_text} "
              f"(paper: {PAPER['reached']}); mean time to reach it: {mean_c} min (paper: {PAPER['convergence_min']}).\n")
+    rows = []
+    for w in WINDOWS:
+        (n, of, times), (nr, ofr, _) = share(w, ("normal", "accelerated")), share(w, ("random",))
+        rows.append([f"{w} ({w * PERIOD:g} s)" + (" (used)" if w == SMOOTH else ""), f"{n}/{of}",
+                     f"{np.mean(times):.1f}" if times else "-", f"{nr}/{ofr}"])
+    text += (f"\nThe criterion's sensitivity to its smoothing window (non-snake trials; random actions are the "
+             f"control: a good criterion lets few of them pass):\n\n")
+    text += report.markdown_table(rows, ["window [iterations]", "learning trials reaching it", "mean time [min]",
+                                         "random trials reaching it"])
     (out / "report.md").write_text(text)
-    return {"reached": share, "mean_convergence_min": mean_c}
+    return {"reached": share_text, "mean_convergence_min": mean_c}

@@ -7,7 +7,7 @@ Convergence of the two-wheeler is as in the paper, the first time its preferred 
 forward or backward: one of the fixed controllers whose velocity in a systematic search of all
 3^3 is within 90 percent of the best. For the quadruped, 3^8 fixed controllers are too many to
 search, so its best-known gait is found as in Sect. 6.2: convergence is the first time the reward,
-smoothed over 5 iterations, reaches 90 percent of the best final level (mean over the last
+smoothed over 10 iterations, reaches 90 percent of the best final level (mean over the last
 quarter) of any of its trials. See docs/REPRODUCTION.md.
 """
 
@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from . import report
+from .morphology import LEVEL, SMOOTH  # the best-known-gait criterion of Sect. 6.2
 from .trial import TrialSpec
 
 WHEELER = ("driver", "wheel_left", "wheel_right")
@@ -33,8 +34,6 @@ PAPER = {"two-wheeler": 225.0, "quadruped": 701.0}
 # Table 3: convergence times [s] of the paper's five trials on physical robots
 PAPER_PHYSICAL = {"two-wheeler": (28, 35, 567, 28, 798), "quadruped": (1680, 1232, 448, 700, 336)}
 PERIOD = 7.0
-SMOOTH = 5
-LEVEL = 0.9
 
 
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
