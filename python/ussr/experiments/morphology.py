@@ -84,7 +84,9 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     ax.set_xticks(range(len(ROBOTS)), ROBOTS, rotation=20)
     ax.set_ylabel("velocity [cm/s]")
     ax.set_title(f"Mean velocity over the last sixth of {minutes:g}-minute trials (Fig. 8)")
-    ax.legend()
+    top = np.nanmax([(fig8[k][0] + fig8[k][1]) * 100 for k in fig8]) if fig8 else 1.0
+    ax.set_ylim(0, 1.2 * top if np.isfinite(top) and top > 0 else 1.0)
+    ax.legend(ncol=3, loc="upper center")
     fig.tight_layout()
     fig.savefig(figs / "fig8_velocity.png", dpi=120)
     plt.close(fig)
@@ -95,6 +97,17 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     mean_c = f"{np.mean(conv_times):.1f}" if conv_times else "-"
     text += (f"\nNon-snake trials (normal and accelerated) reaching the best-known gait: {share_text} "
              f"(paper: {PAPER['reached']}); mean time to reach it: {mean_c} min (paper: {PAPER['convergence_min']}).\n")
+    from scipy import stats
+
+    rows = []
+    for robot in ROBOTS:
+        v = {s: [float(r[t > tail].mean()) for t, r in data.get((robot, s), [])] for s in ("normal", "accelerated")}
+        if len(v["normal"]) > 1 and len(v["accelerated"]) > 1:
+            rows.append([robot, f"{(np.mean(v['accelerated']) - np.mean(v['normal'])) * 100:+.2f}",
+                         f"{stats.ttest_ind(v['accelerated'], v['normal']).pvalue:.2g}"])
+    text += ("\nAccelerated against normal learning, final velocity (Student's t-test; the paper shows the "
+             "difference in Fig. 8 without a test):\n\n")
+    text += report.markdown_table(rows, ["robot", "accelerated - normal [cm/s]", "P"])
     rows = []
     for w in WINDOWS:
         (n, of, times), (nr, ofr, _) = share(w, ("normal", "accelerated")), share(w, ("random",))
