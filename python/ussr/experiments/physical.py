@@ -88,7 +88,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         # the paper compares simulated and physical convergence times with a t-test (P = 0.36, 0.29)
         p_phys = float(stats.ttest_ind(done, PAPER_PHYSICAL[robot]).pvalue) if len(done) > 1 else float("nan")
         rows.append([robot, len(c), f"{len(done)}/{len(c)}",
-                     f"{done.mean():.0f} +- {done.std():.0f}" if len(done) else "-", f"{PAPER[robot]:.0f}",
+                     f"{done.mean():.0f} +- {done.std():.0f}" if len(done) else "-",
+                     f"{np.median(done):.0f}" if len(done) else "-", f"{PAPER[robot]:.0f}",
                      f"{np.mean(PAPER_PHYSICAL[robot]):.0f}", f"{p_phys:.2g}",
                      f"{np.mean(final) * 100:.2f}" if final else "-"])
         summary[robot] = {"convergence_s": float(done.mean()) if len(done) else None,
@@ -115,7 +116,7 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
              f"(mean of the last quarter) of any of its trials, the best-known gait as in Sect. 6.2. "
              "Means and std are over the trials that converged; P is Student's t-test of ours against the "
              "paper's five physical trials (Table 3).\n\n")
-    text += report.markdown_table(rows, ["robot", "trials", "converged", "convergence [s] (ours)",
+    text += report.markdown_table(rows, ["robot", "trials", "converged", "convergence [s] (ours)", "median [s]",
                                          "paper, simulation [s]", "paper, physical [s]", "P (ours vs physical)",
                                          "final velocity [cm/s]"])
     text += "\nFigure: figures/fig9_velocity.png\n"
