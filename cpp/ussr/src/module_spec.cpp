@@ -74,8 +74,7 @@ ModuleSpec atron_spec(const ModuleType& type) {
                                a.friction_scale));
   JointSpec j;
   j.parent = 0, j.child = 1;
-  j.max_speed = a.max_speed, j.max_torque = a.max_torque, j.brake_torque = a.brake_torque;
-  j.brake_tolerance = a.brake_tolerance, j.kp = a.kp, j.hold_threshold = a.hold_threshold, j.hold_gain = a.hold_gain;
+  j.servo = a, j.brake_torque = a.brake_torque;
   USSR_THROW_UNLESS(a.limit_deg >= 0 && a.limit_deg <= 90, "ATRON limit_deg must be in [0, 90], got ", a.limit_deg);
   if (a.limit_deg > 0) {
     // stops around the initial angle; the world shifts them by joint_deg
@@ -97,9 +96,7 @@ ModuleSpec atron_spec(const ModuleType& type) {
   s.tilt_part = 0;
   s.min_centre_distance = 0.9 * kAtronUnit * std::sqrt(2.0);
   s.rest_on_radius = true;
-  s.connect_time = a.connect_time, s.disconnect_time = a.disconnect_time, s.connect_distance = a.connect_distance;
-  s.align_force = a.align_force, s.align_capture = a.align_capture, s.align_tolerance = a.align_tolerance;
-  s.align_depth = a.align_depth;
+  s.connection = a;
   return s;
 }
 
@@ -209,9 +206,7 @@ ModuleSpec mtran_spec(const ModuleType& type) {
     j.ref = Eigen::Vector3d::UnitX();
     j.limited = true;
     j.lo = -p.limit_deg * M_PI / 180.0, j.hi = p.limit_deg * M_PI / 180.0;
-    j.max_speed = p.max_speed, j.max_torque = p.max_torque, j.brake_torque = p.max_torque;
-    j.brake_tolerance = p.brake_tolerance, j.kp = p.kp, j.hold_threshold = p.hold_threshold;
-    j.hold_gain = p.hold_gain;
+    j.servo = p, j.brake_torque = p.max_torque;
     j.rigid_when_held = true;
     s.joints.push_back(j);
   }
@@ -232,9 +227,7 @@ ModuleSpec mtran_spec(const ModuleType& type) {
   s.tilt_part = 0;
   s.overlap_points = {Eigen::Vector3d(-h, 0, 0), Eigen::Vector3d(h, 0, 0)};
   s.min_centre_distance = 0.9 * p.size;
-  s.connect_time = p.connect_time, s.disconnect_time = p.disconnect_time, s.connect_distance = p.connect_distance;
-  s.align_force = p.align_force, s.align_capture = p.align_capture, s.align_tolerance = p.align_tolerance;
-  s.align_depth = p.align_depth;
+  s.connection = p;
   return s;
 }
 

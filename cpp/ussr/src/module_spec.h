@@ -38,9 +38,8 @@ struct JointSpec {
   bool limited = false;
   double lo = 0, hi = 0;  // [rad] when limited, hi - lo < 2 pi
   bool about_home = false;  // lo and hi are relative to the module's initial joint angle
-  double max_speed = 1, max_torque = 1, brake_torque = 1, brake_tolerance = 0.05;  // [rad/s], [N m]
-  double kp = 50, hold_threshold = 0.001;  // [speed fraction per turn], [turns]
-  double hold_gain = 20;  // holding servo [rad/s per rad]
+  JointServoParams servo;  // from the module type's parameters
+  double brake_torque = 1;  // [N m]
   bool rigid_when_held = false;  // while the joint holds, its two parts are one rigid body
 };
 
@@ -62,8 +61,7 @@ struct ModuleSpec {
   double min_centre_distance = 0.1;  // closer overlap points of two modules overlap [m]
   std::vector<Eigen::Vector3d> overlap_points{Eigen::Vector3d::Zero()};  // module frame [m]
   bool rest_on_radius = false;       // rest on the ground by the ATRON rule (centre one radius up)
-  double connect_time = 0, disconnect_time = 0, connect_distance = 0;
-  double align_force = 0, align_capture = 0, align_tolerance = 0, align_depth = 0;  // from the type's parameters
+  ConnectorParams connection;        // latch timing and alignment, from the type's parameters
 };
 
 /// Build the spec of a parsed module type.

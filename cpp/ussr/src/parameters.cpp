@@ -85,38 +85,49 @@ const std::vector<Field<CommConfig>>& comm_fields() {
   return f;
 }
 
+// the fields of JointServoParams and ConnectorParams, for a module parameter struct S built on them
+template <class S>
+std::vector<Field<S>> servo_and_connector_fields() {
+  auto d = [](double S::*m) { return m; };
+  return {
+      {"max_speed", d(&S::max_speed), 0},        {"max_torque", d(&S::max_torque), 0},
+      {"brake_tolerance", d(&S::brake_tolerance), 0, 1}, {"kp", d(&S::kp), 0},
+      {"hold_threshold", d(&S::hold_threshold), 0, 0.5}, {"hold_gain", d(&S::hold_gain), 0},
+      {"connect_time", d(&S::connect_time), 0}, {"disconnect_time", d(&S::disconnect_time), 0},
+      {"connect_distance", d(&S::connect_distance), 0, 0.25}, {"align_force", d(&S::align_force), 0},
+      {"align_capture", d(&S::align_capture), 0, 0.25}, {"align_tolerance", d(&S::align_tolerance), 0, 0.25},
+      {"align_depth", d(&S::align_depth), 0, 0.05},
+  };
+}
+
+template <class S>
+std::vector<Field<S>> joined(std::vector<Field<S>> own, const std::vector<Field<S>>& more) {
+  own.insert(own.end(), more.begin(), more.end());
+  return own;
+}
+
 const std::vector<Field<AtronParams>>& atron_fields() {
   using A = AtronParams;
-  static const std::vector<Field<A>> f = {
-      {"mass", &A::mass, 1e-6},           {"radius", &A::radius, 1e-3, 1},
-      {"pole_height", &A::pole_height, 1e-3, 1}, {"max_speed", &A::max_speed, 0},
-      {"max_torque", &A::max_torque, 0},  {"brake_torque", &A::brake_torque, 0},
-      {"brake_tolerance", &A::brake_tolerance, 0, 1}, {"kp", &A::kp, 0},
-      {"hold_threshold", &A::hold_threshold, 0, 0.5}, {"hold_gain", &A::hold_gain, 0},
-      {"connect_time", &A::connect_time, 0}, {"disconnect_time", &A::disconnect_time, 0},
-      {"connect_distance", &A::connect_distance, 0, 0.25}, {"align_force", &A::align_force, 0},
-      {"align_capture", &A::align_capture, 0, 0.25}, {"align_tolerance", &A::align_tolerance, 0, 0.25},
-      {"align_depth", &A::align_depth, 0, 0.05}, {"ring_scale", &A::ring_scale, 0.1, 10},
-      {"south_scale", &A::south_scale, 0.1, 10}, {"friction_scale", &A::friction_scale, 0},
-      {"limit_deg", &A::limit_deg, 0, 90},
-  };
+  static const std::vector<Field<A>> f = joined<A>(
+      {
+          {"mass", &A::mass, 1e-6},           {"radius", &A::radius, 1e-3, 1},
+          {"pole_height", &A::pole_height, 1e-3, 1}, {"brake_torque", &A::brake_torque, 0},
+          {"ring_scale", &A::ring_scale, 0.1, 10}, {"south_scale", &A::south_scale, 0.1, 10},
+          {"friction_scale", &A::friction_scale, 0}, {"limit_deg", &A::limit_deg, 0, 90},
+      },
+      servo_and_connector_fields<A>());
   return f;
 }
 
 const std::vector<Field<MtranParams>>& mtran_fields() {
   using M = MtranParams;
-  static const std::vector<Field<M>> f = {
-      {"block_mass", &M::block_mass, 1e-6}, {"link_mass", &M::link_mass, 1e-6},
-      {"size", &M::size, 1e-3, 1},          {"axis_distance", &M::axis_distance, 1e-3, 1},
-      {"cylinder_facets", &M::cylinder_facets, 2, 256}, {"limit_deg", &M::limit_deg, 1e-3, 90},
-      {"max_speed", &M::max_speed, 0},      {"max_torque", &M::max_torque, 0},
-      {"brake_tolerance", &M::brake_tolerance, 0, 1}, {"kp", &M::kp, 0},
-      {"hold_threshold", &M::hold_threshold, 0, 0.5}, {"hold_gain", &M::hold_gain, 0},
-      {"connect_time", &M::connect_time, 0}, {"disconnect_time", &M::disconnect_time, 0},
-      {"connect_distance", &M::connect_distance, 0, 0.25}, {"align_force", &M::align_force, 0},
-      {"align_capture", &M::align_capture, 0, 0.25}, {"align_tolerance", &M::align_tolerance, 0, 0.25},
-      {"align_depth", &M::align_depth, 0, 0.05},
-  };
+  static const std::vector<Field<M>> f = joined<M>(
+      {
+          {"block_mass", &M::block_mass, 1e-6}, {"link_mass", &M::link_mass, 1e-6},
+          {"size", &M::size, 1e-3, 1},          {"axis_distance", &M::axis_distance, 1e-3, 1},
+          {"cylinder_facets", &M::cylinder_facets, 2, 256}, {"limit_deg", &M::limit_deg, 1e-3, 90},
+      },
+      servo_and_connector_fields<M>());
   return f;
 }
 

@@ -545,14 +545,14 @@ void World::Impl::apply_motors() {
       continue;
     }
     if (jr.mode == JointMode::velocity) {
-      desired = jr.speed * js.max_speed, hold = false;
+      desired = jr.speed * js.servo.max_speed, hold = false;
       if (js.limited) {
         // towards an end of the range the speed falls off like the holding servo's, down to rest
         // at the end (and back to it if a load pushed the joint beyond)
         double room = (desired > 0 ? range_half(js) : -range_half(js)) - range_offset(js, angle);
-        double servo = std::clamp(js.hold_gain * room, -js.max_speed, js.max_speed);
+        double servo = std::clamp(js.servo.hold_gain * room, -js.servo.max_speed, js.servo.max_speed);
         desired = desired > 0 ? std::min(desired, servo) : std::max(desired, servo);
-        bool moving = std::abs(room) >= 2 * M_PI * js.hold_threshold && desired != 0;
+        bool moving = std::abs(room) >= 2 * M_PI * js.servo.hold_threshold && desired != 0;
         if (js.rigid_when_held && jr.active && !moving) recluster_pending = true;
         jr.active = moving;
       }
@@ -570,22 +570,22 @@ void World::Impl::apply_motors() {
       // arrived: from then on the holding servo keeps the target (re-engaging the move with its
       // braking rule under load made a chain held out horizontally chatter and sag by up to 14
       // degrees; docs/calibration.md, target hold_horizontal)
-      if (!jr.active || std::abs(turns) < js.hold_threshold) {
+      if (!jr.active || std::abs(turns) < js.servo.hold_threshold) {
         if (js.rigid_when_held && jr.active) recluster_pending = true;
         jr.active = false;
       } else {
-        desired = std::clamp(js.kp * turns, -1.0, 1.0) * js.max_speed, hold = false;
+        desired = std::clamp(js.servo.kp * turns, -1.0, 1.0) * js.servo.max_speed, hold = false;
       }
     }
-    double vel = 0, fmax = js.max_torque;
+    double vel = 0, fmax = js.servo.max_torque;
     if (hold) {
       // holding servos back to the held angle, so load that the iterative solver lets slip is recovered
       double err = js.limited ? range_offset(js, jr.target) - range_offset(js, angle) : wrap_pi(jr.target - angle);
-      vel = std::clamp(js.hold_gain * err, -js.max_speed, js.max_speed);
+      vel = std::clamp(js.servo.hold_gain * err, -js.servo.max_speed, js.servo.max_speed);
     } else {
       // braking rule (USSR): running faster than wanted, or the wrong way, brakes to zero speed
       double cur = joint_speed(h.module, h.joint_index);
-      double tol = js.brake_tolerance * js.max_speed;
+      double tol = js.servo.brake_tolerance * js.servo.max_speed;
       if (std::abs(cur) > std::abs(desired) + tol || cur * desired < -tol * tol) {
         vel = 0, fmax = js.brake_torque;
       } else {
@@ -651,7 +651,7 @@ std::pair<int, int> World::Impl::nearest_partner(int m, int c) const {
   const ModuleSpec& spec = modules[m].spec;
   Vector3d p = connector_world(m, c);
   std::pair<int, int> best{-1, -1};
-  double best_d = spec.connect_distance;
+  double best_d = spec.connection.connect_distance;
   for (size_t o = 0; o < modules.size(); ++o) {
     if (static_cast<int>(o) == m) continue;
     if ((parts[modules[o].first_part].world.pos - parts[modules[m].first_part].world.pos).norm() > 0.3) continue;
@@ -667,7 +667,7 @@ std::pair<int, int> World::Impl::nearest_partner(int m, int c) const {
 
 // two point pairs per connector pair: the connector points, and points align_depth inside along the normals
 void World::Impl::alignment_points(int m, int c, int o, int k, Vector3d (&a)[2], Vector3d (&b)[2]) const {
-  const double d = modules[m].spec.align_depth;
+  const double d = modules[m].spec.connection.align_depth;
   a[0] = connector_world(m, c), b[0] = connector_world(o, k);
   a[1] = a[0] - d * connector_normal_world(m, c);
   b[1] = b[0] + d * connector_normal_world(o, k);
@@ -676,7 +676,7 @@ void World::Impl::alignment_points(int m, int c, int o, int k, Vector3d (&a)[2],
 bool World::Impl::aligned(int m, int c, int o, int k) const {
   Vector3d a[2], b[2];
   alignment_points(m, c, o, k, a, b);
-  const double tol = modules[m].spec.align_tolerance;
+  const double tol = modules[m].spec.connection.align_tolerance;
   return (a[0] - b[0]).norm() < tol && (a[1] - b[1]).norm() < tol;
 }
 
@@ -686,7 +686,7 @@ void World::Impl::apply_alignment(int m, int c) {
   const ModuleSpec& spec = modules[m].spec;
   Vector3d a[2], b[2];
   alignment_points(m, c, cand.first, cand.second, a, b);
-  if ((a[0] - b[0]).norm() > spec.align_capture) return;
+  if ((a[0] - b[0]).norm() > spec.connection.align_capture) return;
   dBodyID ba = clusters[parts[modules[m].first_part + spec.connectors[c].part].cluster].body;
   int ob = modules[cand.first].first_part + modules[cand.first].spec.connectors[cand.second].part;
   dBodyID bb = clusters[parts[ob].cluster].body;
@@ -696,7 +696,7 @@ void World::Impl::apply_alignment(int m, int c) {
     double len = d.norm();
     if (len < 1e-9) continue;
     // saturated spring: full force beyond the tolerance, proportional inside it
-    Vector3d f = d / len * spec.align_force * std::min(1.0, len / spec.align_tolerance);
+    Vector3d f = d / len * spec.connection.align_force * std::min(1.0, len / spec.connection.align_tolerance);
     dBodyAddForceAtPos(ba, f.x(), f.y(), f.z(), a[i].x(), a[i].y(), a[i].z());
     dBodyAddForceAtPos(bb, -f.x(), -f.y(), -f.z(), b[i].x(), b[i].y(), b[i].z());
   }
@@ -866,7 +866,7 @@ void World::rotate_to(int m, double angle, Direction dir, int j) {
   jr.mode = JointMode::position, jr.target = target, jr.dir = dir, jr.active = true;
   // a rigidly held joint told to go where it already is stays rigid (no rebuild of its bodies)
   if (was && js.limited &&
-      std::abs(range_offset(js, target) - range_offset(js, impl_->joint_angle(m, j))) < 2 * M_PI * js.hold_threshold)
+      std::abs(range_offset(js, target) - range_offset(js, impl_->joint_angle(m, j))) < 2 * M_PI * js.servo.hold_threshold)
     jr.active = false;
   impl_->joint_commanded(m, j, was);
 }
@@ -941,7 +941,7 @@ bool World::connect(int m, int c) {
   if (!is_male(m, c) || cr.state != ConnectorState::idle) return false;
   if (impl_->nearest_partner(m, c).first < 0) return false;
   cr.state = ConnectorState::connecting;
-  cr.deadline = impl_->time + impl_->modules[m].spec.connect_time;
+  cr.deadline = impl_->time + impl_->modules[m].spec.connection.connect_time;
   return true;
 }
 
@@ -950,7 +950,7 @@ bool World::disconnect(int m, int c) {
   ConnectorRt& cr = impl_->modules[m].connectors[c];
   if (!is_male(m, c) || cr.state != ConnectorState::connected) return false;
   cr.state = ConnectorState::disconnecting;
-  cr.deadline = impl_->time + impl_->modules[m].spec.disconnect_time;
+  cr.deadline = impl_->time + impl_->modules[m].spec.connection.disconnect_time;
   return true;
 }
 

@@ -12,19 +12,18 @@ enum class ModuleKind {
   mtran,  ///< M-TRAN III: two blocks on a link, two joints limited to +-90 degrees, six connectors.
 };
 
-/// Motor and connector parameters of an ATRON centre joint and its connectors. The numbers come from
-/// calibration/parameters/atron.toml (default_parameters().atron); a value-initialised one is all zeros.
-struct AtronParams {
-  double mass{};             ///< Whole module [kg].
-  double radius{};           ///< Hemisphere radius [m].
-  double pole_height{};      ///< Distance from the equator plane to each pole [m].
+/// The motor parameters every joint type shares (calibration/parameters/*.toml).
+struct JointServoParams {
   double max_speed{};        ///< Joint speed cap [rad/s].
   double max_torque{};       ///< Motor torque cap (ODE FMax) [N m].
-  double brake_torque{};     ///< Torque used when braking towards a lower speed [N m].
   double brake_tolerance{};  ///< Overspeed before braking engages, fraction of max_speed [-].
   double kp{};               ///< Position gain [speed fraction per turn of error].
   double hold_threshold{};   ///< Position error counted as reached [turns].
   double hold_gain{};        ///< Servo gain while holding an angle [rad/s per rad of error].
+};
+
+/// The latch and alignment parameters every connector type shares.
+struct ConnectorParams {
   double connect_time{};     ///< Alignment period before a latch closes [s].
   double disconnect_time{};  ///< Delay before a latch opens [s].
   double connect_distance{}; ///< Max distance of a mating connector [m].
@@ -32,34 +31,31 @@ struct AtronParams {
   double align_capture{};    ///< Distance within which alignment pulls [m].
   double align_tolerance{};  ///< Point distance counted as aligned [m].
   double align_depth{};      ///< Second alignment point of a pair, this far inside along the normal [m].
+};
+
+/// Geometry, mass, motor and connector parameters of an ATRON module. The numbers come from
+/// calibration/parameters/atron.toml (default_parameters().atron); a value-initialised one is all zeros.
+struct AtronParams : JointServoParams, ConnectorParams {
+  double mass{};             ///< Whole module [kg].
+  double radius{};           ///< Hemisphere radius [m].
+  double pole_height{};      ///< Distance from the equator plane to each pole [m].
+  double brake_torque{};     ///< Torque used when braking towards a lower speed [N m].
   double ring_scale{};       ///< Radius scale of the north half (rubberRing: 1.05) [-].
   double south_scale{};      ///< Radius scale of the south half (rubberRing: 0.95) [-].
   double friction_scale{};   ///< Ground friction multiplier (smooth: glass) [-].
   double limit_deg{};        ///< Joint range either side of the initial angle, in [0, 90] [deg]; 0 = unlimited.
 };
 
-/// Geometry, mass, motors and connectors of an M-TRAN III module. The numbers come from
-/// calibration/parameters/mtran.toml (default_parameters().mtran); a value-initialised one is all zeros.
-struct MtranParams {
+/// Geometry, mass, motors and connectors of an M-TRAN III module (max_torque is also the braking
+/// torque). The numbers come from calibration/parameters/mtran.toml (default_parameters().mtran);
+/// a value-initialised one is all zeros.
+struct MtranParams : JointServoParams, ConnectorParams {
   double block_mass{};       ///< Each of the two blocks (shell, latches, electronics, battery) [kg].
   double link_mass{};        ///< The centre link (frame and gear heads) [kg].
   double size{};             ///< Block edge: half cube of size x size/2 x size plus half cylinder of diameter size [m].
   double axis_distance{};    ///< Between the two joint axes [m].
   int cylinder_facets{};     ///< Flat facets of each half cylinder in the collision shape [-].
   double limit_deg{};        ///< Range of each joint either side of straight [deg].
-  double max_speed{};        ///< Joint speed cap [rad/s].
-  double max_torque{};       ///< Motor torque cap, also the braking torque [N m].
-  double brake_tolerance{};  ///< Overspeed before braking engages, fraction of max_speed [-].
-  double kp{};               ///< Position gain [speed fraction per turn of error].
-  double hold_threshold{};   ///< Position error counted as reached [turns].
-  double hold_gain{};        ///< Servo gain while holding an angle [rad/s per rad of error].
-  double connect_time{};     ///< Alignment period before a latch closes [s].
-  double disconnect_time{};  ///< Delay before a latch opens [s].
-  double connect_distance{}; ///< Max distance of a mating connector [m].
-  double align_force{};      ///< Alignment force per point pair [N].
-  double align_capture{};    ///< Distance within which alignment pulls [m].
-  double align_tolerance{};  ///< Point distance counted as aligned [m].
-  double align_depth{};      ///< Second alignment point of a pair, this far inside along the normal [m].
 };
 
 /// A parsed module type string such as "ATRON realistic rubberRing".
