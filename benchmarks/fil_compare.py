@@ -35,12 +35,7 @@ def actions(logs) -> list:
 
 def trial(robot: str, seed: int, minutes: float, mode: str, fil: bool):
     spec = TrialSpec(experiment="fil", robot=robot, seed=seed, minutes=minutes, mode=mode)
-    model = build_model(spec)
-    modules = list(model.modules)
-    if fil:
-        for m in modules:
-            m.controller = "fil:" + m.controller
-    model.modules = modules
+    model = build_model(spec, firmware=fil)
     t0 = time.perf_counter()
     with ussr.Simulation(model, seed=seed) as sim:
         sup = RewardSupervisor(sim, spec.period, spec.reward)

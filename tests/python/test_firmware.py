@@ -210,12 +210,7 @@ def test_the_local_transport_keeps_time_with_the_boards_timer(tmp_path):
 
 def learning_run(fil: bool, robot: str, seconds: float, mode: str = "action"):
     spec = TrialSpec(experiment="fil", robot=robot, seed=3, minutes=seconds / 60.0, mode=mode)
-    model = build_model(spec)
-    modules = list(model.modules)
-    if fil:
-        for m in modules:
-            m.controller = "fil:" + m.controller
-    model.modules = modules
+    model = build_model(spec, firmware=fil)
     with ussr.Simulation(model, seed=spec.seed) as sim:
         sup = RewardSupervisor(sim, spec.period, spec.reward)
         sim.every(spec.period, sup)

@@ -108,11 +108,14 @@ class RewardSupervisor:
             sim.broadcast(b"R" + struct.pack("<Hf", k & 0xFFFF, reward))
 
 
-def build_model(spec: TrialSpec):
+def build_model(spec: TrialSpec, firmware: bool = False):
+    """The trial's robot with the learner in every module; `firmware` runs each learner as
+    ATmega128 firmware in the loop (docs/firmware.md) instead of a host process."""
     model = load(spec.robot)
     modules = list(model.modules)
     for m in modules:
-        m.controller, m.controller_args = "learner", learner_args(spec, m.labels, m.name)
+        m.controller = "fil:learner" if firmware else "learner"
+        m.controller_args = learner_args(spec, m.labels, m.name)
         m.behaviour = ""
     model.modules = modules
     return model
