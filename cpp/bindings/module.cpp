@@ -243,6 +243,17 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("islands_iterative", &WorldStats::islands_iterative)
       .def_readonly("max_island_rows", &WorldStats::max_island_rows);
 
+  py::class_<HostTimings>(m, "HostTimings", "Wall time the controller host spent outside World.step [s].")
+      .def_readonly("controllers", &HostTimings::controllers)
+      .def_readonly("comm", &HostTimings::comm)
+      .def_readonly("turns", &HostTimings::turns);
+
+  py::class_<StepTimings>(m, "StepTimings", "Wall time spent in World.step since reset [s], by stage.")
+      .def_readonly("total", &StepTimings::total)
+      .def_readonly("collision", &StepTimings::collision)
+      .def_readonly("solver", &StepTimings::solver)
+      .def_readonly("recording", &StepTimings::recording);
+
   py::class_<Connection>(m, "Connection")
       .def_readonly("module_a", &Connection::module_a)
       .def_readonly("connector_a", &Connection::connector_a)
@@ -272,6 +283,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("seed", &World::seed)
       .def_property_readonly("usable", &World::usable)
       .def("stats", &World::stats)
+      .def("timings", &World::timings)
       .def("num_modules", &World::num_modules)
       .def("module_index", &World::module_index, py::arg("name"))
       .def("module_name", &World::module_name, py::arg("m"))
@@ -423,6 +435,7 @@ PYBIND11_MODULE(_core, m) {
       .def("has_controller", &ControllerHost::has_controller, py::arg("m"))
       .def("pid", &ControllerHost::pid, py::arg("m"))
       .def("turns", &ControllerHost::turns, py::arg("m"))
+      .def("timings", &ControllerHost::timings)
       .def("counters", [](ControllerHost& h, int mod) { return h.comm().counters(mod); }, py::arg("m"))
       .def("shutdown", &ControllerHost::shutdown, py::call_guard<py::gil_scoped_release>());
 

@@ -18,7 +18,7 @@ from .calibration.cli import add_calibrate_parser
 from .errors import ControllerError, Error
 from .firmware.cli import add_compile_parser
 from .robots import bundled_robots, find_description, generate
-from .sim import Simulation
+from .sim import PROFILE_STAGES, Simulation
 from .viewer.commands import add_subcommands as add_viewer_commands
 
 
@@ -60,9 +60,10 @@ class _EventPrinter:
 def run_description(description: str, duration: Optional[float], seed: Optional[int], progress: bool,
                     controllers: bool = True, extern: bool = False, strict: bool = False,
                     endpoint: Optional[str] = None, turn_timeout: float = 5.0, show_logs: bool = True,
-                    legs: Optional[int] = None, record: Optional[str] = None) -> dict:
+                    legs: Optional[int] = None, record: Optional[str] = None, profile: bool = False) -> dict:
     """Run a description headless and return the summary as a dict. `legs` sizes a generated millipede;
-    `record` names a recording file to write (docs/recording.md)."""
+    `record` names a recording file to write (docs/recording.md); `profile` adds where the wall time went
+    (Simulation.profile) under "profile"."""
     model = generate(description, legs=legs)  # None unless a generated robot ("millipede")
     path = find_description(description) if model is None else model.source
     if duration is not None and duration <= 0:
@@ -73,6 +74,8 @@ def run_description(description: str, duration: Optional[float], seed: Optional[
                     endpoint=endpoint, turn_timeout=turn_timeout, on_event=printer, record=record) as sim:
         printer.names = [m.name for m in sim.modules]
         summary = _run_and_summarise(sim, path, sim.model.duration if duration is None else duration, progress)
+        if profile:
+            summary["profile"] = sim.profile()
     if record is not None:
         summary["recording"] = str(record)
     return summary
@@ -125,6 +128,19 @@ def _print_summary(s: dict) -> None:
               f"received {p['received']}, dropped {p['dropped']}")
     if "recording" in s:
         print(f"  recorded to {s['recording']} (replay: ussr view {s['recording']})")
+    if "profile" in s:
+        print(format_profile(s["profile"]))
+
+
+def format_profile(p: dict) -> str:
+    """Simulation.profile() as a table: seconds, share of the wall time, microseconds per step."""
+    steps = max(p["steps"], 1.0)
+    lines = [f"  wall time by stage ({p['wall']:.3f} s in run(), {int(p['steps'])} steps, {int(p['turns'])} "
+             f"controller turns):", f"    {'stage':<12} {'s':>9} {'share':>7} {'us/step':>9}"]
+    for k in PROFILE_STAGES:
+        share = p[k] / p["wall"] if p["wall"] > 0 else 0.0
+        lines.append(f"    {k:<12} {p[k]:9.3f} {share:7.1%} {p[k] / steps * 1e6:9.1f}")
+    return "\n".join(lines)
 
 
 def _add_run_arguments(p: argparse.ArgumentParser) -> None:
@@ -146,13 +162,16 @@ def _add_run_arguments(p: argparse.ArgumentParser) -> None:
                    help="legs of the generated robot 'millipede': 4 to 36 in steps of 4 (default 16)")
     p.add_argument("--record", default=None, metavar="FILE",
                    help="record the run (25 frames per simulated second) for 'ussr view' and 'ussr render'")
+    p.add_argument("--profile", action="store_true",
+                   help="also print where the wall time went: collision, solver, the core, controllers, "
+                        "recording, logging, Python")
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
     summary = run_description(args.description, args.duration, args.seed, progress=not args.quiet,
                               controllers=not args.no_controllers, extern=args.extern, strict=args.strict,
                               endpoint=args.endpoint, turn_timeout=args.turn_timeout, show_logs=not args.quiet,
-                              legs=args.legs, record=args.record)
+                              legs=args.legs, record=args.record, profile=args.profile)
     if args.json:
         print(json.dumps(summary))
     else:

@@ -7,10 +7,11 @@ import os
 import shutil
 import sys
 import tempfile
+import time
 import weakref
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, List, Optional, Union
+from typing import Callable, Dict, List, Optional, Union
 
 import numpy as np
 
@@ -116,6 +117,10 @@ class _Periodic:
     next: float
 
 
+# the stages of Simulation.profile(), in the order they are printed
+PROFILE_STAGES = ("collision", "solver", "core", "comm", "controllers", "recording", "logging", "python")
+
+
 class Simulation:
     """A world built from a description (file, bundled robot name or Model), stepped in simulated time.
 
@@ -154,6 +159,8 @@ class Simulation:
         self.events: List[_core.HostEvent] = []
         self._on_event = on_event
         self._periodic: List[_Periodic] = []
+        # wall time inside run() and in its Python-side stages, for profile()
+        self._wall = {"run": 0.0, "logging": 0.0, "recording": 0.0}
         self._tmpdir: Optional[str] = None
         self._finalizer = None
         self.recorder: Optional[Recorder] = None
@@ -236,10 +243,12 @@ class Simulation:
     def _collect_events(self) -> None:
         if self.host is None:
             return
+        t0 = time.perf_counter()
         for e in self.host.take_events():
             self.events.append(e)
             if self._on_event is not None:
                 self._on_event(e)
+        self._wall["logging"] += time.perf_counter() - t0
 
     def close(self) -> None:
         """Write the recording, if any, stop the controller processes and remove the socket (idempotent)."""
@@ -351,19 +360,48 @@ class Simulation:
                 target = min(target, p.next)
             # targets on the step grid, at least one step ahead
             target = max(self.time + dt, round(target / dt) * dt)
+            t0 = time.perf_counter()
             self._advance_to(target)
             for p in self._periodic:
                 if p.next <= self.time + 0.5 * dt:
                     p.next += p.period
+                    t1 = time.perf_counter()
                     p.fn(self)
+                    if self.recorder is not None and p.fn == self.recorder._flush:
+                        self._wall["recording"] += time.perf_counter() - t1
             if progress is not None:
                 progress(self.time, end)
+            self._wall["run"] += time.perf_counter() - t0
+
+    def profile(self) -> Dict[str, float]:
+        """Where the wall time of run() went since the start [s], by stage (PROFILE_STAGES):
+        collision and solver (ODE), core (the rest of World.step: motors, connectors, clusters, poses),
+        comm (the IR and radio model), controllers (turns over the socket, the controller processes'
+        own time included), recording (frames copied and written), logging (controller events taken
+        into Python) and python (everything else: this loop and the every() callbacks). Also 'wall',
+        'simulated' [s], 'steps' and 'turns'."""
+        w = self.world.timings()
+        h = self.host.timings() if self.host is not None else None
+        out = {
+            "collision": w.collision,
+            "solver": w.solver,
+            "core": w.total - w.collision - w.solver - w.recording,
+            "comm": h.comm if h else 0.0,
+            "controllers": h.controllers if h else 0.0,
+            "recording": w.recording + self._wall["recording"],
+            "logging": self._wall["logging"],
+        }
+        out["python"] = max(0.0, self._wall["run"] - sum(out.values()))
+        out.update(wall=self._wall["run"], simulated=self.time, steps=float(self.world.stats().steps),
+                   turns=float(h.turns if h else 0))
+        return out
 
     def reset(self, seed: Optional[int] = None) -> None:
         """Rebuild the initial state (same seed unless given)."""
         if self.recorder is not None and not self.recorder.closed:
             raise ValueError(f"reset() while recording to {self.recorder.path}: close the recording first")
         self.world.reset(self.world.seed if seed is None else int(seed))
+        self._wall = dict.fromkeys(self._wall, 0.0)
 
     @property
     def center_of_mass(self) -> np.ndarray:

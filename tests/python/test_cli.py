@@ -28,6 +28,19 @@ def test_quadruped_moves_with_its_builtin_behaviour():
     assert s["displacement"] > 0.03
 
 
+def test_profile_splits_the_wall_time_by_stage():
+    r = run_cli("run", "quadruped", "--duration", "2", "--profile", "--json")
+    assert r.returncode == 0, r.stderr
+    p = json.loads(r.stdout)["profile"]
+    stages = ("collision", "solver", "core", "comm", "controllers", "recording", "logging", "python")
+    assert all(p[k] >= 0 for k in stages)
+    # the stages are measured inside run(), so together they cannot exceed it; physics dominates here
+    assert sum(p[k] for k in stages) == pytest.approx(p["wall"], rel=1e-6)
+    assert p["solver"] > 0 and p["collision"] > 0 and p["turns"] >= 8 and p["steps"] > 0
+    human = run_cli("run", "quadruped", "--duration", "1", "--profile", "--quiet")
+    assert "wall time by stage" in human.stdout and "controllers" in human.stdout
+
+
 def test_human_summary(tmp_path):
     (tmp_path / "one.xml").write_text(GOOD)
     r = run_cli("run", "one.xml", "--duration", "1", cwd=tmp_path)

@@ -71,6 +71,7 @@ struct ControllerHost::Impl {
   std::vector<Pending> pending;
   std::vector<HostEvent> events;
   bool closed = false;
+  HostTimings timings;
   std::int64_t steps = 0, next_check = 20;  // physics steps run; when to look at sleepers next
 
   Impl(World& w, const HostConfig& c, std::uint64_t s)
@@ -535,14 +536,20 @@ struct ControllerHost::Impl {
     USSR_THROW_UNLESS(!closed, "the controller host has been shut down");
     const double eps = 0.25 * world.dt();
     while (world.time() < t - eps) {
+      const double t0 = wall_now();
       control_point();
       fault_check();
       // a stretch where every controller sleeps costs one World::step call, not one per step
       const int n = quiet_steps(t - eps);
+      const double t1 = wall_now();
       world.step(n);
+      const double t2 = wall_now();
       comm.advance();
       steps += n;
+      const double t3 = wall_now();
       if (steps >= next_check) check_sleepers(), next_check = steps + 20;
+      timings.controllers += (t1 - t0) + (wall_now() - t3);
+      timings.comm += t3 - t2;
     }
     fault_check();
   }
@@ -637,6 +644,12 @@ int ControllerHost::pid(int m) const {
 std::int64_t ControllerHost::turns(int m) const {
   USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
   return impl_->slots[m].turns;
+}
+
+HostTimings ControllerHost::timings() const {
+  HostTimings t = impl_->timings;
+  for (const auto& s : impl_->slots) t.turns += s.turns;
+  return t;
 }
 
 Comm& ControllerHost::comm() { return impl_->comm; }

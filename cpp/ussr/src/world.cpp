@@ -4,12 +4,20 @@
 
 #include <ode/ode.h>
 
+#include <chrono>
+
 #include "collision.h"
 #include "ode_guard.h"
 #include "ussr/error.h"
 #include "world_impl.h"
 
 namespace ussr {
+
+namespace {
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
 
 // The stages of one step and their files:
 //   behaviours (scripted joint commands)      world_motors.cpp
@@ -26,10 +34,15 @@ void World::Impl::step_once(World& w) {
   update_connectors();
   if (recluster_pending) recluster();
   apply_motors();
+  const double t0 = wall_seconds();
   NearData near{this, false};
   dSpaceCollide(space, &near, &near_callback);
+  const double t1 = wall_seconds();
   solve(model.world.dt);
   scale_velocities();
+  const double t2 = wall_seconds();
+  timings.collision += t1 - t0;
+  timings.solver += t2 - t1;
   dJointGroupEmpty(contacts);
   ++stats.steps;
   stats.contacts_total += stats.contacts;
@@ -55,18 +68,25 @@ void World::step(int n) {
   SteppingScope scope(&impl_->stats.ode_messages);
   // each world keeps its own copy of ODE's global random state (QuickStep reorders with it)
   dRandSetSeed(impl_->rand_state);
+  const double start = wall_seconds();
   try {
     for (int i = 0; i < n; ++i) {
       impl_->step_once(*this);
-      if (impl_->frame_interval > 0 && impl_->stats.steps >= impl_->next_frame_step) impl_->keep_frame();
+      if (impl_->frame_interval > 0 && impl_->stats.steps >= impl_->next_frame_step) {
+        const double t = wall_seconds();
+        impl_->keep_frame();
+        impl_->timings.recording += wall_seconds() - t;
+      }
     }
   } catch (...) {
     impl_->broken = true;
     impl_->rand_state = dRandGetSeed();
+    impl_->timings.total += wall_seconds() - start;
     throw;
   }
   impl_->rand_state = dRandGetSeed();
   impl_->refresh_views();
+  impl_->timings.total += wall_seconds() - start;
 }
 
 double World::time() const { return impl_->time; }
@@ -74,6 +94,7 @@ double World::dt() const { return impl_->model.world.dt; }
 std::uint64_t World::seed() const { return impl_->seed; }
 bool World::usable() const { return !impl_->broken; }
 WorldStats World::stats() const { return impl_->stats; }
+StepTimings World::timings() const { return impl_->timings; }
 
 int World::num_modules() const { return static_cast<int>(impl_->modules.size()); }
 

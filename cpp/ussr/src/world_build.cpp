@@ -30,6 +30,7 @@ void World::Impl::build(std::uint64_t s) {
   seed = s;
   time = 0;
   stats = WorldStats{};
+  timings = StepTimings{};
   frame_interval = 0, frames = Frames{};
   broken = false;
   rand_state = static_cast<unsigned long>(s ^ (s >> 32));

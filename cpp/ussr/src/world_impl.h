@@ -83,6 +83,7 @@ struct World::Impl {
   double time = 0;
   bool broken = false;
   WorldStats stats;
+  StepTimings timings;
 
   dWorldID world = nullptr;
   dSpaceID space = nullptr;

@@ -40,6 +40,13 @@ struct HostEvent {
                               kind == HostEventKind::protocol; }
 };
 
+/// Wall time the host spent outside World::step since it started [s] (profiling).
+struct HostTimings {
+  double controllers = 0;   ///< Turns: ticks out, waiting for the controllers, their commands applied.
+  double comm = 0;          ///< The communication model between steps (IR and radio deliveries).
+  std::int64_t turns = 0;   ///< Controller turns, all modules.
+};
+
 /// Runs the controllers of a world's modules in lockstep; owns the Comm model.
 class ControllerHost {
  public:
@@ -75,6 +82,8 @@ class ControllerHost {
   int pid(int m) const;
   /// Controller turns (ticks answered) of module m since the start.
   std::int64_t turns(int m) const;
+  /// Wall time by stage since the start (see HostTimings).
+  HostTimings timings() const;
   /// The communication model.
   Comm& comm();
   /// Tell every controller the run is over, reap or kill the processes, remove the socket.

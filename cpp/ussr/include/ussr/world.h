@@ -79,6 +79,15 @@ struct WorldStats {
   int max_island_rows = 0;         ///< Constraint rows of the largest island in the last step.
 };
 
+/// Wall time spent in World::step since reset [s], by stage (profiling; never part of the state).
+struct StepTimings {
+  double total = 0;      ///< Inside World::step.
+  double collision = 0;  ///< dSpaceCollide and the near callback (contact generation).
+  double solver = 0;     ///< Island building, ODE's steppers, velocity scaling.
+  double recording = 0;  ///< Copying frames for a recording.
+  // the rest of total is the core's own work: behaviours, connectors, clusters, motors, poses
+};
+
 /// The simulated world. Not copyable; one World steps at a time per process.
 class World {
  public:
@@ -104,6 +113,8 @@ class World {
   bool usable() const;
   /// Counters since reset.
   WorldStats stats() const;
+  /// Wall time by stage since reset (a few clock reads per step; see StepTimings).
+  StepTimings timings() const;
 
   /// Number of modules.
   int num_modules() const;
