@@ -115,7 +115,7 @@ class Recorder:
     """Records a Simulation from now on at `fps` frames per simulated second into `path`.
 
     Made by ``Simulation(..., record=path)`` or ``sim.record(path)``. The world itself copies the state
-    every 1/fps of simulated time, rounded to whole physics steps (8 at 25 fps and dt = 5 ms), inside
+    every 1/fps of simulated time, rounded to whole physics steps (4 at 25 fps and dt = 10 ms), inside
     its step loop; every FLUSH_PERIOD of simulated time the recorder moves the copies to disk and
     samples the packet counters. Call ``reward()`` to store a supervisor's reward; ``close()`` (done
     by ``Simulation.close``) writes the file. Recording never changes the run.

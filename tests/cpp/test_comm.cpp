@@ -12,9 +12,9 @@
 using namespace ussr;
 
 namespace {
-// two latched neighbours, gravity off so nothing moves
+// two latched neighbours, gravity off so nothing moves; the timings below are on a 5 ms step grid
 Model pair_model(const std::string& comm = "") {
-  return parse_description("<ussr><world gravity=\"0\"/>" + comm +
+  return parse_description("<ussr><world gravity=\"0\" dt=\"0.005\"/>" + comm +
                            "<robot><module name=\"a\" cell=\"0 0 0\"/><module name=\"b\" cell=\"1 1 0\"/></robot></ussr>");
 }
 std::vector<std::uint8_t> bytes(size_t n) { return std::vector<std::uint8_t>(n, 0x5a); }

@@ -11,9 +11,10 @@
 using namespace ussr;
 
 namespace {
+// on a 5 ms step grid: 8 steps a frame are 0.04 s
 Model pair_of_atrons() {
   return parse_description(
-      "<ussr><world gravity=\"0\"/><robot infer_connections=\"false\">"
+      "<ussr><world gravity=\"0\" dt=\"0.005\"/><robot infer_connections=\"false\">"
       "<module name=\"a\" cell=\"0 0 0\" behaviour=\"spin 1\"/><module name=\"b\" cell=\"1 1 0\"/></robot></ussr>");
 }
 }  // namespace

@@ -34,7 +34,7 @@ TEST_CASE("the embedded files give the calibrated values and every field") {
   CHECK(p.atron.max_speed == 6.283185307179586 / 6.0);  // bit for bit, so trajectories are unchanged
   CHECK(p.mtran.max_speed == 1.5707963267948966);
   CHECK(p.mtran.cylinder_facets == 12);
-  CHECK(p.world.dt == 0.005);
+  CHECK(p.world.dt == 0.01);
   CHECK(p.world.ground.name == "concrete");
   CHECK(p.world.ground.friction == 1.0);
   CHECK(p.comm.baud == 19200.0);
@@ -43,7 +43,7 @@ TEST_CASE("the embedded files give the calibrated values and every field") {
   CHECK(material_by_name("WOOD").friction == 0.65);
   // a model starts from them, and the variant words take their fields from them
   Model m;
-  CHECK(m.world.dt == 0.005);
+  CHECK(m.world.dt == 0.01);
   CHECK(m.comm.ir_range == 0.05);
   CHECK(parse_module_type("ATRON super").atron.max_torque == 500.0);
   CHECK(parse_module_type("ATRON smooth").atron.ring_scale == 0.9 / 0.935);

@@ -44,12 +44,12 @@ def test_snake_tokens_arrive_in_order_with_the_modelled_latency():
         m = re.match(r"token seq=(\d+) hop=(\d+) channel=(\d+) t=(\d+)", text)
         if m:
             got.setdefault(module, []).append(tuple(int(x) for x in m.groups()))
-    # a 4-byte token takes 2.1 ms at 1920 bytes/s: one 5 ms step per hop, a period of 1 s at the head
+    # a 4-byte token takes 2.1 ms at 1920 bytes/s: one 10 ms step per hop, a period of 1 s at the head
     assert sorted(got) == [1, 2, 3]
     for module, tokens in got.items():
         assert [t[0] for t in tokens] == [0, 1, 2], tokens           # every token, in order
         assert all(t[1] == module - 1 for t in tokens)              # hop count down the chain
-        assert [t[3] for t in tokens] == [1000 * s + 5 * module for s in range(3)]
+        assert [t[3] for t in tokens] == [1000 * s + 10 * module for s in range(3)]
     assert counters[0].sent == 3 and counters[3].received == 3
     assert sum(c.dropped for c in counters) == 0
 
@@ -121,7 +121,7 @@ def test_a_c_source_controller_is_compiled_and_a_supervisor_broadcasts_to_it(tmp
     # the supervisor's packet at t reaches both at once; a's radio reply reaches b one step later
     assert (0, "got channel=255 size=1 first=1 t=1000") in got
     assert (1, "got channel=255 size=1 first=1 t=1000") in got
-    assert (1, "got channel=255 size=2 first=69 t=1005") in got
+    assert (1, "got channel=255 size=2 first=69 t=1010") in got
     assert len([g for g in got if g[0] == 0]) == 3 and len([g for g in got if g[0] == 1]) == 6
     # different modules draw different random numbers from their derived seeds
     rand = [t for _, t in logs if t.startswith("random=")]

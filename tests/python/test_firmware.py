@@ -166,14 +166,15 @@ def test_fil_turns_take_the_firmwares_mcu_time(tmp_path):
     fil = probe_run(tmp_path, f"fil:{PROBE}", stats=tmp_path)
     h, f = ({text: t for t, text in events if "module" not in text} for events in (host, fil))
     # the host build answers at once; the firmware spends 23 ms (368000 cycles at 16 MHz) between
-    # "start" and "done", so "done" belongs to the 5 ms step it was sent in
+    # "start" and "done", so "done" belongs to the 10 ms step it was sent in
     assert h["start"] == f["start"] == 0.0 and h["done"] == 0.0 and f["done"] == 0.020
-    # the packet of t = 10 ms waits until the busy MCU reads its next TICK
-    assert h["packet"] == 0.010 and f["packet"] == 0.025
+    # the packet of t = 10 ms waits until the busy MCU reads its next TICK (at 30 ms)
+    assert h["packet"] == 0.010 and f["packet"] == 0.030
     # delays count from the last TICK, alike in both
     assert [h[f"t={k}"] for k in (250, 500, 750, 1000)] == [f[f"t={k}"] for k in (250, 500, 750, 1000)]
     s = read_stats(tmp_path)[0]
-    assert s["overruns"] == 1 and s["max_turn_steps"] == 5 and s["max_turn_cycles"] > 23 * 16000
+    # 23 ms of MCU time span 3 steps of 10 ms
+    assert s["overruns"] == 1 and s["max_turn_steps"] == 3 and s["max_turn_cycles"] > 23 * 16000
     assert 0 < s["stack_peak"] < 1000 and s["ram_free_min"] > 0
 
 

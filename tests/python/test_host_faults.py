@@ -65,8 +65,8 @@ def test_lockstep_ticks_come_at_the_requested_times(tmp_path):
     assert not errors
     hello = seen[0]
     assert hello["module"] == 0 and hello["name"] == "m" and hello["count"] == 1 and hello["connectors"] == 8
-    # first tick at 0; sleep(0) wakes at the next 5 ms step; 102 ms rounds up to the 105 ms step
-    assert seen[1:] == [0, 5, 100, 105, BYE]
+    # first tick at 0; sleep(0) wakes at the next 10 ms step; 102 ms rounds up to the 110 ms step
+    assert seen[1:] == [0, 10, 100, 110, BYE]
     assert not sim.faults
 
 

@@ -55,8 +55,8 @@ def test_frame_rate_is_whole_physics_steps(tmp_path):
     with ussr.Simulation("snake", controllers=False, record=tmp_path / "b.rec", record_fps=30) as sim:
         sim.run(0.07)
     rec = load_recording(tmp_path / "b.rec")
-    assert rec.fps == pytest.approx(1 / 0.035)  # 7 steps of 5 ms
-    assert np.allclose(rec.time, [0.0, 0.035, 0.07])
+    assert rec.fps == pytest.approx(1 / 0.03)  # 3 steps of 10 ms
+    assert np.allclose(rec.time, [0.0, 0.03, 0.06])
     with ussr.Simulation("snake", controllers=False) as sim:
         with pytest.raises(ValueError, match="fps must be in"):
             sim.record(tmp_path / "c.rec", fps=1000)
