@@ -6,7 +6,14 @@ extension ``ussr._core``; this package re-exports the parts users need and adds
 the Pythonic layer (``Simulation``, bundled robots, the command line).
 """
 
-from ._core import (
+import os as _os
+
+# a simulation runs on one core; numpy's OpenBLAS would otherwise start a thread per core that spins
+# after each call (3% of a trial's CPU time in perf, taken from the cores other trials run on). Only
+# takes effect if numpy was not imported first.
+_os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from ._core import (  # noqa: E402
     ATRON_UNIT,
     MTRAN_CELL,
     CollisionShape,

@@ -22,7 +22,7 @@ void near_callback(void* data, dGeomID g1, dGeomID g2) {
     // bodies a joint connects)
     int m1 = self->parts[i1].module, m2 = self->parts[i2].module;
     if (nd->joint_filter_only ? dAreConnectedExcluding(b1, b2, dJointTypeContact) != 0
-                              : (m1 == m2 || self->adjacency[m1 * self->modules.size() + m2]))
+                              : (m1 == m2 || self->latched(m1, m2)))
       return;
     mu = wc.module_friction;
   } else {

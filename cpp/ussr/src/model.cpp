@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "ussr/model.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "behaviour.h"
+#include "near_pairs.h"
 #include "module_spec.h"
 #include "ussr/error.h"
 
@@ -94,18 +97,24 @@ void check_world(const Model& model) {
 void validate(const Model& model) {
   check_world(model);
   if (model.modules.empty()) fail(model, SourceRef{model.source, 0}, "the model has no modules");
-  std::vector<ModuleSpec> specs;
+  // one spec per module type (a large robot has thousands of modules of a few types)
+  std::map<std::pair<std::string, bool>, ModuleSpec> by_type;
+  std::vector<const ModuleSpec*> specs;
   std::set<std::string> names;
   for (const ModuleDef& m : model.modules) {
     if (m.name.empty()) fail(model, m.where, "a module has an empty name");
     if (!names.insert(m.name).second) fail(model, m.where, cat("duplicate module name '", m.name, "'"));
     try {
-      specs.push_back(build_module_spec(parse_module_type(m.type, m.legacy_type, model.params)));
+      auto type = by_type.find(std::pair{m.type, m.legacy_type});
+      if (type == by_type.end())
+        type = by_type.emplace(std::pair{m.type, m.legacy_type},
+                               build_module_spec(parse_module_type(m.type, m.legacy_type, model.params))).first;
+      specs.push_back(&type->second);
       parse_behaviour(m.behaviour);
     } catch (const std::invalid_argument& e) {
       fail(model, m.where, cat("module '", m.name, "': ", e.what()));
     }
-    const ModuleSpec& spec = specs.back();
+    const ModuleSpec& spec = *specs.back();
     if (!m.pin.empty() && part_index(spec, m.pin) < 0) {
       std::string parts;
       for (const auto& p : spec.parts) parts += (parts.empty() ? "" : (&p == &spec.parts.back() ? " or " : ", ")) + p.name;
@@ -125,7 +134,7 @@ void validate(const Model& model) {
         fail(model, m.where, cat("module '", m.name, "': joint ", j, " starts at ", a * 180 / M_PI,
                                  " degrees, outside its range [", js.lo * 180 / M_PI, ", ", js.hi * 180 / M_PI, "]"));
     }
-    const size_t nc = specs.back().connectors.size();
+    const size_t nc = spec.connectors.size();
     if (m.ir_loss.size() > 1 && m.ir_loss.size() != nc)
       fail(model, m.where, cat("module '", m.name, "': ir_loss needs 1 or ", nc, " values, got ", m.ir_loss.size()));
     for (double p : m.ir_loss)
@@ -133,15 +142,21 @@ void validate(const Model& model) {
     if (m.controller.empty() && !m.controller_args.empty())
       fail(model, m.where, cat("module '", m.name, "': controller arguments without a controller"));
   }
-  // modules whose centres (M-TRAN: block centres) are closer than the types allow overlap
-  std::vector<std::vector<Eigen::Vector3d>> points;
-  for (size_t a = 0; a < model.modules.size(); ++a) points.push_back(overlap_points(model.modules[a], specs[a]));
-  for (size_t a = 0; a < model.modules.size(); ++a)
-    for (size_t b = a + 1; b < model.modules.size(); ++b) {
+  // modules whose centres (M-TRAN: block centres) are closer than the types allow overlap; the
+  // first such pair in the order of a double loop over a < b is reported
+  std::vector<Eigen::Vector3d> points;
+  std::vector<int> owner;
+  double reach = 0;
+  for (size_t a = 0; a < model.modules.size(); ++a) {
+    for (const auto& p : overlap_points(model.modules[a], *specs[a])) points.push_back(p), owner.push_back(static_cast<int>(a));
+    reach = std::max(reach, specs[a]->min_centre_distance);
+  }
+  if (reach > 0)
+    for (auto [a, b] : near_pairs(points, owner, reach)) {
       double d = 1e300;
-      for (const auto& pa : points[a])
-        for (const auto& pb : points[b]) d = std::min(d, (pa - pb).norm());
-      double min_d = std::min(specs[a].min_centre_distance, specs[b].min_centre_distance);
+      for (const auto& pa : overlap_points(model.modules[a], *specs[a]))
+        for (const auto& pb : overlap_points(model.modules[b], *specs[b])) d = std::min(d, (pa - pb).norm());
+      double min_d = std::min(specs[a]->min_centre_distance, specs[b]->min_centre_distance);
       if (d < min_d)
         fail(model, model.modules[b].where,
              cat("module '", model.modules[b].name, "' overlaps module '", model.modules[a].name, "'",
@@ -154,16 +169,16 @@ void validate(const Model& model) {
     const int nm = static_cast<int>(model.modules.size());
     if (c.a < 0 || c.a >= nm || c.b < 0 || c.b >= nm) fail(model, c.where, "connection names an unknown module");
     if (c.a == c.b) fail(model, c.where, "a module cannot connect to itself");
-    const int na = static_cast<int>(specs[c.a].connectors.size()), nb = static_cast<int>(specs[c.b].connectors.size());
+    const int na = static_cast<int>(specs[c.a]->connectors.size()), nb = static_cast<int>(specs[c.b]->connectors.size());
     if (c.ca < 0 || c.ca >= na) fail(model, c.where, cat("connector ", c.ca, " out of range [0, ", na, ")"));
     if (c.cb < 0 || c.cb >= nb) fail(model, c.where, cat("connector ", c.cb, " out of range [0, ", nb, ")"));
-    if (specs[c.a].connectors[c.ca].male == specs[c.b].connectors[c.cb].male)
+    if (specs[c.a]->connectors[c.ca].male == specs[c.b]->connectors[c.cb].male)
       fail(model, c.where, cat("connection ", model.modules[c.a].name, ":", c.ca, " - ", model.modules[c.b].name, ":",
-                               c.cb, " joins two ", specs[c.a].connectors[c.ca].male ? "male" : "female",
+                               c.cb, " joins two ", specs[c.a]->connectors[c.ca].male ? "male" : "female",
                                " connectors; only male-female pairs latch"));
     if (!used.insert({c.a, c.ca}).second || !used.insert({c.b, c.cb}).second)
       fail(model, c.where, "a connector appears in two connections");
-    double d = (connector_at(model.modules[c.a], specs[c.a], c.ca) - connector_at(model.modules[c.b], specs[c.b], c.cb)).norm();
+    double d = (connector_at(model.modules[c.a], *specs[c.a], c.ca) - connector_at(model.modules[c.b], *specs[c.b], c.cb)).norm();
     if (d > 0.01)
       fail(model, c.where, cat("connectors ", model.modules[c.a].name, ":", c.ca, " and ", model.modules[c.b].name, ":",
                                c.cb, " are ", d, " m apart; they must touch (< 0.01 m) to connect"));

@@ -3,7 +3,9 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <map>
 
+#include "near_pairs.h"
 #include "world_impl.h"
 
 namespace ussr {
@@ -53,10 +55,16 @@ void World::Impl::build(std::uint64_t s) {
   // modules and their parts at their initial poses
   const int nm = static_cast<int>(model.modules.size());
   modules.resize(nm);
+  // one spec per module type, built once: a large robot has thousands of modules of a few types
+  std::map<std::pair<std::string, bool>, ModuleSpec> specs;
   for (int m = 0; m < nm; ++m) {
     const ModuleDef& def = model.modules[m];
     ModuleRt& mod = modules[m];
-    mod.spec = build_module_spec(parse_module_type(def.type, def.legacy_type, model.params));
+    auto type = specs.find(std::pair{def.type, def.legacy_type});
+    if (type == specs.end())
+      type = specs.emplace(std::pair{def.type, def.legacy_type},
+                           build_module_spec(parse_module_type(def.type, def.legacy_type, model.params))).first;
+    mod.spec = type->second;
     // ranges given around the initial angle (ATRON limited) become absolute
     for (size_t j = 0; j < mod.spec.joints.size(); ++j) {
       JointSpec& js = mod.spec.joints[j];
@@ -83,7 +91,7 @@ void World::Impl::build(std::uint64_t s) {
     if (!def.pin.empty()) pins.push_back(PinRt{mod.first_part + part_index(spec, def.pin)});
   }
   for (auto& p : parts) make_geom(p);
-  adjacency.assign(static_cast<size_t>(nm) * nm, 0);
+  neighbours.assign(nm, {});
 
   // initial connections: explicit ones, then coincident male/female pairs
   for (const auto& c : model.connections) add_link(c.a, c.ca, c.b, c.cb);
@@ -138,30 +146,32 @@ void World::Impl::add_link(int a, int ca, int b, int cb) {
   modules[a].connectors[ca].partner = {b, cb};
   modules[b].connectors[cb].state = ConnectorState::connected;
   modules[b].connectors[cb].partner = {a, ca};
-  update_adjacency();
+  neighbours[a].push_back(b), neighbours[b].push_back(a);
 }
 
 void World::Impl::infer_links() {
   const int nm = static_cast<int>(modules.size());
   const WorldConfig& wc = model.world;
-  for (int a = 0; a < nm; ++a)
-    for (int b = a + 1; b < nm; ++b) {
-      if ((model.modules[a].pose.pos - model.modules[b].pose.pos).norm() > wc.infer_range) continue;
-      for (int ca = 0; ca < static_cast<int>(modules[a].connectors.size()); ++ca)
-        for (int cb = 0; cb < static_cast<int>(modules[b].connectors.size()); ++cb) {
-          if (modules[a].connectors[ca].state == ConnectorState::connected ||
-              modules[b].connectors[cb].state == ConnectorState::connected)
-            continue;
-          if (modules[a].spec.connectors[ca].male == modules[b].spec.connectors[cb].male) continue;
-          if ((connector_world(a, ca) - connector_world(b, cb)).norm() < wc.infer_tolerance) add_link(a, ca, b, cb);
-        }
-    }
+  // candidate pairs in the order of a double loop over a < b, so that links are made in that order
+  std::vector<Eigen::Vector3d> centres;
+  std::vector<int> owner;
+  for (int m = 0; m < nm; ++m) centres.push_back(model.modules[m].pose.pos), owner.push_back(m);
+  for (auto [a, b] : near_pairs(centres, owner, wc.infer_range)) {
+    if ((model.modules[a].pose.pos - model.modules[b].pose.pos).norm() > wc.infer_range) continue;
+    for (int ca = 0; ca < static_cast<int>(modules[a].connectors.size()); ++ca)
+      for (int cb = 0; cb < static_cast<int>(modules[b].connectors.size()); ++cb) {
+        if (modules[a].connectors[ca].state == ConnectorState::connected ||
+            modules[b].connectors[cb].state == ConnectorState::connected)
+          continue;
+        if (modules[a].spec.connectors[ca].male == modules[b].spec.connectors[cb].male) continue;
+        if ((connector_world(a, ca) - connector_world(b, cb)).norm() < wc.infer_tolerance) add_link(a, ca, b, cb);
+      }
+  }
 }
 
-void World::Impl::update_adjacency() {
-  const size_t nm = modules.size();
-  std::fill(adjacency.begin(), adjacency.end(), 0);
-  for (const auto& l : links) adjacency[l.a * nm + l.b] = adjacency[l.b * nm + l.a] = 1;
+bool World::Impl::latched(int a, int b) const {
+  const std::vector<int>& n = neighbours[a];  // at most one entry per connector
+  return std::find(n.begin(), n.end(), b) != n.end();
 }
 
 }  // namespace ussr

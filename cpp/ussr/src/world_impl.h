@@ -96,7 +96,7 @@ struct World::Impl {
   std::vector<Link> links;
   std::vector<HingeRt> hinges;
   std::vector<PinRt> pins;
-  std::vector<char> adjacency;  // modules x modules: latched neighbours
+  std::vector<std::vector<int>> neighbours;  // per module: the modules it is latched to, once per link
   bool recluster_pending = false;  // a rigid-when-held joint started or stopped moving
   std::vector<ContactEdge> contact_edges;  // this step's contacts, for the islands (solver.cpp)
   std::vector<int> island_root, island_rows;  // solver.cpp's union-find, reused every step
@@ -117,7 +117,7 @@ struct World::Impl {
   void add_link(int a, int ca, int b, int cb);
   void remove_link(int m, int c);
   void infer_links();
-  void update_adjacency();
+  bool latched(int a, int b) const;
   void capture_part_state();
   void recluster();
   Cluster make_cluster(const std::vector<int>& members);

@@ -120,8 +120,11 @@ void World::Impl::remove_link(int m, int c) {
       if (l.joint) dJointDestroy(l.joint);
       modules[l.a].connectors[l.ca] = ConnectorRt{};
       modules[l.b].connectors[l.cb] = ConnectorRt{};
+      for (auto [x, y] : {std::pair{l.a, l.b}, std::pair{l.b, l.a}}) {
+        std::vector<int>& n = neighbours[x];
+        n.erase(std::find(n.begin(), n.end(), y));
+      }
       links.erase(links.begin() + static_cast<long>(i));
-      update_adjacency();
       return;
     }
   }
