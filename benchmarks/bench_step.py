@@ -92,15 +92,15 @@ def main() -> None:
 
 def compare_solvers(args) -> None:
     samples: dict[str, list[float]] = {}
-    rows = 0
+    rows, dt = 0, 0.0
     for _ in range(args.repeats):
         for label, world in SOLVERS.items():
             sim = build(args.robot, legs=args.legs, **world)
             samples.setdefault(label, []).append(ussr_us_per_step(sim, args.steps))
-            rows = max(rows, sim.world.stats().max_island_rows)
+            rows, dt = max(rows, sim.world.stats().max_island_rows), sim.dt
     med = {k: statistics.median(v) for k, v in samples.items()}
-    dt = 0.005
     print(f"robot {args.robot}{f' --legs {args.legs}' if args.legs else ''} ({rows} rows in its largest island), "
+          f"dt {dt * 1000:g} ms, "
           f"{args.steps} steps x {args.repeats} repeats, interleaved (median), {platform.node()} {platform.machine()} "
           f"python {platform.python_version()}")
     print(f"{'solver':<24} {'us/step':>9} {'real-time x':>12} {'/ before':>9}")

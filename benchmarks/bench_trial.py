@@ -18,12 +18,14 @@ from ussr import _core
 from ussr.experiments.trial import RewardSupervisor, TrialSpec, build_model
 from ussr.sim import PROFILE_STAGES, Simulation
 
-# world settings to compare: {} is the calibrated default
+# world settings (and "family.key" module parameters) to compare: {} is the calibrated default
 SETTINGS = {
     "default": {},
     "dt 5 ms": dict(dt=0.005),
     "QuickStep 15, dt 5 ms (before issue 15)": dict(dt=0.005, direct_max_rows=0, solver_iterations=15,
                                                     iterations_per_row=0.0),
+    # a module parameter (docs/decisions.md, ATRON holding): held joints make their halves one body
+    "rigid hold": {"atron.rigid_hold": True},
 }
 
 
@@ -31,7 +33,10 @@ def one_trial(robot: str, minutes: float, world: dict) -> dict:
     spec = TrialSpec(experiment="bench", robot=robot, strategy="accelerated", seed=1, minutes=minutes)
     model = build_model(spec)
     for key, value in world.items():
-        setattr(model.world, key, value)
+        if "." in key:
+            model.params.set(key, value)
+        else:
+            setattr(model.world, key, value)
     with Simulation(model, seed=spec.seed) as sim:
         sim.every(spec.period, RewardSupervisor(sim, spec.period))
         sim.run(minutes * 60.0)

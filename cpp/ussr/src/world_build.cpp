@@ -18,10 +18,11 @@ World::Impl::~Impl() { destroy(); }
 
 void World::Impl::destroy() {
   if (!world) return;
-  for (auto& p : parts)
-    if (p.mesh) dGeomTriMeshDataDestroy(p.mesh);
   if (contacts) dJointGroupDestroy(contacts);
   if (space) dSpaceDestroy(space);  // destroys the geoms it holds
+  for (auto& [key, s] : shapes)
+    if (s->mesh) dGeomTriMeshDataDestroy(s->mesh);
+  shapes.clear();
   dWorldDestroy(world);             // destroys bodies and joints
   world = nullptr, space = nullptr, contacts = nullptr;
   parts.clear(), clusters.clear(), modules.clear(), links.clear(), hinges.clear(), pins.clear();
@@ -110,30 +111,39 @@ void World::Impl::build(std::uint64_t s) {
 void World::Impl::make_geom(PartRt& part) {
   const PartSpec& ps = modules[part.module].spec.parts[part.index];
   const ShapeSpec& sh = ps.shape;
-  // vertices relative to the geom's origin (make_cluster places the geom there)
-  for (const auto& pt : sh.points) {
-    const Vector3d q = pt - sh.origin;
-    part.points.insert(part.points.end(), {q.x(), q.y(), q.z()});
-  }
-  if (model.world.shape == CollisionShape::convex) {
-    for (const auto& f : sh.faces) {
-      Vector3d a = sh.points[f[0]] - sh.origin, b = sh.points[f[1]] - sh.origin, c = sh.points[f[2]] - sh.origin;
-      Vector3d n = (b - a).cross(c - a).normalized();
-      part.planes.insert(part.planes.end(), {n.x(), n.y(), n.z(), n.dot(a)});
-      part.polygons.push_back(static_cast<unsigned>(f.size()));
-      for (int i : f) part.polygons.push_back(static_cast<unsigned>(i));
+  const ModuleDef& def = model.modules[part.module];
+  std::unique_ptr<ShapeData>& data = shapes[{def.type, def.legacy_type, part.index}];
+  const bool convex = model.world.shape == CollisionShape::convex;
+  if (!data) {
+    data = std::make_unique<ShapeData>();
+    ShapeData& d = *data;
+    // vertices relative to the geom's origin (make_cluster places the geom there)
+    for (const auto& pt : sh.points) {
+      const Vector3d q = pt - sh.origin;
+      d.points.insert(d.points.end(), {q.x(), q.y(), q.z()});
     }
-    part.geom = dCreateConvex(space, part.planes.data(), static_cast<unsigned>(sh.faces.size()), part.points.data(),
-                              static_cast<unsigned>(sh.points.size()), part.polygons.data());
-  } else {
-    for (const auto& f : sh.faces)
-      for (size_t i = 1; i + 1 < f.size(); ++i)
-        part.triangles.insert(part.triangles.end(), {f[0], f[i], f[i + 1]});
-    part.mesh = dGeomTriMeshDataCreate();
-    dGeomTriMeshDataBuildDouble(part.mesh, part.points.data(), 3 * sizeof(double), static_cast<int>(sh.points.size()),
-                                part.triangles.data(), static_cast<int>(part.triangles.size()), 3 * sizeof(int));
-    part.geom = dCreateTriMesh(space, part.mesh, nullptr, nullptr, nullptr);
+    if (convex) {
+      for (const auto& f : sh.faces) {
+        Vector3d a = sh.points[f[0]] - sh.origin, b = sh.points[f[1]] - sh.origin, c = sh.points[f[2]] - sh.origin;
+        Vector3d n = (b - a).cross(c - a).normalized();
+        d.planes.insert(d.planes.end(), {n.x(), n.y(), n.z(), n.dot(a)});
+        d.polygons.push_back(static_cast<unsigned>(f.size()));
+        for (int i : f) d.polygons.push_back(static_cast<unsigned>(i));
+      }
+    } else {
+      for (const auto& f : sh.faces)
+        for (size_t i = 1; i + 1 < f.size(); ++i) d.triangles.insert(d.triangles.end(), {f[0], f[i], f[i + 1]});
+      d.mesh = dGeomTriMeshDataCreate();
+      dGeomTriMeshDataBuildDouble(d.mesh, d.points.data(), 3 * sizeof(double), static_cast<int>(sh.points.size()),
+                                  d.triangles.data(), static_cast<int>(d.triangles.size()), 3 * sizeof(int));
+    }
   }
+  ShapeData& d = *data;
+  if (convex)
+    part.geom = dCreateConvex(space, d.planes.data(), static_cast<unsigned>(sh.faces.size()), d.points.data(),
+                              static_cast<unsigned>(sh.points.size()), d.polygons.data());
+  else
+    part.geom = dCreateTriMesh(space, d.mesh, nullptr, nullptr, nullptr);
   dGeomSetData(part.geom, reinterpret_cast<void*>(static_cast<intptr_t>(&part - parts.data()) + 1));
 }
 

@@ -3,6 +3,10 @@
 #pragma once
 #include <ode/ode.h>
 
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -25,10 +29,15 @@ struct PartRt {
   Pose world;                 // part frame in the world, refreshed after each step
   Eigen::Vector3d vel = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();  // captured before reclustering
   dGeomID geom = nullptr;
-  dTriMeshDataID mesh = nullptr;
-  std::vector<double> points, planes;  // storage ODE's convex keeps pointers to
+};
+
+/// Collision geometry of one part shape, shared by every part of that shape: ODE keeps pointers to
+/// it, and one copy per shape instead of per part keeps a large robot's collision data in cache.
+struct ShapeData {
+  std::vector<double> points, planes;
   std::vector<unsigned> polygons;
   std::vector<int> triangles;
+  dTriMeshDataID mesh = nullptr;
 };
 
 /// Parts rigidly joined into one ODE body.
@@ -96,6 +105,7 @@ struct World::Impl {
   std::vector<Link> links;
   std::vector<HingeRt> hinges;
   std::vector<PinRt> pins;
+  std::map<std::tuple<std::string, bool, int>, std::unique_ptr<ShapeData>> shapes;  // (type, legacy, part)
   std::vector<std::vector<int>> neighbours;  // per module: the modules it is latched to, once per link
   bool recluster_pending = false;  // a rigid-when-held joint started or stopped moving
   std::vector<ContactEdge> contact_edges;  // this step's contacts, for the islands (solver.cpp)
