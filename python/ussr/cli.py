@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import platform
 import signal
@@ -188,26 +187,28 @@ def _cmd_robots(args: argparse.Namespace) -> int:
 
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
-    from .experiments import EXPERIMENTS, run_trials  # heavy imports (pyarrow, matplotlib) only here
+    from .experiments.reproduce import run_experiment  # heavy imports (pyarrow, matplotlib) only here
 
-    if args.name not in EXPERIMENTS:
-        raise ValueError(f"unknown experiment '{args.name}' (known: {', '.join(EXPERIMENTS)})")
-    exp = EXPERIMENTS[args.name]
-    base = exp.QUICK if args.quick else exp.FULL
-    trials = base["trials"] if args.trials is None else args.trials
-    minutes = base["minutes"] if args.minutes is None else args.minutes
-    if trials < 1 or minutes <= 0:
-        raise ValueError(f"--trials must be >= 1 and --minutes > 0, got {trials} and {minutes}")
-    out = Path(args.out or f"results/{exp.NAME}{'-quick' if args.quick else ''}")
-    command = "ussr " + " ".join(args.argv)
-    specs = exp.specs(trials, minutes, args.seed, quick=args.quick)
-    if args.world_preset:
-        specs = [dataclasses.replace(s, world_preset=args.world_preset) for s in specs]
-    paths = run_trials(specs, out, workers=args.workers, progress=not args.no_progress, scheduler=args.scheduler,
-                       retries=args.retries, record=args.record_trials)
-    summary = exp.analyse(out, paths, minutes, command)
-    print(json.dumps({"experiment": exp.NAME, "out": str(out), "trials": len(paths), "summary": summary}))
-    return 0 if len(paths) == len(specs) else 1
+    out = Path(args.out or f"results/{args.name}{'-quick' if args.quick else ''}")
+    r = run_experiment(args.name, out, quick=args.quick, trials=args.trials, minutes=args.minutes, seed=args.seed,
+                       world_preset=args.world_preset, workers=args.workers, scheduler=args.scheduler,
+                       retries=args.retries, progress=not args.no_progress, record=args.record_trials,
+                       command="ussr " + " ".join(args.argv))
+    print(json.dumps({k: r[k] for k in ("experiment", "out", "trials", "summary")}))
+    return 0 if r["trials"] == r["planned"] else 1
+
+
+def _cmd_reproduce(args: argparse.Namespace) -> int:
+    from .experiments.reproduce import reproduce
+
+    out = Path(args.out or ("results/reproduce-quick" if args.quick else "results/reproduce"))
+    only = [s.strip() for s in args.only.split(",")] if args.only else None
+    rows = reproduce(out, quick=args.quick, only=only, workers=args.workers, scheduler=args.scheduler,
+                     progress=not args.no_progress, command="ussr " + " ".join(args.argv))
+    ran = [r for r in rows if "trials" in r]
+    print(json.dumps({"out": str(out), "index": str(out / "index.md"),
+                      "sections": {r["section"]: r["trials"] for r in ran}}))
+    return 0 if all(r["trials"] == r["planned"] for r in ran) else 1
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
@@ -279,6 +280,15 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                        help="run every trial with this world preset (e.g. ussr-ase: USSR's settings of the paper's runs)")
     _add_backend_arguments(p_exp)
     p_exp.set_defaults(fn=_cmd_experiment)
+    p_rep = sub.add_parser("reproduce", help="run every experiment of the paper into one results tree with an index")
+    p_rep.add_argument("--out", default=None, help="results directory (default: results/reproduce)")
+    p_rep.add_argument("--quick", action="store_true", help="the short version of every section (minutes, for CI)")
+    p_rep.add_argument("--only", default=None, metavar="SECTIONS", help="comma-separated sections, e.g. 6.1,6.3")
+    p_rep.add_argument("--workers", type=int, default=None, help="local worker processes (default: all cores)")
+    p_rep.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="run on the Dask scheduler at ADDRESS (host:port) instead of a local cluster")
+    p_rep.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p_rep.set_defaults(fn=_cmd_reproduce)
     add_compile_parser(sub)
     p_sweep = sub.add_parser("sweep", help="run a grid of trial settings on Dask (see docs/sweeps.md)")
     p_sweep.add_argument("spec", help="sweep spec (TOML)")
