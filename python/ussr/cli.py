@@ -187,14 +187,15 @@ def _cmd_robots(args: argparse.Namespace) -> int:
 
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
-    from .experiments.reproduce import run_experiment  # heavy imports (pyarrow, matplotlib) only here
+    from .experiments.report import json_safe  # heavy imports (pyarrow, matplotlib) only here
+    from .experiments.reproduce import run_experiment
 
     out = Path(args.out or f"results/{args.name}{'-quick' if args.quick else ''}")
     r = run_experiment(args.name, out, quick=args.quick, trials=args.trials, minutes=args.minutes, seed=args.seed,
                        world_preset=args.world_preset, workers=args.workers, scheduler=args.scheduler,
                        retries=args.retries, progress=not args.no_progress, record=args.record_trials,
                        command="ussr " + " ".join(args.argv))
-    print(json.dumps({k: r[k] for k in ("experiment", "out", "trials", "summary")}))
+    print(json.dumps(json_safe({k: r[k] for k in ("experiment", "out", "trials", "summary")}), allow_nan=False))
     return 0 if r["trials"] == r["planned"] else 1
 
 

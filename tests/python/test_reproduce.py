@@ -38,3 +38,15 @@ def test_an_unknown_section_is_a_clear_error(tmp_path):
     r = run_cli("reproduce", "--only", "6.1,7.2", "--out", str(tmp_path))
     assert r.returncode == 2 and "unknown section '7.2'" in r.stderr
     assert not (tmp_path / "quadruped").exists()
+
+
+def test_summaries_print_as_valid_json_with_null_for_nan():
+    import math
+
+    import numpy as np
+
+    from ussr.experiments.report import json_safe
+
+    x = {"p": float("nan"), "v": [1.0, math.inf, np.float64("nan"), np.float64(2.5)], "n": ("a", None, 3)}
+    text = json.dumps(json_safe(x), allow_nan=False)
+    assert json.loads(text) == {"p": None, "v": [1.0, None, None, 2.5], "n": ["a", None, 3]}

@@ -163,11 +163,12 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     fig.savefig(figs / "fig6_velocity.png", dpi=120)
     plt.close(fig)
     # ---- numbers
-    mean_conv = {s: float(np.nanmean(v)) if len(v) and not np.all(np.isnan(v)) else float("nan")
-                 for s, v in conv.items()}
+    # None where there is nothing to average or test (JSON has no NaN)
+    mean_conv = {s: float(np.nanmean(v)) if len(v) and not np.all(np.isnan(v)) else None for s, v in conv.items()}
     a, n = np.array(conv["accelerated"]), np.array(conv["normal"])
     p = float(stats.ttest_ind(a[~np.isnan(a)], n[~np.isnan(n)]).pvalue) if (
-        np.sum(~np.isnan(a)) > 1 and np.sum(~np.isnan(n)) > 1) else float("nan")
+        np.sum(~np.isnan(a)) > 1 and np.sum(~np.isnan(n)) > 1) else None
+    p_text = f"P = {p:.4f}" if p is not None else "not computed (it needs two converged trials of each strategy)"
     text = report.header(TITLE, command, paths)
     text += (f"Search: {len(land)} fixed controllers; the {OPTIMA} best (their velocity) define convergence: "
              + ", ".join(f"{_code(c)} ({land[c] * 100:.2f} cm/s)" for c in ranked[:OPTIMA])
@@ -181,7 +182,7 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
                      f"{PAPER[s]:.0f}"])
     text += report.markdown_table(rows, ["strategy", "trials", "converged", "convergence [min] (ours)",
                                          "paper [min]"])
-    text += f"\nStudent's t-test on the convergence times: P = {p:.4f} (paper: P = {PAPER['p']}).\n\n"
+    text += f"\nStudent's t-test on the convergence times: {p_text} (paper: P = {PAPER['p']}).\n\n"
     rows = []
     for s in STRATEGIES:
         all_steps = [x for st in steps[s] for x in st]
@@ -201,5 +202,6 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
                                          "2-step", "3-step", "4-step"])
     text += "\nFigures: figures/fig5b_landscape.png, fig5c_normal_trace.png, fig5d_accelerated_trace.png, fig6_velocity.png\n"
     (out / "report.md").write_text(text)
-    return {"convergence_min": mean_conv, "p": p, "optimal": [_code(c) for c in ranked[:OPTIMA]],
+    return {"convergence_min": mean_conv, "p": p, **({} if p is not None else {"p_note": p_text}),
+            "optimal": [_code(c) for c in ranked[:OPTIMA]],
             "best_velocity": land[ranked[0]] if ranked else None}

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Optional
 
 from .. import _core
+from .report import json_safe
 
 # the paper's Sect. 6, in order: (section, experiment name or None, title)
 SECTIONS = (
@@ -79,7 +80,8 @@ def reproduce(out: Path, *, quick: bool = False, only: Optional[list[str]] = Non
                                progress=progress, command=command)
             row.update(r, build=_core.build_id, finished=datetime.now(timezone.utc).isoformat(timespec="seconds"))
             done[section] = row
-            index_json.write_text(json.dumps(done, indent=1, default=str))  # after each section: resumable
+            # after each section, so an interrupted run keeps what it finished
+            index_json.write_text(json.dumps(json_safe(done), indent=1, default=str, allow_nan=False))
         rows.append(done.get(section, row))
     _write_index(out, rows, quick, command)
     return rows
