@@ -202,6 +202,29 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
         "action": pa.array(cols["action"], pa.int8()),
         "q": pa.array(cols["q"], pa.list_(pa.float32())),
     })
+    table = with_setting_columns(table, spec)
     meta = {k: json.dumps(v) for k, v in asdict(spec).items()}
     meta["provenance"] = json.dumps(provenance(model))
     return table.replace_schema_metadata({("ussr." + k).encode(): v.encode() for k, v in meta.items()})
+
+
+# the spec's settings that become columns of a trial table, so a folder of trials reads as one table
+# (column name: spec field; the reward's mode would clash with the reward column)
+SETTING_COLUMNS = {"experiment": "experiment", "robot": "robot", "strategy": "strategy", "seed": "seed",
+                   "minutes": "minutes", "period": "period", "alpha": "alpha", "epsilon": "epsilon",
+                   "explore": "explore", "mode": "mode", "reward_mode": "reward", "world_preset": "world_preset",
+                   "key": "key"}
+
+
+def with_setting_columns(table: pa.Table, spec: TrialSpec) -> pa.Table:
+    """The table with the spec's settings (and its tags, as tag_NAME) as constant columns; columns it
+    has already are left as they are."""
+    values = {column: getattr(spec, field) for column, field in SETTING_COLUMNS.items()}
+    values.update({f"tag_{k}": str(v) for k, v in spec.tags})
+    for name, v in values.items():
+        if name in table.column_names:
+            continue
+        typ = pa.string() if isinstance(v, str) else pa.int64() if isinstance(v, int) else pa.float64()
+        table = table.append_column(name, pa.array([v] * table.num_rows, typ).dictionary_encode()
+                                    if typ == pa.string() else pa.array([v] * table.num_rows, typ))
+    return table
