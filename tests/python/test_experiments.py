@@ -5,6 +5,7 @@ two-wheeler experiment that must learn to drive (faster than random actions)."""
 import json
 import math
 from pathlib import Path
+import re
 import struct
 
 import numpy as np
@@ -260,3 +261,55 @@ def test_a_trial_records_its_provenance_and_a_world_preset_changes_the_parameter
     assert json.loads(run_trial(ase).schema.metadata[b"ussr.provenance"])["parameters_sha256"] != prov["parameters_sha256"]
     with pytest.raises(ValueError, match="unknown world preset 'nope'"):
         build_model(TrialSpec("t", "two-wheeler", world_preset="nope"))
+
+
+def test_gait_table_specs_follow_table_1_and_the_paper_s_gait_tables():
+    from ussr.experiments import EXPERIMENTS, gait_table
+    from ussr.experiments.trial import build_model
+
+    assert EXPERIMENTS["gait-table"] is gait_table
+    specs = gait_table.specs(**gait_table.FULL, seed=1)
+    settings = {(s.robot, s.strategy) for s in specs}
+    assert settings == {(r, s) for r in ("snake-7", "millipede-2", "millipede-3", "quadruped-limited")
+                        for s in ("accelerated", "random")}
+    assert len(specs) == 10 * 8 and len({s.key for s in specs}) == len(specs)
+    assert all(s.mode == "table" and s.alpha == 0.1 and s.epsilon == 0.04 and s.period == 7.0 and s.minutes == 60.0
+               for s in specs)
+    # seed-major: a stopped run has as many trials of every robot and strategy
+    assert {(s.robot, s.strategy) for s in specs[:8]} == settings and {s.seed for s in specs[:8]} == {1}
+    quick = gait_table.specs(**gait_table.QUICK, seed=1, quick=True)
+    assert len(quick) == 8 and {s.minutes for s in quick} == {3.0}
+    # the paper's table (5 rows, set-points -60 .. 60 degrees) in every module's arguments, within the
+    # 127 bytes of USSR_MAX_ARGS (the host cuts longer strings off)
+    for s in specs[:8]:
+        for m in build_model(s).modules:
+            args = m.controller_args
+            assert len(args.encode()) <= 127, args
+            assert f"strategy={s.strategy}" in args and "mode=table" in args and "epsilon=0.04" in args
+            assert args.endswith("period_ms=7000 rows=5 setpoints=-60,-30,0,30,60")
+
+
+def test_gait_table_trials_learn_tables_on_every_robot_and_are_analysed(tmp_path):
+    from ussr.experiments import gait_table, run_trial
+
+    (tmp_path / "trials").mkdir()
+    paths = []
+    for spec in gait_table.specs(trials=1, minutes=1.0, seed=2):
+        table = run_trial(spec)
+        cols = {c: table.column(c).to_pylist() for c in ("module", "iteration", "row", "q")}
+        modules = {m for m in cols["module"] if m >= 0}
+        assert len(modules) == {"snake-7": 7, "millipede-2": 10, "millipede-3": 15, "quadruped-limited": 8}[spec.robot]
+        for module in modules:
+            mine = [(it, r, len(q)) for m, it, r, q in zip(*cols.values()) if m == module]
+            # the first choices and one line per row after each of the 8 rewards of a minute; 5 set-points
+            assert sorted({(it, r) for it, r, _ in mine}) == [(it, r) for it in range(9) for r in range(5)]
+            assert {n for *_, n in mine} == {5}
+        assert cols["module"].count(-1) == 8  # the reward trace
+        paths.append(tmp_path / "trials" / f"{spec.key}.parquet")
+        pq.write_table(table, paths[-1])
+    summary = gait_table.analyse(tmp_path, paths, 1.0, "test")
+    text = (tmp_path / "report.md").read_text()
+    assert "Made by `test`" in text and "| millipede-3 | accelerated | 1 |" in text and "| 13.3 |" in text
+    assert re.fullmatch(r"\d of 4 \(\d+%\)", summary["converged"]), summary["converged"]
+    assert all(summary[r]["accelerated"] > 0 and summary[r]["random"] > 0 for r in gait_table.ROBOTS)
+    assert (tmp_path / "figures" / "fig11_gait_table.png").stat().st_size > 10_000
