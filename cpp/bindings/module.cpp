@@ -144,8 +144,13 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("comm", &Parameters::comm)
       .def_readonly("materials", &Parameters::materials)
       .def_readonly("sources", &Parameters::sources)
-      .def("get", &Parameters::get, py::arg("key"))
-      .def("set", &Parameters::set, py::arg("key"), py::arg("value"))
+      // an unknown key is a KeyError, as for a dict (pybind11 would make std::out_of_range an IndexError)
+      .def("get", [](const Parameters& p, const std::string& key) {
+            try { return p.get(key); } catch (const std::out_of_range& e) { throw py::key_error(e.what()); }
+          }, py::arg("key"))
+      .def("set", [](Parameters& p, const std::string& key, double value) {
+            try { p.set(key, value); } catch (const std::out_of_range& e) { throw py::key_error(e.what()); }
+          }, py::arg("key"), py::arg("value"))
       .def("keys", &Parameters::keys)
       .def("__repr__", [](const Parameters& p) { return cat("Parameters(", p.sources.size(), " sources)"); });
   m.def("default_parameters", [] { return default_parameters(); });

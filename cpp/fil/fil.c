@@ -18,9 +18,11 @@
  * exit (as --stats does), USSR_FIL_TRACE=1 turns on --trace. */
 #define _POSIX_C_SOURCE 200809L
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "mcu.h"
 #include "protocol.h"
@@ -78,7 +80,10 @@ static void write_stats(void) {
   FILE* f;
   if (!opt.stats || !mcu.avr) return;
   f = fopen(opt.stats, "w");
-  if (!f) return;
+  if (!f) {
+    fprintf(stderr, "ussr-fil: cannot write the statistics to %s: %s\n", opt.stats, strerror(errno));
+    return;
+  }
   fprintf(f,
           "{\"module\": %u, \"mcu\": \"%s\", \"hz\": %u, \"step_us\": %llu, \"turns\": %llu, "
           "\"busy_cycles\": %llu, \"max_turn_cycles\": %llu, \"overruns\": %llu, \"max_turn_steps\": %llu, "
@@ -372,6 +377,7 @@ int main(int argc, char** argv) {
     static char path[4096];
     snprintf(path, sizeof path, "%s/module-%u.json", getenv("USSR_FIL_STATS"), (unsigned)module);
     opt.stats = path;
+    mkdir(getenv("USSR_FIL_STATS"), 0777); /* the directory may not exist yet; a failure shows at the write */
   }
   if (getenv("USSR_FIL_TRACE") && *getenv("USSR_FIL_TRACE")) opt.trace = 1;
   /* boot until HELLO, which gets our module id; then WELCOME (or REFUSE) */

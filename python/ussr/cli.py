@@ -179,10 +179,18 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 
 def _cmd_robots(args: argparse.Namespace) -> int:
-    robots = bundled_robots()
-    for name, path in robots.items():
+    rows = [("robot", "modules", "family", "controllers", "file")]
+    for name, path in bundled_robots().items():
         model = _core.load_description(str(path))
-        print(f"{name:<16} {len(model.modules):3d} modules  {path.name}")
+        families = sorted({"M-TRAN" if m.type.upper().replace("-", "").startswith("MTRAN") else "ATRON"
+                           for m in model.modules})
+        with_ctrl = sum(1 for m in model.modules if m.controller)
+        rows.append((name, str(len(model.modules)), "/".join(families),
+                     f"{with_ctrl} of {len(model.modules)}" if with_ctrl else "none", path.name))
+    rows.append(("millipede", "2.5 per leg", "ATRON", "none", "generated: --legs 4 to 36 (default 16)"))
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    for r in rows:
+        print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
     return 0
 
 
@@ -261,6 +269,18 @@ def _guarded(prog: str, fn, args: argparse.Namespace) -> int:
         return 130
 
 
+def _join_negative_values(argv: list, options: Sequence[str]) -> list:
+    """`--view -60,25` as `--view=-60,25`: argparse reads a value that starts with '-' as an option
+    unless it is a plain number."""
+    out = []
+    for a in argv:
+        if out and out[-1] in options and a[:1] == "-" and a[1:2].isdigit():
+            out[-1] = f"{out[-1]}={a}"
+        else:
+            out.append(a)
+    return out
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Entry point of ``ussr``."""
     parser = argparse.ArgumentParser(prog="ussr", description="Unified Simulator for Self-Reconfigurable Robots")
@@ -297,7 +317,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p_sweep.set_defaults(fn=_cmd_sweep)
     add_viewer_commands(sub)  # view, render
     add_calibrate_parser(sub)  # calibrate
-    argv = list(sys.argv[1:] if argv is None else argv)
+    argv = _join_negative_values(list(sys.argv[1:] if argv is None else argv), ("--view",))
     args = parser.parse_args(argv)
     args.argv = argv
     return _guarded("ussr", args.fn, args)

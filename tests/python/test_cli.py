@@ -57,8 +57,35 @@ def test_local_file_wins_over_bundled_robot(tmp_path):
 def test_robots_lists_the_bundled_robots():
     r = run_cli("robots")
     assert r.returncode == 0
-    for name in ("quadruped", "two-wheeler", "snake"):
-        assert name in r.stdout
+    lines = r.stdout.splitlines()
+    assert lines[0].split() == ["robot", "modules", "family", "controllers", "file"]
+    rows = {line.split()[0]: line for line in lines[1:]}
+    assert {"quadruped", "two-wheeler", "snake", "mtran-walker", "millipede"} <= set(rows)
+    assert "M-TRAN" in rows["mtran-walker"] and "ATRON" in rows["quadruped"]
+    assert "8 of 8" in rows["quadruped"] and "none" in rows["walker"]
+    # columns line up: every row's family starts where the header's does
+    col = lines[0].index("family")
+    assert all(line[col:].split()[0] in ("ATRON", "M-TRAN", "ATRON/M-TRAN") for line in lines[1:] if
+               not line.startswith("millipede"))
+
+
+def test_a_negative_view_angle_is_a_value_not_an_option(tmp_path):
+    from ussr.cli import _join_negative_values
+
+    assert _join_negative_values(["render", "f.rec", "--view", "-60,25,1.5", "--png", "a.png"], ("--view",)) == [
+        "render", "f.rec", "--view=-60,25,1.5", "--png", "a.png"]
+    r = run_cli("render", str(tmp_path / "none.rec"), "--view", "-60,25,1.5", "--png", str(tmp_path / "a.png"))
+    assert "expected one argument" not in r.stderr and "none.rec" in r.stderr
+
+
+def test_an_unknown_parameter_is_a_key_error():
+    import ussr
+
+    params = ussr.load("quadruped").params
+    with pytest.raises(KeyError, match="unknown parameter 'atron.nosuch'"):
+        params.get("atron.nosuch")
+    with pytest.raises(KeyError, match="unknown parameter 'nosuch'"):
+        params.set("nosuch", 1.0)
 
 
 def test_legacy_files_run():

@@ -178,6 +178,14 @@ def test_fil_turns_take_the_firmwares_mcu_time(tmp_path):
     assert 0 < s["stack_peak"] < 1000 and s["ram_free_min"] > 0
 
 
+def test_fil_statistics_go_into_a_directory_made_for_them_or_say_why_not(tmp_path, capfd):
+    probe_run(tmp_path, f"fil:{PROBE}", seconds=0.1, stats=tmp_path / "new")
+    assert read_stats(tmp_path / "new")[0]["turns"] > 0
+    (tmp_path / "file").write_text("")
+    probe_run(tmp_path, f"fil:{PROBE}", seconds=0.1, stats=tmp_path / "file" / "sub")
+    assert "ussr-fil: cannot write the statistics to" in capfd.readouterr().err
+
+
 def test_fil_reports_the_firmwares_exit_status_and_stack_overflow(tmp_path, capfd):
     events = probe_run(tmp_path, f"fil:{PROBE}", "exit=7")
     assert any("exited with status 7" in text and "limp" in text for _, text in events), events
