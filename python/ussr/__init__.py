@@ -55,14 +55,14 @@ from ._core import (  # noqa: E402
 )
 from .errors import ControllerError, DescriptionError, Error, PhysicsError
 from .robots import bundled_robots, find_description, load, millipede, millipede_xml
-from .sim import ModuleHandle, Simulation
+from .sim import ControllerOverrideWarning, ModuleHandle, Simulation
 
 __all__ = [
     "ATRON_UNIT", "CollisionShape", "CommConfig", "CommCounters", "Connection", "ConnectionDef",
     "ConnectorState", "ControllerError", "DescriptionError", "Direction", "Error", "HostEvent", "HostEventKind", "JointMode", "Material", "Model", "ModuleDef", "ModuleHandle", "PhysicsError",
     "ModuleKind", "MTRAN_CELL", "Parameters", "default_parameters", "embedded_parameter_files", "load_parameters",
     "parse_parameters",
-    "Pose", "RigidMode", "Simulation", "World", "WorldConfig", "WorldStats", "__version__",
+    "Pose", "RigidMode", "Simulation", "ControllerOverrideWarning", "World", "WorldConfig", "WorldStats", "__version__",
     "atron_cell_orientation", "atron_cell_position", "atron_orientation", "atron_orientation_names",
     "bundled_robots", "find_description", "known_module_types", "load", "material_names", "millipede", "millipede_xml",
     "mtran_cell_position", "mtran_orientation", "mtran_orientation_names",

@@ -8,6 +8,7 @@ import shutil
 import sys
 import tempfile
 import time
+import warnings
 import weakref
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,8 +28,14 @@ _DIRECTIONS = {"shortest": _core.Direction.shortest, "positive": _core.Direction
                "negative": _core.Direction.negative}
 
 
+class ControllerOverrideWarning(UserWarning):
+    """A command from Python to a module whose own controller process also commands it: the
+    controller's next command wins (docs/controllers.md, "Driving modules from Python")."""
+
+
 class ModuleHandle:
-    """One module of a running simulation, addressed by index (stable for the simulation's life)."""
+    """One module of a running simulation, addressed by index (stable for the simulation's life).
+    Joint commands take `joint` (ATRON: 0, its centre joint; M-TRAN: 0 the north block, 1 the south)."""
 
     def __init__(self, world: _core.World, index: int, sim: "Simulation"):
         self._world = world
@@ -51,9 +58,27 @@ class ModuleHandle:
         return np.asarray(self._world.module_pose(self.index).pos)
 
     @property
+    def num_joints(self) -> int:
+        return self._world.num_joints(self.index)
+
+    @property
+    def num_connectors(self) -> int:
+        return self._world.num_connectors(self.index)
+
+    @property
     def joint_angle(self) -> float:
-        """Centre-joint angle [rad], in (-pi, pi]."""
+        """Joint 0's angle [rad], in (-pi, pi]."""
         return self._world.joint_angle(self.index)
+
+    @property
+    def joint_angles(self) -> np.ndarray:
+        """Every joint's angle [rad] (ATRON: one, M-TRAN: two)."""
+        return np.array([self._world.joint_angle(self.index, j) for j in range(self.num_joints)])
+
+    def proximity(self, connector: int, range: Optional[float] = None) -> float:
+        """Distance [m] from a connector along its normal to the nearest other surface (its IR
+        proximity sensor), -1 if there is none within `range` (default 0.3 m, the host's)."""
+        return self._world.proximity(self.index, connector, 0.3 if range is None else float(range))
 
     @property
     def joint_speed(self) -> float:
@@ -69,19 +94,28 @@ class ModuleHandle:
     def is_rotating(self) -> bool:
         return self._world.is_rotating(self.index)
 
-    def rotate_to(self, angle: float, direction: str = "shortest") -> None:
-        """Turn the centre joint to an angle [rad] (shortest, positive or negative way), then hold."""
+    def _check_driver(self) -> None:
+        if self.controller_alive:
+            warnings.warn(f"module '{self.name}' runs its own controller ({self.controller}), whose next command "
+                          f"overrides this one; start the Simulation with controllers=False (or give the module "
+                          f"no controller) to drive it from Python", ControllerOverrideWarning, stacklevel=3)
+
+    def rotate_to(self, angle: float, direction: str = "shortest", joint: int = 0) -> None:
+        """Turn a joint to an angle [rad] (shortest, positive or negative way), then hold."""
         if direction not in _DIRECTIONS:
             raise ValueError(f"direction must be one of {sorted(_DIRECTIONS)}, got {direction!r}")
-        self._world.rotate_to(self.index, angle, _DIRECTIONS[direction])
+        self._check_driver()
+        self._world.rotate_to(self.index, angle, _DIRECTIONS[direction], joint)
 
-    def rotate_continuous(self, speed: float) -> None:
-        """Rotate at a fraction of the maximum speed, in [-1, 1]."""
-        self._world.rotate_continuous(self.index, speed)
+    def rotate_continuous(self, speed: float, joint: int = 0) -> None:
+        """Rotate a joint at a fraction of the maximum speed, in [-1, 1]."""
+        self._check_driver()
+        self._world.rotate_continuous(self.index, speed, joint)
 
-    def stop(self) -> None:
-        """Stop and hold the joint."""
-        self._world.stop(self.index)
+    def stop(self, joint: int = 0) -> None:
+        """Stop and hold a joint."""
+        self._check_driver()
+        self._world.stop(self.index, joint)
 
     def connect(self, connector: int) -> bool:
         """Start closing a male connector's latch; False if it cannot."""
@@ -140,6 +174,14 @@ class Simulation:
         on_event: called with every controller event (logs, faults) as it is collected.
         record: write a recording of the run to this file (see ussr.recording, docs/recording.md),
             record_fps frames per simulated second; the file is written by close().
+
+    Attributes:
+        model: the Model the world was built from.
+        world: the core World (every query and command; the Simulation adds controllers and time).
+        modules: a ModuleHandle per module, in description order (also sim.module(name)).
+        host: the ControllerHost, None without controllers.
+        events: every controller event so far (logs, faults), in simulated-time order.
+        recorder: the Recorder while recording, else None.
 
     Example:
         >>> with Simulation("two-wheeler", seed=1) as sim:

@@ -116,3 +116,39 @@ def test_type_stub_covers_the_extension():
     public = [n for n in dir(ussr._core) if not n.startswith("_")]
     missing = [n for n in public if f"'{n}'" not in stub]
     assert not missing, f"_core.pyi is stale (regenerate with pybind11-stubgen ussr._core): {missing}"
+
+
+def test_the_readme_snippet_drives_a_leg_from_python():
+    with ussr.Simulation("quadruped.xml", seed=1, controllers=False) as sim:
+        sim.module("leg_fl").rotate_to(1.57)
+        sim.run(5.0)
+        assert sim.module("leg_fl").joint_angle == pytest.approx(1.57, abs=0.01)
+
+
+def test_a_command_that_the_modules_own_controller_overrides_warns():
+    with ussr.Simulation("quadruped.xml", seed=1) as sim:
+        with pytest.warns(ussr.ControllerOverrideWarning, match="module 'leg_fl' runs its own controller"):
+            sim.module("leg_fl").rotate_to(1.57)
+
+
+def test_every_joint_of_a_module_and_its_proximity_are_reachable():
+    with ussr.Simulation("mtran-walker", seed=1, controllers=False) as sim:
+        m = sim.modules[0]
+        assert m.num_joints == 2 and len(m.joint_angles) == 2
+        m.rotate_to(0.5, joint=1)
+        sim.run(2.0)
+        assert m.joint_angles[1] == pytest.approx(0.5, abs=0.02)
+        with pytest.raises(IndexError):
+            m.rotate_to(0.5, joint=2)
+    with ussr.Simulation(ussr.parse_description(
+            '<ussr><world gravity="0"/><robot><module name="a" cell="0 0 0"/><module name="b" cell="2 2 0"/>'
+            '</robot></ussr>'), controllers=False) as sim:
+        a = sim.module("a")
+        near = [a.proximity(c) for c in range(a.num_connectors)]
+        assert -1.0 in near and any(0 <= d < 0.3 for d in near)  # some connectors look at b, others at nothing
+
+
+def test_help_names_the_simulations_attributes():
+    doc = ussr.Simulation.__doc__
+    for name in ("modules", "world", "events", "host", "model"):
+        assert f"{name}:" in doc
