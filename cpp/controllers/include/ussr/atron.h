@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* The ATRON controller API: the centre joint, the eight connectors (even = male), tilt and
- * proximity. Angles are those the simulator reports for the joint (north relative to south).
+ * proximity. Angles are those the simulator reports for the joint (the south hemisphere relative to
+ * the north one, about the module's local +z).
  * Commands are queued and take effect at the next physics step; getters return the last tick's
  * values, so a getter right after a command still shows the old state. Every command returns
  * USSR_OK, USSR_E_ARG, USSR_E_FAMILY (not an ATRON) or USSR_E_CLOSED (no session). */
