@@ -185,3 +185,18 @@ def test_controllers_can_talk_tcp():
         sim.run(1.0)
         assert all(m.controller_alive for m in sim.modules) and sim.modules[1].is_rotating
     assert not sim.faults
+
+
+def test_the_messaging_example_of_the_docs_nudges_the_neighbour(tmp_path, monkeypatch):
+    """docs/controllers.md, "Messages: a worked example": ussr_send, a message handler, ussr_wake."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    example = Path(__file__).resolve().parents[2] / "docs" / "examples" / "nudge.xml"
+    with ussr.Simulation(str(example)) as sim:
+        sim.run(7.0)
+        logs = [(round(e.time, 3), sim.modules[e.module].name, e.text) for e in sim.logs]
+        assert not sim.faults
+    # the request of t = 0 wakes b at the next step; its quarter turn takes 1.6 s; the answer a step later
+    assert logs[:3] == [(0.01, "b", "follower: nudged, request 1"), (1.61, "b", "follower: turned to 90"),
+                        (1.62, "a", "leader: answered on connector 7")]
+    assert sum(1 for _, who, text in logs if who == "b" and "nudged" in text) == 4  # at 0, 2, 4, 6 s
+    assert [text for _, who, text in logs if "turned" in text] == [f"follower: turned to {d}" for d in (90, 180, 270)]
