@@ -41,6 +41,14 @@ def test_profile_splits_the_wall_time_by_stage():
     assert "wall time by stage" in human.stdout and "controllers" in human.stdout
 
 
+def test_the_readme_recording_demo_records_a_robot_that_walks(tmp_path):
+    r = run_cli("run", "walker", "--record", str(tmp_path / "run.rec"), "--json", "--quiet")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["controllers"] == 4 and not s["controller_faults"] and s["displacement"] > 0.5  # about 1.2 m in 20 s
+    assert (tmp_path / "run.rec").stat().st_size > 0
+
+
 def test_human_summary(tmp_path):
     (tmp_path / "one.xml").write_text(GOOD)
     r = run_cli("run", "one.xml", "--duration", "1", cwd=tmp_path)
@@ -62,7 +70,7 @@ def test_robots_lists_the_bundled_robots():
     rows = {line.split()[0]: line for line in lines[1:]}
     assert {"quadruped", "two-wheeler", "snake", "mtran-walker", "millipede"} <= set(rows)
     assert "M-TRAN" in rows["mtran-walker"] and "ATRON" in rows["quadruped"]
-    assert "8 of 8" in rows["quadruped"] and "none" in rows["walker"]
+    assert "8 of 8" in rows["quadruped"] and "4 of 12" in rows["walker"] and "none" in rows["crawler"]
     # columns line up: every row's family starts where the header's does
     col = lines[0].index("family")
     assert all(line[col:].split()[0] in ("ATRON", "M-TRAN", "ATRON/M-TRAN") for line in lines[1:] if
