@@ -54,11 +54,11 @@ configure_file(protocol/protocol.h ${CMAKE_CURRENT_BINARY_DIR}/sdk/include/proto
 set(USSR_SDK_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/sdk CACHE INTERNAL "staged controller SDK")
 
 # the bundled controllers
-set(USSR_BUNDLED_CONTROLLERS car walker snake idle learner crash hang garbage)
+set(USSR_BUNDLED_CONTROLLERS car walker snake idle learner gait crash hang garbage)
 set(USSR_CONTROLLER_BIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/bin CACHE INTERNAL "bundled controllers")
 foreach(name ${USSR_BUNDLED_CONTROLLERS})
   add_executable(ussr_ctl_${name} bundled/${name}.c)
-  target_link_libraries(ussr_ctl_${name} PRIVATE ussr_controller_host)
+  target_link_libraries(ussr_ctl_${name} PRIVATE ussr_controller_host m)
   set_target_properties(ussr_ctl_${name} PROPERTIES OUTPUT_NAME ${name}
                         RUNTIME_OUTPUT_DIRECTORY ${USSR_CONTROLLER_BIN_DIR})
   ussr_c99(ussr_ctl_${name})

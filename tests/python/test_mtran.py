@@ -2,13 +2,14 @@
 """The bundled M-TRAN III robots (paper Sect. 6.5): they load with their module counts, are fully
 connected, and stand idle; plus the M-TRAN surface of the Python API."""
 
+import json
 import math
 
 import numpy as np
 import pytest
 
 import ussr
-from conftest import one_robot
+from conftest import one_robot, run_cli
 
 MTRAN_ROBOTS = {"mtran-mini-walker": 4, "mtran-caterpillar": 6, "mtran-walker": 8}
 
@@ -93,3 +94,22 @@ def test_the_host_speaks_the_mtran_family_and_sensor_block(tmp_path):
     assert later["a1"] == pytest.approx(0.5, abs=0.01) and abs(later["a0"]) < 0.01
     assert later["flags"] == 0  # both joints still by 1.5 s
     assert not sim.faults
+
+
+@pytest.mark.parametrize("robot, metres", [("mtran-caterpillar", 0.8), ("mtran-walker", 0.8), ("mtran-mini-walker", 0.4)])
+def test_the_bundled_mtran_robots_move_with_their_gait_controllers(robot, metres):
+    r = run_cli("run", robot, "--json", "--quiet")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["controllers"] >= 4 and not s["controller_faults"]
+    assert s["displacement"] > metres, s["displacement"]  # 20 s: about 1.1, 1.2 and 0.6 m
+
+
+def test_the_gait_controller_refuses_a_bad_period_and_holds(tmp_path):
+    xml = ('<ussr><robot><module name="a" type="MTRAN" cell="0 0 0" controller="gait a0=30 period_ms=0"/>'
+           '</robot></ussr>')
+    (tmp_path / "g.xml").write_text(xml)
+    with ussr.Simulation(str(tmp_path / "g.xml")) as sim:
+        sim.run(1.0)
+        assert any("period_ms and steps must be positive" in e.text for e in sim.logs)
+        assert sim.modules[0].joint_angles == pytest.approx([0, 0], abs=0.01)

@@ -8,15 +8,17 @@
      has a hip joint (joint 0, at the spine) and a knee joint (joint 1), both about axes along x, so a
      leg swings up and down beside the body; hips down lift the spine off the ground and a gait
      alternates the diagonal pairs. The robot starts lying flat with every joint straight, which is
-     how M-TRAN modules sit on the lattice, and stands on its spine and legs whatever the joints hold. -->
+     how M-TRAN modules sit on the lattice, and stands on its spine and legs whatever the joints hold.
+     Its spine runs the bundled gait controller (a wave of 45 degrees down the spine every 2 s; the
+     legs, whose joints turn about x, hold): it inches forward (+x) at about 6 cm/s. -->
 <ussr version="1">
   <world ground="concrete"/>
   <run duration="20" seed="1"/>
   <robot name="mtran-walker">
-    <module name="spine0" type="MTRAN" cell="0 0 0" orientation="+x+y" labels="spine front"/>
-    <module name="spine1" type="MTRAN" cell="2 0 0" orientation="+x+y" labels="spine"/>
-    <module name="spine2" type="MTRAN" cell="4 0 0" orientation="+x+y" labels="spine"/>
-    <module name="spine3" type="MTRAN" cell="6 0 0" orientation="+x+y" labels="spine back"/>
+    <module name="spine0" type="MTRAN" cell="0 0 0" orientation="+x+y" labels="spine front" controller="gait a0=45 a1=45 p0=0 p1=0.8333 period_ms=2000"/>
+    <module name="spine1" type="MTRAN" cell="2 0 0" orientation="+x+y" labels="spine" controller="gait a0=45 a1=45 p0=0.6667 p1=0.5 period_ms=2000"/>
+    <module name="spine2" type="MTRAN" cell="4 0 0" orientation="+x+y" labels="spine" controller="gait a0=45 a1=45 p0=0.3333 p1=0.1667 period_ms=2000"/>
+    <module name="spine3" type="MTRAN" cell="6 0 0" orientation="+x+y" labels="spine back" controller="gait a0=45 a1=45 p0=0 p1=0.8333 period_ms=2000"/>
     <module name="leg_fl" type="MTRAN" cell="1 1 0"  orientation="+y-x" labels="leg front left"/>
     <module name="leg_fr" type="MTRAN" cell="1 -1 0" orientation="-y+x" labels="leg front right"/>
     <module name="leg_bl" type="MTRAN" cell="5 1 0"  orientation="+y-x" labels="leg back left"/>
