@@ -59,6 +59,23 @@ def test_page_loads_without_errors_and_draws_every_module(moving, tmp_path):
         assert b.errors == []
 
 
+def test_the_page_shows_the_controllers_log_lines_at_their_times(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))  # nudge.c is compiled on first use
+    example = Path(__file__).resolve().parents[2] / "docs" / "examples" / "nudge.xml"
+    with ussr.Simulation(str(example), record=tmp_path / "n.rec") as sim:
+        sim.run(3.0)
+    page = write_page(load_recording(tmp_path / "n.rec"), tmp_path / "n.html")
+    with Browser(640, 480) as b:
+        b.open_viewer(page)
+        b.evaluate("ussrViewer.seek(0)")
+        assert b.evaluate("getComputedStyle(document.getElementById('log')).display") == "none"
+        b.evaluate("ussrViewer.seek(1.7)")
+        assert b.evaluate("document.getElementById('log').textContent").split("\n") == [
+            "[0.01 s] b: follower: nudged, request 1", "[1.61 s] b: follower: turned to 90",
+            "[1.62 s] a: leader: answered on connector 7"]
+        assert b.errors == []
+
+
 def test_pictures_are_not_blank_and_show_the_motion(moving):
     with Renderer(load_recording(moving), 480, 320, label=False) as r:  # what ussr render --png uses
         a, b = pixels(r.frame(0.0)), pixels(r.frame(2.5))

@@ -57,6 +57,9 @@ def _rewards(rec: Recording) -> tuple[list, Optional[str]]:
     return [[min(t for t, _ in v), float(np.mean([r for _, r in v]))] for _, v in sorted(per_it.items())], "learners"
 
 
+LOG_CHARS = 160  # a log line is cut to this on the page
+
+
 def page_data(rec: Recording, start: Optional[float] = None, end: Optional[float] = None) -> dict:
     """The viewer's data: geometry, frames between simulated times start and end, and events."""
     t = rec.time
@@ -90,6 +93,8 @@ def page_data(rec: Recording, start: Optional[float] = None, end: Optional[float
         "action_names": None if table_mode else list(ACTION_NAMES),
         "rewards": [r for r in rewards if t0 <= r[0] <= t1], "reward_source": reward_source,
         "faults": sorted(f[0] for f in rec.events["faults"]),  # times of controller faults
+        # the controllers' log lines in the shown stretch, at their times (module index, text)
+        "logs": sorted([t - t0, int(m), str(text)[:LOG_CHARS]] for t, m, text in rec.events["logs"] if t0 <= t <= t1),
     }
 
 

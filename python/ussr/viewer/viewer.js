@@ -331,6 +331,7 @@
     follow: document.getElementById('follow'), bonds: document.getElementById('bonds'),
     actions: document.getElementById('actions'), info: document.getElementById('info'),
     legend: document.getElementById('legend'), label: document.getElementById('label'),
+    log: document.getElementById('log'),
   };
   ui.scrub.max = DURATION;
   ui.scrub.step = 1 / D.fps;
@@ -367,8 +368,18 @@
       ', received ' + MSG[3 * k + 1] + ', dropped ' + MSG[3 * k + 2];
     const faults = D.faults.filter(function (tf) { return tf - D.t0 <= state.t + 1e-9; }).length;
     if (faults) ui.info.textContent += '\ncontroller faults ' + faults;
+    showLogs(state.t);
     ground.position.set(Math.round(centre.x), Math.round(centre.y), 0);
     drawChart();
+  }
+  // the last few controller log lines up to time t (textContent: a log line is text, never markup)
+  const LOG_T = D.logs.map(function (l) { return l[0]; }), LOG_LINES = 6;
+  function showLogs(t) {
+    const n = LOG_T.length && t + 1e-9 >= LOG_T[0] ? lastAt(LOG_T, t) + 1 : 0;
+    ui.log.style.display = n ? 'block' : 'none';
+    ui.log.textContent = D.logs.slice(Math.max(0, n - LOG_LINES), n).map(function (l) {
+      return '[' + (D.t0 + l[0]).toFixed(2) + ' s] ' + D.modules[l[1]].name + ': ' + l[2];
+    }).join('\n');
   }
   function setTime(t) { state.t = Math.min(Math.max(t, 0), DURATION); update(); render(); }
   function render() { renderer.render(scene, camera); }
