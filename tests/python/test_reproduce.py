@@ -50,3 +50,15 @@ def test_summaries_print_as_valid_json_with_null_for_nan():
     x = {"p": float("nan"), "v": [1.0, math.inf, np.float64("nan"), np.float64(2.5)], "n": ("a", None, 3)}
     text = json.dumps(json_safe(x), allow_nan=False)
     assert json.loads(text) == {"p": None, "v": [1.0, None, None, 2.5], "n": ["a", None, 3]}
+
+
+def test_the_quick_61_prints_valid_json_and_shows_the_acceleration(tmp_path):
+    """2 trials of 5 minutes per strategy: too short to converge, so P is null with its reason, and the
+    velocity of the second half shows what acceleration does (accelerated leaves the HomeStop phase first)."""
+    r = run_cli("experiment", "quadruped", "--quick", "--workers", "2", "--no-progress", "--out", str(tmp_path / "q"))
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout.splitlines()[-1])["summary"]  # json.loads refuses a bare NaN
+    assert summary["p"] is None and "needs two converged trials" in summary["p_note"]
+    v = summary["velocity_second_half"]
+    assert v["accelerated"] > v["normal"], v
+    assert "velocity, minutes 2.5-5 [cm/s]" in (tmp_path / "q" / "report.md").read_text()

@@ -174,14 +174,18 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
              + ", ".join(f"{_code(c)} ({land[c] * 100:.2f} cm/s)" for c in ranked[:OPTIMA])
              + " (codes: front-left, front-right, back-left, back-right leg; 0 HomeStop, 1 RightRotate, "
                "2 LeftRotate).\n\n")
+    # the velocity over each trial's second half: the effect of acceleration even where trials are too
+    # short to converge (the quick version)
+    late = {s: [float(np.mean(r[t > minutes * 30.0])) for t, r in traces[s] if np.any(t > minutes * 30.0)]
+            for s in STRATEGIES}
     rows = []
     for s in STRATEGIES:
         c = np.array(conv[s])
         done = int(np.sum(~np.isnan(c)))
         rows.append([s, f"{len(c)}", f"{done}", report.mean_std(c[~np.isnan(c)]),
-                     f"{PAPER[s]:.0f}"])
+                     f"{PAPER[s]:.0f}", report.mean_std(np.array(late[s]) * 100, 2) if late[s] else "-"])
     text += report.markdown_table(rows, ["strategy", "trials", "converged", "convergence [min] (ours)",
-                                         "paper [min]"])
+                                         "paper [min]", f"velocity, minutes {minutes / 2:g}-{minutes:g} [cm/s]"])
     text += f"\nStudent's t-test on the convergence times: {p_text} (paper: P = {PAPER['p']}).\n\n"
     rows = []
     for s in STRATEGIES:
@@ -203,5 +207,6 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     text += "\nFigures: figures/fig5b_landscape.png, fig5c_normal_trace.png, fig5d_accelerated_trace.png, fig6_velocity.png\n"
     (out / "report.md").write_text(text)
     return {"convergence_min": mean_conv, "p": p, **({} if p is not None else {"p_note": p_text}),
+            "velocity_second_half": {s: float(np.mean(v)) if v else None for s, v in late.items()},
             "optimal": [_code(c) for c in ranked[:OPTIMA]],
             "best_velocity": land[ranked[0]] if ranked else None}
