@@ -14,7 +14,7 @@ The file (format ``ussr-recording`` version 1, docs/recording.md) is a ZIP archi
 ``part_quat.npy``  int16 [F,P,4]  part orientations (w, x, y, z) times 32767
 ``joint_angle.npy`` float32 [F,J]  joint angles [rad], joints in module order
 ``message_time.npy`` float64 [K]  times the packet counters were read: the start, then every
-                                  5 simulated seconds, and the end [s]
+                                  simulated second, and the end [s]
 ``messages.npy``   int32 [K,M,3]  packets sent, received, dropped by each module since the
                                   recording started, at those times
 ``events.json``    JSON           connections at the start and their changes, controller log
@@ -124,6 +124,9 @@ class Recorder:
     # simulated seconds between moves to disk and packet-counter samples: a move costs 0.1-0.4 ms,
     # about 1% of 5 s of the cheapest robot's physics (the two-wheeler: 1000 steps of 10-50 us)
     FLUSH_PERIOD = 5.0
+    # simulated seconds between packet-counter samples: one call per module with a controller, so a
+    # replay's counters move every second instead of every flush
+    COUNTER_PERIOD = 1.0
 
     def __init__(self, sim: "Simulation", path: PathLike, fps: float = DEFAULT_FPS):
         fps = float(fps)
@@ -160,7 +163,10 @@ class Recorder:
         self._closed = False
         self._sample_messages()
         self._world.keep_frames(interval)  # the first frame is taken now
-        self._cancel = sim.every(self.FLUSH_PERIOD, self._flush)
+        cancels = [sim.every(self.FLUSH_PERIOD, self._flush)]
+        if self._controlled:
+            cancels.append(sim.every(self.COUNTER_PERIOD, lambda s: self._sample_messages()))
+        self._cancel = lambda: [c() for c in cancels]
 
     @property
     def frames(self) -> int:

@@ -106,9 +106,11 @@ def test_trial_records_learning_rewards_and_messages(tmp_path):
     assert {e[1] for e in learning} == {0, 1, 2}  # every module logged its iterations
     assert all(e[4] in (0, 1, 2) for e in learning)
     assert len(rec.events["logs"]) >= len(learning)
-    # in IR mode the modules pass the reward on as beacons: packets sent, counted every 5 s
-    assert rec.message_time == pytest.approx([0, 5, 10, 15])
-    assert rec.messages[-1, :, 0].sum() > 0 and rec.messages[0].sum() == 0
+    # in IR mode the modules pass the reward on as beacons: packets sent, counted every second
+    assert rec.message_time == pytest.approx(np.arange(16))
+    sent = rec.messages[:, :, 0].sum(axis=1)
+    assert sent[0] == 0 and sent[-1] > 0 and np.all(np.diff(sent) >= 0)
+    assert sent[8] > sent[7]  # the beacons after the reward of t = 7 s show within a second
 
 
 def test_ussr_run_records_and_says_so(tmp_path):

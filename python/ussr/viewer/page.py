@@ -84,7 +84,7 @@ def page_data(rec: Recording, start: Optional[float] = None, end: Optional[float
         "pos": _b64(rec.part_pos[sl], "<f4"),
         "quat": _b64(np.rint(rec.part_quat[sl] * QUAT_SCALE), "<i2"),
         "quat_scale": QUAT_SCALE,
-        # packets of all modules since the recording started, sampled every 5 simulated seconds
+        # packets of all modules since the recording started, sampled every simulated second
         "message_time": _b64(rec.message_time - t0, "<f8"),
         "messages": _b64(rec.messages.sum(axis=1), "<i4"),
         "connections": {"initial": [list(c) for c in sorted(rec.connections_at(t0))],
