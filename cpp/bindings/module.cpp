@@ -22,6 +22,13 @@ using namespace ussr;
 
 namespace {
 
+// long stepping calls give the interpreter a chance to run its signal handlers every this many steps
+constexpr int kStepsBetweenSignals = 2000;
+
+void check_signals() {
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
 py::array_t<double> quat_to_array(const Eigen::Quaterniond& q) {
   py::array_t<double> a(4);
   auto r = a.mutable_unchecked<1>();
@@ -282,7 +289,16 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init<const Model&, std::uint64_t>(), py::arg("model"), py::arg("seed") = 0)
       .def_property_readonly("model", &World::model)
       .def("reset", &World::reset, py::arg("seed"))
-      .def("step", &World::step, py::arg("n") = 1, py::call_guard<py::gil_scoped_release>())
+      .def("step", [](World& w, int n) {
+            USSR_THROW_UNLESS(n >= 0, "step count must be non-negative, got ", n);
+            for (int done = 0; done < n; done += kStepsBetweenSignals) {
+              {
+                py::gil_scoped_release release;
+                w.step(std::min(kStepsBetweenSignals, n - done));
+              }
+              check_signals();
+            }
+          }, py::arg("n") = 1)
       .def_property_readonly("time", &World::time)
       .def_property_readonly("dt", &World::dt)
       .def_property_readonly("seed", &World::seed)
@@ -431,7 +447,18 @@ PYBIND11_MODULE(_core, m) {
       .def("expect", &ControllerHost::expect, py::arg("m"), py::arg("args") = "")
       .def("wait_hellos", &ControllerHost::wait_hellos, py::arg("timeout"), py::call_guard<py::gil_scoped_release>())
       .def("missing", &ControllerHost::missing)
-      .def("run_until", &ControllerHost::run_until, py::arg("t"), py::call_guard<py::gil_scoped_release>())
+      .def("run_until", [](ControllerHost& h, double t) {
+            // in slices of kStepsBetweenSignals steps, so Ctrl-C and SIGTERM are seen within a slice; the
+            // run is the same (a slice boundary is a control point at which no controller is due)
+            const World& w = h.world();
+            while (w.time() < t - 0.25 * w.dt()) {
+              {
+                py::gil_scoped_release release;
+                h.run_until(std::min(t, w.time() + kStepsBetweenSignals * w.dt()));
+              }
+              check_signals();
+            }
+          }, py::arg("t"))
       .def("broadcast", [to_bytes](ControllerHost& h, const py::bytes& d) { h.broadcast(to_bytes(d)); }, py::arg("data"))
       .def("send_to", [to_bytes](ControllerHost& h, int mod, const py::bytes& d) { h.send_to(mod, to_bytes(d)); },
            py::arg("m"), py::arg("data"))

@@ -28,6 +28,8 @@ def find_description(name: str | os.PathLike) -> Path:
         return path
     if path.is_dir():
         raise description_error(str(path), 0, "is a directory, not a description file")
+    if path.exists():  # a device, FIFO or socket: reading it would not end, or block
+        raise description_error(str(path), 0, "not a regular file (a device, FIFO or socket)")
     bundled = bundled_robots()
     stem = path.name[:-4] if path.name.endswith(".xml") else path.name
     if path.parent == Path(".") and stem in bundled:

@@ -195,6 +195,8 @@ class Simulation:
                  on_event: Optional[Callable[[_core.HostEvent], None]] = None,
                  record: Optional[Union[str, "os.PathLike[str]"]] = None, record_fps: float = DEFAULT_FPS):
         self.model = description if isinstance(description, _core.Model) else load(description)
+        if seed is not None and not (isinstance(seed, (int, np.integer)) and 0 <= seed < 2**63):
+            raise ValueError(f"seed must be an integer in [0, 2^63), got {seed!r}")
         self.world = _core.World(self.model, self.model.seed if seed is None else int(seed))
         self.modules = [ModuleHandle(self.world, i, self) for i in range(self.world.num_modules())]
         self.host: Optional[_core.ControllerHost] = None

@@ -616,6 +616,8 @@ std::vector<int> ControllerHost::missing() const {
 
 void ControllerHost::run_until(double t) { impl_->run_until(t); }
 
+const World& ControllerHost::world() const { return impl_->world; }
+
 void ControllerHost::broadcast(const std::vector<std::uint8_t>& data) { impl_->comm.broadcast(data); }
 
 void ControllerHost::send_to(int m, const std::vector<std::uint8_t>& data) { impl_->comm.send_to(m, data); }

@@ -20,6 +20,13 @@ namespace {
 
 // the attributes each element accepts; anything else is an error
 void check_attributes(const XmlSource& src, const pugi::xml_node& n, std::initializer_list<const char*> allowed) {
+  for (auto a : n.attributes())
+    for (auto b = a.next_attribute(); b; b = b.next_attribute())
+      if (std::string(a.name()) == b.name()) src.fail(n, cat("<", n.name(), ">: attribute '", a.name(), "' given twice"));
+  if (std::string(n.name()) != "robot" && std::string(n.name()) != "ussr")
+    for (auto c : n.children())
+      if (c.type() == pugi::node_element)
+        src.fail(c, cat("<", c.name(), "> inside <", n.name(), ">: <", n.name(), "> has no child elements"));
   for (auto a : n.attributes()) {
     bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* s) { return std::string(s) == a.name(); });
     if (!ok) {
@@ -295,7 +302,8 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
       std::string file = attr(n, "file");
       if (file.empty()) src.fail(n, "<parameters> needs file=\"PATH.toml\"");
       std::string path = file[0] == '/' ? file : src.base_dir + "/" + file;
-      if (!std::ifstream(path)) src.fail(n, cat("<parameters> file '", file, "': cannot open ", path));
+      if (!is_regular_file(path))
+        src.fail(n, cat("<parameters> file '", file, "': cannot open ", path, " (missing, or not a regular file)"));
       model.params = load_parameters(path, model.params);
       model.world = model.params.world;
       model.comm = model.params.comm;
@@ -310,7 +318,8 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
       if (has_attr(n, "duration")) model.duration = num_attr(src, n, "duration");
       if (has_attr(n, "seed")) {
         double s = num_attr(src, n, "seed");
-        if (s < 0 || s != std::floor(s)) src.fail(n, "<run> seed: expected a non-negative integer");
+        if (s < 0 || s != std::floor(s) || s > 9007199254740992.0)
+          src.fail(n, "<run> seed: expected an integer in [0, 2^53]");
         model.seed = static_cast<std::uint64_t>(s);
       }
     } else if (tag == "robot") {

@@ -147,12 +147,12 @@ Model read_legacy_simulation(const XmlSource& src, const pugi::xml_node& root) {
     for (size_t at; (at = loc.find("FILE_SEPARATOR")) != std::string::npos;) loc.replace(at, 14, "/");
     std::replace(loc.begin(), loc.end(), '\\', '/');
     std::string path = (!loc.empty() && loc[0] == '/') ? loc : src.base_dir + "/" + loc;
-    if (!std::ifstream(path) && std::ifstream(loc)) path = loc;
+    if (!is_regular_file(path) && is_regular_file(loc)) path = loc;
     std::string text;
     try {
       text = read_file(path);
-    } catch (const DescriptionError&) {
-      src.fail(r, cat("MORPHOLOGY_LOCATION '", loc, "': cannot open ", path));
+    } catch (const DescriptionError& e) {
+      src.fail(r, cat("MORPHOLOGY_LOCATION '", loc, "': ", path, ": ", e.reason()));
     }
     XmlSource sub{path, src.base_dir, &text};
     pugi::xml_document doc = parse_xml(sub);

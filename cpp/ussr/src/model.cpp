@@ -21,6 +21,8 @@ int Model::find_module(const std::string& name) const {
 
 namespace {
 
+constexpr double kMaxCoordinate = 10000;  // [m]
+
 std::string file_of(const Model& model, const SourceRef& where) {
   if (!where.file.empty()) return where.file;
   return model.source.empty() ? "<model>" : model.source;
@@ -50,8 +52,8 @@ void check_world(const Model& model) {
   auto need = [&](bool ok, const std::string& what) {
     if (!ok) fail(model, top, what);
   };
-  need(w.dt > 0 && w.dt <= 0.05, cat("world dt must be in (0, 0.05] s, got ", w.dt));
-  need(std::isfinite(w.gravity), "world gravity must be finite");
+  need(w.dt >= 1e-6 && w.dt <= 0.05, cat("world dt must be in [1e-06, 0.05] s, got ", w.dt));
+  need(std::abs(w.gravity) <= 1000, cat("world gravity must be in [-1000, 1000] m/s^2, got ", w.gravity));
   need(w.erp >= 0 && w.erp <= 1, cat("world erp must be in [0, 1], got ", w.erp));
   need(w.cfm >= 0 && w.cfm < 1, cat("world cfm must be in [0, 1), got ", w.cfm));
   need(w.solver_iterations >= 1 && w.solver_iterations <= 1000,
@@ -122,6 +124,10 @@ void validate(const Model& model) {
     }
     if (!m.pose.pos.allFinite() || !m.pose.rot.coeffs().allFinite())
       fail(model, m.where, cat("module '", m.name, "': pose is not finite"));
+    // ODE works in doubles, but contacts and joints lose their precision far from the origin
+    if (m.pose.pos.cwiseAbs().maxCoeff() > kMaxCoordinate)
+      fail(model, m.where, cat("module '", m.name, "': position (", m.pose.pos.x(), ", ", m.pose.pos.y(), ", ",
+                               m.pose.pos.z(), ") m is more than ", kMaxCoordinate, " m from the origin"));
     if (!std::isfinite(m.joint_angle) || !std::isfinite(m.joint_angle_1))
       fail(model, m.where, cat("module '", m.name, "': joint angle is not finite"));
     if (spec.joints.size() < 2 && m.joint_angle_1 != 0)
@@ -156,7 +162,8 @@ void validate(const Model& model) {
       double d = 1e300;
       for (const auto& pa : overlap_points(model.modules[a], *specs[a]))
         for (const auto& pb : overlap_points(model.modules[b], *specs[b])) d = std::min(d, (pa - pb).norm());
-      double min_d = std::min(specs[a]->min_centre_distance, specs[b]->min_centre_distance);
+      // two modules of a type may come as close as the type's lattice allows; of two types, halfway
+      double min_d = 0.5 * (specs[a]->min_centre_distance + specs[b]->min_centre_distance);
       if (d < min_d)
         fail(model, model.modules[b].where,
              cat("module '", model.modules[b].name, "' overlaps module '", model.modules[a].name, "'",

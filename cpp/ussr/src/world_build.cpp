@@ -14,12 +14,20 @@ using Eigen::Vector3d;
 
 World::Impl::Impl(const Model& m) : model(m) {}
 
-World::Impl::~Impl() { destroy(); }
+World::Impl::~Impl() {
+  // a destructor must not throw: ODE's errors are exceptions here (ode_guard.cpp)
+  try {
+    destroy();
+  } catch (...) {
+  }
+}
 
 void World::Impl::destroy() {
   if (!world) return;
   if (contacts) dJointGroupDestroy(contacts);
-  if (space) dSpaceDestroy(space);  // destroys the geoms it holds
+  // a step that failed inside collision leaves the space locked, and ODE refuses to destroy a locked
+  // space: its geoms are then left (a leak of one failed world) rather than the process aborted
+  if (space && !broken) dSpaceDestroy(space);  // destroys the geoms it holds
   for (auto& [key, s] : shapes)
     if (s->mesh) dGeomTriMeshDataDestroy(s->mesh);
   shapes.clear();

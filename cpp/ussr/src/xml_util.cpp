@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "xml_util.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -49,7 +51,18 @@ bool parse_bool(const XmlSource& src, const pugi::xml_node& n, const std::string
   src.fail(n, cat(what, ": expected true or false, got '", text, "'"));
 }
 
+bool is_regular_file(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
 std::string read_file(const std::string& path) {
+  // a regular file of bounded size: /dev/zero or a FIFO would read without end or block
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw DescriptionError(path, 0, "cannot open file (missing or unreadable)");
+  if (!S_ISREG(st.st_mode)) throw DescriptionError(path, 0, "not a regular file (a device, FIFO or directory)");
+  if (st.st_size > kMaxFileBytes)
+    throw DescriptionError(path, 0, cat("file of ", st.st_size, " bytes, more than the ", kMaxFileBytes, " a description or parameter file may have"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DescriptionError(path, 0, "cannot open file (missing or unreadable)");
   std::ostringstream ss;

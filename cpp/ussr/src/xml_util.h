@@ -33,8 +33,15 @@ std::vector<double> parse_numbers(const XmlSource& src, const pugi::xml_node& n,
 /// Parse true/false.
 bool parse_bool(const XmlSource& src, const pugi::xml_node& n, const std::string& what, const std::string& text);
 
-/// Read a file into a string or throw DescriptionError.
+/// The largest description or parameter file read [bytes].
+constexpr long long kMaxFileBytes = 16LL << 20;
+
+/// Read a regular file of at most kMaxFileBytes into a string, or throw DescriptionError (never
+/// blocks on a FIFO or reads a device without end).
 std::string read_file(const std::string& path);
+
+/// True if path names a regular file (stat only: opening a FIFO to test it would block).
+bool is_regular_file(const std::string& path);
 
 /// Parse XML text or throw DescriptionError with the line of the syntax error.
 pugi::xml_document parse_xml(const XmlSource& src);

@@ -68,6 +68,8 @@ class ControllerHost {
   std::vector<int> missing() const;
   /// Step physics and controllers in lockstep until the world's time reaches t [s].
   void run_until(double t);
+  /// The world the host steps.
+  const World& world() const;
   /// Send a supervisor radio packet to every module (received at its next tick).
   void broadcast(const std::vector<std::uint8_t>& data);
   /// Send a supervisor radio packet to module m only (received at its next tick).

@@ -1,0 +1,83 @@
+# SPDX-License-Identifier: MIT
+"""Hostile and absurd input (issue 18): each gets one clear line naming file (and line), never a
+crash, a hang or a traceback; a long run stops on SIGTERM."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from conftest import DATA, run_cli
+
+M = '<module name="a" cell="0 0 0"/>'
+# (description, line of the error or None for a file-level one, words of the error)
+CASES = {
+    "far_position": ('<ussr>\n<robot>\n<module name="a" position="1e9 0 0.1"/>\n</robot>\n</ussr>', 3,
+                     "more than 10000 m from the origin"),
+    "far_cell": ('<ussr>\n<robot>\n<module name="a" cell="1e10 0 0"/>\n</robot>\n</ussr>', 3, "from the origin"),
+    "far_offset": ('<ussr>\n<robot offset="1e9 0 0">\n<module name="a" cell="0 0 0"/>\n</robot>\n</ussr>', 3,
+                   "from the origin"),
+    "huge_gravity": (f'<ussr><world gravity="1e300"/><robot>{M}</robot></ussr>', None,
+                     "world gravity must be in [-1000, 1000]"),
+    "tiny_dt": (f'<ussr><world dt="1e-9"/><robot>{M}</robot></ussr>', None, "world dt must be in [1e-06, 0.05] s"),
+    "tinier_dt": (f'<ussr><world dt="1e-300"/><robot>{M}</robot></ussr>', None, "world dt must be in"),
+    "huge_seed": (f'<ussr>\n<run seed="1e300"/>\n<robot>{M}</robot></ussr>', 2, "seed: expected an integer in [0, 2^53]"),
+    "seed_2_64": (f'<ussr>\n<run seed="18446744073709551616"/>\n<robot>{M}</robot></ussr>', 2, "seed: expected an integer"),
+    "world_in_module": ('<ussr>\n<robot>\n<module cell="0 0 0">\n<world/>\n</module>\n</robot>\n</ussr>', 4,
+                        "<world> inside <module>"),
+    "duplicate_attribute": ('<ussr>\n<robot>\n<module cell="0 0 0" cell="2 0 0"/>\n</robot>\n</ussr>', 3,
+                            "attribute 'cell' given twice"),
+    "atron_mtran_6cm": ('<ussr>\n<robot>\n<module name="a" cell="0 0 0"/>\n'
+                        '<module name="m" type="MTRAN" position="0.06 0 0.056"/>\n</robot>\n</ussr>', 4, "overlaps"),
+    "parameters_dev_zero": (f'<ussr>\n<parameters file="/dev/zero"/>\n<robot>{M}</robot></ussr>', 2,
+                            "not a regular file"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_absurd_input_is_one_clear_line(tmp_path, case):
+    text, line, words = CASES[case]
+    (tmp_path / "bad.xml").write_text(text)
+    r = run_cli("run", "bad.xml", "--duration", "0.1", cwd=tmp_path)
+    err = r.stderr.strip()
+    assert r.returncode == 2 and r.stdout == "", err
+    assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert (f"bad.xml:{line}:" if line else "bad.xml:") in err and words in err, err
+
+
+def test_a_fifo_or_a_device_is_refused_without_reading_it(tmp_path):
+    os.mkfifo(tmp_path / "p.toml")  # opening a FIFO to read it would block until a writer came
+    (tmp_path / "fifo.xml").write_text(f'<ussr><parameters file="p.toml"/><robot>{M}</robot></ussr>')
+    r = run_cli("run", "fifo.xml", cwd=tmp_path)
+    assert r.returncode == 2 and "not a regular file" in r.stderr
+    r = run_cli("run", "/dev/zero", cwd=tmp_path)  # a description that is a device
+    assert r.returncode == 2 and "not a regular file" in r.stderr
+    sim = (DATA / "legacy_simulation.xml").read_text().replace("legacy_snake.xml", "/dev/urandom")
+    (tmp_path / "legacy.xml").write_text(sim)
+    r = run_cli("run", "legacy.xml", cwd=tmp_path)
+    assert r.returncode == 2 and "MORPHOLOGY_LOCATION '/dev/urandom'" in r.stderr and "not a regular file" in r.stderr
+
+
+def test_sigterm_stops_a_long_run_at_once(tmp_path):
+    # a 1 us step: 1000 s of simulated time are a billion steps, far more than the test waits for
+    (tmp_path / "slow.xml").write_text(f'<ussr><world dt="1e-6"/><run duration="1000"/><robot>{M}</robot></ussr>')
+    p = subprocess.Popen([sys.executable, "-m", "ussr.cli", "run", "slow.xml", "--quiet"], cwd=tmp_path,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(3.0)  # well into the run (startup is about a second)
+    assert p.poll() is None
+    p.send_signal(signal.SIGTERM)
+    out, err = p.communicate(timeout=60)  # slices of 2000 steps: it stops within milliseconds
+    assert p.returncode == 130 and "interrupted" in err
+
+
+def test_a_seed_out_of_range_is_a_clear_error():
+    import ussr
+
+    for seed in (-1, 2**64, 1e300, 1.5):
+        with pytest.raises(ValueError, match="seed must be an integer in"):
+            ussr.Simulation("two-wheeler", seed=seed, controllers=False)
+    r = run_cli("run", "two-wheeler", "--seed", str(2**64))
+    assert r.returncode == 2 and "seed must be an integer" in r.stderr and "Traceback" not in r.stderr
