@@ -261,7 +261,7 @@ def _guarded(prog: str, fn, args: argparse.Namespace) -> int:
     except Error as e:
         print(f"{prog}: error: {e}", file=sys.stderr)
         return 2
-    except (ValueError, IndexError, OSError) as e:
+    except (ValueError, LookupError, OSError) as e:  # LookupError: IndexError and KeyError
         print(f"{prog}: error: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -57,7 +57,7 @@ def test_parameters_from_python_reach_the_model():
     assert model.params.get("atron.max_torque") == 3.0
     model.params.set("atron.mass", 1.0)
     assert ussr.World(model).total_mass() == pytest.approx(1.0)
-    with pytest.raises(IndexError, match="unknown parameter"):
+    with pytest.raises(KeyError, match="unknown parameter"):
         model.params.get("atron.nope")
     with pytest.raises(ValueError, match="must be in"):
         model.params.set("atron.mass", -1)
