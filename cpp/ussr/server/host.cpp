@@ -59,6 +59,43 @@ std::uint32_t derive_seed(std::uint64_t seed, int m) {
 
 std::int8_t clamp_i8(double v) { return static_cast<std::int8_t>(std::clamp(std::lround(v), -127L, 127L)); }
 
+// a controller's log line as printable text: valid UTF-8 is kept, except control characters; any
+// other byte (invalid UTF-8, ESC, CR, a newline that would start a forged line) becomes \xNN, so a
+// log line can neither break the decoding of the events nor write to the terminal
+std::string printable_log(const std::vector<std::uint8_t>& b) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  auto escape = [&](std::uint8_t c) { out += "\\x", out += hex[c >> 4], out += hex[c & 15]; };
+  for (size_t i = 0; i < b.size();) {
+    const std::uint8_t c = b[i];
+    if (c < 0x80) {
+      if (c >= 0x20 && c != 0x7f) out += static_cast<char>(c);
+      else if (c == '\t') out += ' ';
+      else escape(c);
+      ++i;
+      continue;
+    }
+    // a multi-byte sequence: its length from the lead byte, continuation bytes 10xxxxxx, no
+    // overlong or surrogate forms, no C1 controls (U+0080..U+009F)
+    const size_t n = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c <= 0xdf ? 2 : 0;
+    bool ok = n > 0 && i + n <= b.size();
+    std::uint32_t cp = n == 2 ? c & 0x1f : n == 3 ? c & 0x0f : c & 0x07;
+    for (size_t k = 1; ok && k < n; ++k) {
+      ok = (b[i + k] & 0xc0) == 0x80;
+      cp = (cp << 6) | (b[i + k] & 0x3f);
+    }
+    ok = ok && !(n == 3 && (cp < 0x800 || (cp >= 0xd800 && cp <= 0xdfff))) && !(n == 4 && (cp < 0x10000 || cp > 0x10ffff)) &&
+         !(cp >= 0x80 && cp <= 0x9f);
+    if (!ok) {
+      escape(c), ++i;
+      continue;
+    }
+    out.append(reinterpret_cast<const char*>(&b[i]), n);
+    i += n;
+  }
+  return out;
+}
+
 }  // namespace
 
 struct ControllerHost::Impl {
@@ -497,9 +534,7 @@ struct ControllerHost::Impl {
         case USSR_OP_CONNECT: world.connect(m, cmd.index); break;
         case USSR_OP_DISCONNECT: world.disconnect(m, cmd.index); break;
         case USSR_OP_SEND: comm.send(m, cmd.index == USSR_CHANNEL_RADIO ? kRadioChannel : cmd.index, cmd.bytes); break;
-        case USSR_OP_LOG:
-          event(m, HostEventKind::log, std::string(cmd.bytes.begin(), cmd.bytes.end()));
-          break;
+        case USSR_OP_LOG: event(m, HostEventKind::log, printable_log(cmd.bytes)); break;
         default: break;
       }
     }
