@@ -218,6 +218,7 @@ class Simulation:
             except BaseException:
                 self.close()
                 raise
+        self._wall = dict.fromkeys(self._wall, 0.0)  # profile() covers run(), not the start-up
 
     # ---- controllers ----------------------------------------------------------------------
 

@@ -34,8 +34,8 @@ def test_profile_splits_the_wall_time_by_stage():
     p = json.loads(r.stdout)["profile"]
     stages = ("collision", "solver", "core", "comm", "controllers", "recording", "logging", "python")
     assert all(p[k] >= 0 for k in stages)
-    # the stages are measured inside run(), so together they cannot exceed it; physics dominates here
-    assert sum(p[k] for k in stages) == pytest.approx(p["wall"], rel=1e-6)
+    # the stages are measured inside run(), so together they make up its wall time (python is the rest)
+    assert sum(p[k] for k in stages) == pytest.approx(p["wall"], rel=1e-6, abs=1e-6)
     assert p["solver"] > 0 and p["collision"] > 0 and p["turns"] >= 8 and p["steps"] > 0
     human = run_cli("run", "quadruped", "--duration", "1", "--profile", "--quiet")
     assert "wall time by stage" in human.stdout and "controllers" in human.stdout
