@@ -313,7 +313,9 @@ PYBIND11_MODULE(_core, m) {
       .def("module_pose", &World::module_pose, py::arg("m"))
       .def("part_pose", &World::part_pose, py::arg("m"), py::arg("p"))
       .def("module_velocity", &World::module_velocity, py::arg("m"))
-      .def("center_of_mass", &World::center_of_mass)
+      .def("center_of_mass", py::overload_cast<>(&World::center_of_mass, py::const_))
+      .def("center_of_mass", py::overload_cast<const std::vector<int>&>(&World::center_of_mass, py::const_),
+           py::arg("modules"))
       .def("total_mass", &World::total_mass)
       .def("num_joints", &World::num_joints, py::arg("m"))
       .def("joint_angle", &World::joint_angle, py::arg("m"), py::arg("j") = 0)
@@ -423,6 +425,7 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init<>())
       .def_readwrite("endpoint", &HostConfig::endpoint)
       .def_readwrite("turn_timeout", &HostConfig::turn_timeout)
+      .def_readwrite("blocked_timeout", &HostConfig::blocked_timeout)
       .def_readwrite("strict", &HostConfig::strict)
       .def_readwrite("proximity_range", &HostConfig::proximity_range);
   py::enum_<HostEventKind>(m, "HostEventKind")
@@ -444,7 +447,7 @@ PYBIND11_MODULE(_core, m) {
            py::keep_alive<1, 2>())
       .def_property_readonly("endpoint", &ControllerHost::endpoint)
       .def("launch", &ControllerHost::launch, py::arg("m"), py::arg("argv"), py::arg("args") = "")
-      .def("expect", &ControllerHost::expect, py::arg("m"), py::arg("args") = "")
+      .def("expect", &ControllerHost::expect, py::arg("m"), py::arg("args") = "", py::arg("token") = "")
       .def("wait_hellos", &ControllerHost::wait_hellos, py::arg("timeout"), py::call_guard<py::gil_scoped_release>())
       .def("missing", &ControllerHost::missing)
       .def("run_until", [](ControllerHost& h, double t) {

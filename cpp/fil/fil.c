@@ -164,8 +164,16 @@ static void on_byte(void* ctx, uint8_t b) {
   frame_len = 0;
   switch (frame[2]) {
     case USSR_OP_HELLO:
-      if (booting && length == 5) frame[5] = (uint8_t)module, frame[6] = (uint8_t)(module >> 8);
       mcu.stop = booting;
+      if (booting && length == 6 && frame[7] == 0) {
+        /* the firmware's HELLO gets our module id and the token the simulator gave us */
+        uint8_t hello[8 + USSR_MAX_TOKEN];
+        uint8_t n = ussr_transport_token(hello + 8, USSR_MAX_TOKEN);
+        memcpy(hello, frame, 5);
+        hello[0] = (uint8_t)(6 + n), hello[5] = (uint8_t)module, hello[6] = (uint8_t)(module >> 8), hello[7] = n;
+        ussr_transport_write(hello, (uint16_t)(8 + n));
+        return;
+      }
       break;
     case USSR_OP_SLEEP:
       if (length == 6) {

@@ -59,7 +59,8 @@ class _EventPrinter:
 def run_description(description: str, duration: Optional[float], seed: Optional[int], progress: bool,
                     controllers: bool = True, extern: bool = False, strict: bool = False,
                     endpoint: Optional[str] = None, turn_timeout: float = 5.0, show_logs: bool = True,
-                    legs: Optional[int] = None, record: Optional[str] = None, profile: bool = False) -> dict:
+                    legs: Optional[int] = None, record: Optional[str] = None, profile: bool = False,
+                    token: Optional[str] = None) -> dict:
     """Run a description headless and return the summary as a dict. `legs` sizes a generated millipede;
     `record` names a recording file to write (docs/recording.md); `profile` adds where the wall time went
     (Simulation.profile) under "profile"."""
@@ -70,7 +71,8 @@ def run_description(description: str, duration: Optional[float], seed: Optional[
     printer = _EventPrinter(show_logs)
     source = path if model is None else model
     with Simulation(source, seed=seed, controllers=controllers, extern=extern, strict=strict,
-                    endpoint=endpoint, turn_timeout=turn_timeout, on_event=printer, record=record) as sim:
+                    endpoint=endpoint, turn_timeout=turn_timeout, token=token, on_event=printer,
+                    record=record) as sim:
         printer.names = [m.name for m in sim.modules]
         summary = _run_and_summarise(sim, path, sim.model.duration if duration is None else duration, progress)
         if profile:
@@ -150,13 +152,19 @@ def _add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress bar and no controller log lines")
     p.add_argument("--no-controllers", action="store_true", help="ignore the controllers the description names")
     p.add_argument("--extern", action="store_true",
-                   help="do not start controllers; wait for externally started ones to connect")
+                   help="do not start controllers; wait for externally started ones to connect (each "
+                        "with the USSR_TOKEN printed for its module)")
+    p.add_argument("--token", default=None,
+                   help="with --extern: the one USSR_TOKEN every external controller gives (default: a random "
+                        "token per module, printed)")
     p.add_argument("--strict", action="store_true",
                    help="fail the run (exit 3) when a controller exits, crashes, hangs or sends a bad packet")
     p.add_argument("--endpoint", default=None,
-                   help="controller socket: unix:PATH or tcp:HOST:PORT (default: a private Unix socket)")
+                   help="controller socket: unix:PATH or tcp:HOST:PORT (default: a private Unix socket; "
+                        "tcp::PORT listens on 127.0.0.1 only)")
     p.add_argument("--turn-timeout", type=float, default=5.0,
-                   help="wall seconds a controller may take for one turn before it is killed (default 5)")
+                   help="CPU seconds a controller may use for one turn before it is killed as hung (wall "
+                        "seconds for --extern controllers; default 5)")
     p.add_argument("--legs", type=int, default=None,
                    help="legs of the generated robot 'millipede': 4 to 36 in steps of 4 (default 16)")
     p.add_argument("--record", default=None, metavar="FILE",
@@ -170,7 +178,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     summary = run_description(args.description, args.duration, args.seed, progress=not args.quiet,
                               controllers=not args.no_controllers, extern=args.extern, strict=args.strict,
                               endpoint=args.endpoint, turn_timeout=args.turn_timeout, show_logs=not args.quiet,
-                              legs=args.legs, record=args.record, profile=args.profile)
+                              legs=args.legs, record=args.record, profile=args.profile, token=args.token)
     if args.json:
         print(json.dumps(summary))
     else:

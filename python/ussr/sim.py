@@ -4,6 +4,8 @@
 from __future__ import annotations
 
 import os
+import re
+import secrets
 import shutil
 import sys
 import tempfile
@@ -26,6 +28,29 @@ Description = Union[str, "os.PathLike[str]", _core.Model]
 
 _DIRECTIONS = {"shortest": _core.Direction.shortest, "positive": _core.Direction.positive,
                "negative": _core.Direction.negative}
+
+
+def _remove_stale_tmpdirs() -> None:
+    """Remove the socket folders (ussr-PID-*) of runs that died without cleaning up (SIGKILL).
+
+    Only our own folders, of processes that no longer exist; a live run's folder is never touched.
+    """
+    root = tempfile.gettempdir()
+    try:
+        names = os.listdir(root)
+    except OSError:
+        return
+    for name in names:
+        match = re.fullmatch(r"ussr-(\d+)-[A-Za-z0-9_]+", name)
+        path = os.path.join(root, name)
+        try:
+            if not match or os.lstat(path).st_uid != os.getuid() or not os.path.isdir(path):
+                continue
+            os.kill(int(match.group(1)), 0)
+        except ProcessLookupError:
+            shutil.rmtree(path, ignore_errors=True)  # its process is gone
+        except (OSError, OverflowError):
+            continue  # alive (or not ours to signal), or gone meanwhile
 
 
 class ControllerOverrideWarning(UserWarning):
@@ -168,8 +193,14 @@ class Simulation:
         controllers: start the described controllers (False: ignore them).
         extern: do not start controllers; wait for externally started ones to connect.
         strict: a controller fault (exit, crash, hang, bad packet) raises ControllerError.
-        endpoint: "unix:/path" or "tcp:HOST:PORT" (default: a fresh Unix socket in a temp directory).
-        turn_timeout: wall seconds a controller may take for one turn before it is killed as hung.
+        endpoint: "unix:/path" or "tcp:HOST:PORT" (default: a fresh Unix socket in a temp directory;
+            "tcp::PORT" listens on 127.0.0.1 only, "tcp:0.0.0.0:PORT" on every interface).
+        turn_timeout: CPU seconds a controller may use for one turn before it is killed as hung (wall
+            seconds for an external controller, whose CPU time the simulator cannot see).
+        blocked_timeout: wall seconds a started controller may wait inside one turn without using
+            CPU before it is killed as blocked.
+        token: with extern, the HELLO token every external controller must give (USSR_TOKEN);
+            default: a random one per module, printed and in ``tokens``.
         hello_timeout: wall seconds to wait for every controller to connect.
         on_event: called with every controller event (logs, faults) as it is collected.
         record: write a recording of the run to this file (see ussr.recording, docs/recording.md),
@@ -180,6 +211,7 @@ class Simulation:
         world: the core World (every query and command; the Simulation adds controllers and time).
         modules: a ModuleHandle per module, in description order (also sim.module(name)).
         host: the ControllerHost, None without controllers.
+        tokens: with extern, each waiting module's HELLO token, by module index.
         events: every controller event so far (logs, faults), in simulated-time order.
         recorder: the Recorder while recording, else None.
 
@@ -191,7 +223,8 @@ class Simulation:
 
     def __init__(self, description: Description, seed: Optional[int] = None, *, controllers: bool = True,
                  extern: bool = False, strict: bool = False, endpoint: Optional[str] = None,
-                 turn_timeout: float = 5.0, hello_timeout: Optional[float] = None,
+                 turn_timeout: float = 5.0, blocked_timeout: float = 60.0, token: Optional[str] = None,
+                 hello_timeout: Optional[float] = None,
                  on_event: Optional[Callable[[_core.HostEvent], None]] = None,
                  record: Optional[Union[str, "os.PathLike[str]"]] = None, record_fps: float = DEFAULT_FPS):
         self.model = description if isinstance(description, _core.Model) else load(description)
@@ -200,6 +233,7 @@ class Simulation:
         self.world = _core.World(self.model, self.model.seed if seed is None else int(seed))
         self.modules = [ModuleHandle(self.world, i, self) for i in range(self.world.num_modules())]
         self.host: Optional[_core.ControllerHost] = None
+        self.tokens: dict = {}
         self.events: List[_core.HostEvent] = []
         self._on_event = on_event
         self._periodic: List[_Periodic] = []
@@ -210,7 +244,7 @@ class Simulation:
         self.recorder: Optional[Recorder] = None
         wanted = [m for m in self.modules if m.controller] if controllers else []
         if wanted:
-            self._start_controllers(wanted, extern, strict, endpoint, turn_timeout,
+            self._start_controllers(wanted, extern, strict, endpoint, (turn_timeout, blocked_timeout), token,
                                     hello_timeout if hello_timeout is not None else (300.0 if extern else 10.0))
         if record is not None:
             try:
@@ -222,9 +256,12 @@ class Simulation:
 
     # ---- controllers ----------------------------------------------------------------------
 
-    def _start_controllers(self, wanted, extern, strict, endpoint, turn_timeout, hello_timeout) -> None:
-        if turn_timeout <= 0:
-            raise ValueError(f"turn_timeout must be positive, got {turn_timeout}")
+    def _start_controllers(self, wanted, extern, strict, endpoint, timeouts, token, hello_timeout) -> None:
+        for name, value in zip(("turn_timeout", "blocked_timeout"), timeouts):
+            if not value > 0:
+                raise ValueError(f"{name} must be positive, got {value}")
+        if token is not None and not (isinstance(token, str) and 0 < len(token) <= 32 and token.isprintable()):
+            raise ValueError(f"token must be 1 to 32 printable characters, got {token!r}")
         programs = {}
         if not extern:
             base = os.path.dirname(self.model.source) or "."
@@ -236,10 +273,12 @@ class Simulation:
                     raise description_error(where.file or self.model.source, where.line,
                                             f"module '{m.name}': {e}") from None
         if endpoint is None:
-            self._tmpdir = tempfile.mkdtemp(prefix="ussr-")
+            _remove_stale_tmpdirs()
+            self._tmpdir = tempfile.mkdtemp(prefix=f"ussr-{os.getpid()}-")
             endpoint = "unix:" + os.path.join(self._tmpdir, "sim.sock")
         cfg = _core.HostConfig()
-        cfg.endpoint, cfg.turn_timeout, cfg.strict = endpoint, float(turn_timeout), bool(strict)
+        cfg.endpoint, cfg.strict = endpoint, bool(strict)
+        cfg.turn_timeout, cfg.blocked_timeout = map(float, timeouts)
         try:
             self.host = _core.ControllerHost(self.world, cfg, self.world.seed)
         except BaseException:
@@ -251,14 +290,18 @@ class Simulation:
             for m in wanted:
                 args = self.model.modules[m.index].controller_args
                 if extern:
-                    self.host.expect(m.index, args)
+                    self.tokens[m.index] = token or secrets.token_hex(16)
+                    self.host.expect(m.index, args, self.tokens[m.index])
                 else:
                     self.host.launch(m.index, programs[m.index], args)
             if extern:
-                names = ", ".join(f"{m.index}={m.name}" for m in wanted)
                 print(f"ussr: waiting for {len(wanted)} external controllers on {self.host.endpoint} "
-                      f"(set USSR_SOCKET={self.host.endpoint} and USSR_MODULE to one of {names})",
-                      file=sys.stderr, flush=True)
+                      f"(set USSR_SOCKET={self.host.endpoint}, and USSR_MODULE and USSR_TOKEN to a module's "
+                      f"index and token{', or leave USSR_MODULE unset' if token else ''}):", file=sys.stderr)
+                for m in wanted:
+                    print(f"ussr:   USSR_MODULE={m.index} USSR_TOKEN={self.tokens[m.index]}   # {m.name}",
+                          file=sys.stderr)
+                sys.stderr.flush()
             # wait in slices so Ctrl-C is noticed
             waited = 0.0
             while not self.host.wait_hellos(0.1):

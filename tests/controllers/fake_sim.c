@@ -57,6 +57,7 @@ static void child_env(FakeSim* s, int module) {
   char id[16];
   close(s->listen_fd);
   setenv("USSR_SOCKET", s->spec, 1);
+  unsetenv("USSR_TOKEN");
   if (module >= 0) {
     snprintf(id, sizeof id, "%d", module);
     setenv("USSR_MODULE", id, 1);
@@ -252,11 +253,12 @@ int fake_expect(FakeSim* s, uint8_t op, const uint8_t* payload, uint16_t size, c
 }
 
 int fake_expect_hello(FakeSim* s, uint16_t module) {
-  uint8_t p[4];
+  uint8_t p[5];
   UssrCursor c = ussr_cursor(p, sizeof p);
   ussr_put_u16(&c, USSR_PROTOCOL_VERSION);
   ussr_put_u16(&c, module);
-  return fake_expect(s, USSR_OP_HELLO, p, 4, "HELLO");
+  ussr_put_u8(&c, 0); /* no USSR_TOKEN in the tests' environment */
+  return fake_expect(s, USSR_OP_HELLO, p, 5, "HELLO");
 }
 
 int fake_expect_sleep(FakeSim* s, uint32_t wake, uint8_t flags) {

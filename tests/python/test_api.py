@@ -152,3 +152,16 @@ def test_help_names_the_simulations_attributes():
     doc = ussr.Simulation.__doc__
     for name in ("modules", "world", "events", "host", "model"):
         assert f"{name}:" in doc
+
+
+def test_center_of_mass_of_some_modules():
+    with ussr.Simulation("quadruped", controllers=False) as sim:
+        w = sim.world
+        n = w.num_modules()
+        assert np.allclose(w.center_of_mass(list(range(n))), w.center_of_mass(), atol=1e-12)
+        # the robot without one module: the mass-weighted rest
+        rest = np.asarray(w.center_of_mass(list(range(1, n))))
+        one = np.asarray(w.center_of_mass([0]))
+        assert np.allclose(((n - 1) * rest + one) / n, w.center_of_mass(), atol=1e-12)  # equal masses
+        with pytest.raises(IndexError):
+            w.center_of_mass([n])

@@ -75,7 +75,8 @@ def test_a_hung_controller_is_killed_after_the_turn_timeout(tmp_path):
         pid = sim.host.pid(0)
         sim.run(1.0)  # returns only because the host kills the hung process (no wall-clock bound: CI may be loaded)
     assert [e.kind for e in sim.faults] == [ussr.HostEventKind.hung]
-    assert "was killed" in sim.faults[0].text
+    assert "was killed" in sim.faults[0].text and "0.3 s of CPU time" in sim.faults[0].text
+    assert sim.faults[0].time == pytest.approx(0.1)  # the turn it hung in, however loaded the machine
     with pytest.raises(ProcessLookupError):
         os.kill(pid, 0)
 
@@ -84,7 +85,8 @@ def test_a_hung_controller_is_killed_after_the_turn_timeout(tmp_path):
                                            ("truncated", "truncated")])
 def test_a_controller_sending_garbage_is_cut_off(tmp_path, mode, expected):
     xml = robot_xml(f'<module name="a" cell="0 0 0" controller="garbage mode={mode} after_ms=50"/>')
-    with ussr.Simulation(write(tmp_path, xml), turn_timeout=0.3) as sim:
+    # a truncated frame, then waiting without using CPU: judged by blocked_timeout
+    with ussr.Simulation(write(tmp_path, xml), turn_timeout=0.3, blocked_timeout=0.3) as sim:
         sim.run(0.5)
     assert len(sim.faults) == 1 and expected in sim.faults[0].text, sim.faults
 

@@ -41,6 +41,7 @@ def start(tmp_path, client, xml=ONE, **kw):
 
     thread = threading.Thread(target=play, daemon=True)
     thread.start()
+    kw.setdefault("token", "wire-test")  # WireController's default token
     sim = ussr.Simulation(desc, extern=True, endpoint=endpoint, hello_timeout=10, **kw)
     return sim, thread, errors
 
@@ -139,20 +140,36 @@ def test_a_truncated_frame_then_close_is_reported(tmp_path):
     assert len(sim.faults) == 1 and "truncated" in sim.faults[0].text
 
 
-def test_a_frame_outside_the_turn_is_rejected(tmp_path):
+@pytest.mark.parametrize("apart", [False, True])
+def test_a_frame_outside_the_turn_is_rejected_at_the_next_tick(tmp_path, apart):
+    text = b"out of turn"
+    stray = frame(LOG, bytes([len(text)]) + text)
+    sent = threading.Event()
+
     def client(w):
         w.welcome()
         w.tick()
-        # the SLEEP that ends the turn and a LOG after it in one write, so that the host reads both
-        # together whatever the machine's load (sent apart, the LOG could arrive after the run ended)
-        text = b"out of turn"
-        w.raw(frame(SLEEP, struct.pack("<IB", 10_000, 0)) + frame(LOG, bytes([len(text)]) + text))
+        sleep = frame(SLEEP, struct.pack("<IB", 500, 0))
+        if apart:
+            w.raw(sleep)
+            time.sleep(0.05)
+            w.raw(stray)
+        else:
+            w.raw(sleep + stray)
+        sent.set()
         w.read_frame()
 
+    # the stray frame, with its SLEEP or a moment after it, is judged at one point of simulated time,
+    # the module's next tick (0.5 s), however loaded the machine: the run is not there yet when it is
+    # sent (a Unix socket holds what was sent once sendall returns)
     sim, thread, errors = start(tmp_path, client)
     with sim:
+        sim.run(0.2)
+        assert sent.wait(10)
         sim.run(1.0)
     assert len(sim.faults) == 1 and "outside its turn" in sim.faults[0].text
+    assert sim.faults[0].time == pytest.approx(0.5)
+    assert not [e for e in sim.events if e.kind == ussr.HostEventKind.log]  # the stray LOG is not taken
 
 
 def test_a_silent_controller_is_timed_out_as_hung(tmp_path):

@@ -13,7 +13,7 @@ import struct
 HELLO, WELCOME, REFUSE, TICK, PACKET = 0x01, 0x02, 0x03, 0x10, 0x11
 SLEEP, ROTATE_TO, ROTATE_CONTINUOUS, STOP, CONNECT, DISCONNECT, SEND, LOG, SENSE, BYE = (
     0x20, 0x21, 0x22, 0x23, 0x24, 0x25, 0x26, 0x27, 0x28, 0x30)
-VERSION = 1
+VERSION = 2
 ANY_MODULE = 0xFFFF
 RADIO = 0xFF
 
@@ -25,7 +25,8 @@ def frame(op: int, payload: bytes = b"") -> bytes:
 class WireController:
     """One controller connection; methods mirror the protocol's opcodes."""
 
-    def __init__(self, endpoint: str, module: int = ANY_MODULE, version: int = VERSION, timeout: float = 10.0):
+    def __init__(self, endpoint: str, module: int = ANY_MODULE, version: int = VERSION, timeout: float = 10.0,
+                 token: bytes = b"wire-test"):
         if endpoint.startswith("tcp:"):
             host, port = endpoint[4:].rsplit(":", 1)
             self.sock = socket.create_connection((host, int(port)), timeout=timeout)
@@ -37,7 +38,7 @@ class WireController:
             except OSError:
                 self.sock.close()
                 raise
-        self.raw(frame(HELLO, struct.pack("<HH", version, module)))
+        self.raw(frame(HELLO, struct.pack("<HHB", version, module, len(token)) + token))
 
     def raw(self, data: bytes) -> None:
         self.sock.sendall(data)

@@ -13,24 +13,30 @@ extern "C" {
 
 /* ---- version and limits ------------------------------------------------------------------ */
 
-#define USSR_PROTOCOL_VERSION 1    /* bumped on any incompatible change */
+#define USSR_PROTOCOL_VERSION 2    /* bumped on any incompatible change (2: HELLO carries a token) */
 #define USSR_MAX_FRAME 192         /* largest frame, opcode and payload [bytes] */
 #define USSR_MAX_PACKET 128        /* largest IR or radio packet payload [bytes] */
 #define USSR_MAX_NAME 31           /* longest module name in WELCOME [bytes] */
 #define USSR_MAX_ARGS 127          /* longest controller argument string in WELCOME [bytes] */
 #define USSR_MAX_LOG 160           /* longest LOG text [bytes] */
 #define USSR_ANY_MODULE 0xFFFF     /* HELLO module id: take the first module nobody has claimed */
+#define USSR_MAX_TOKEN 32          /* longest HELLO token [bytes] */
+#define USSR_MAX_TURN_FRAMES 1024  /* most command frames in one turn (a bound on a flood) */
 #define USSR_CHANNEL_RADIO 0xFF    /* channel number of the radio broadcast (IR channels = connectors) */
 
 /* ---- opcodes (C = controller, S = simulator) -----------------------------------------------
  * Session: C connects and sends HELLO; S answers WELCOME (or REFUSE and closes). Then turns:
- * S sends TICK followed by the TICK's count of PACKET frames; C answers with any number of
- * command frames ended by exactly one SLEEP. Commands take effect at the next physics step;
+ * S sends TICK followed by the TICK's count of PACKET frames; C answers with up to
+ * USSR_MAX_TURN_FRAMES command frames ended by exactly one SLEEP, and sends nothing more until
+ * its next TICK (the simulator judges stray bytes at that TICK, a fixed point of simulated time). Commands take effect at the next physics step;
  * the TICK's sensors are those of the last step. S sends BYE when the run ends; C may send BYE
  * instead of SLEEP to leave (its module goes limp). */
 
 typedef enum {
-  USSR_OP_HELLO = 0x01,            /* C->S: u16 version, u16 module id (or USSR_ANY_MODULE) */
+  USSR_OP_HELLO = 0x01,            /* C->S: u16 version, u16 module id (or USSR_ANY_MODULE), u8 token
+                                      length (0..USSR_MAX_TOKEN), token: the secret the simulator gave
+                                      the module's controller (USSR_TOKEN), so no other process can
+                                      claim the module */
   USSR_OP_WELCOME = 0x02,          /* S->C: u16 version, u16 module id, u16 module count, u32 seed,
                                       u32 time [ms], u8 family, u8 connectors, u8 joints,
                                       u8 name length, name, u8 args length, args */

@@ -219,15 +219,19 @@ int8_t ussr_init(void) {
   UssrCursor c;
   uint8_t op;
   uint16_t want, version;
+  uint8_t token[USSR_MAX_TOKEN], token_len;
   if (ussr_session.open) return USSR_OK;
   ussr_session.family = 0, ussr_session.reach_known = 0;
   ussr_atron_reset();
   ussr_mtran_reset();
-  /* HELLO: our version and the module we would like */
+  /* HELLO: our version, the module we would like and the token that proves it is ours */
   want = ussr_transport_open();
+  token_len = ussr_transport_token(token, sizeof token);
   w = ussr_out_begin(USSR_OP_HELLO);
   ussr_put_u16(w, USSR_PROTOCOL_VERSION);
   ussr_put_u16(w, want);
+  ussr_put_u8(w, token_len);
+  ussr_put_bytes(w, token, token_len);
   out_queue();
   ussr_transport_flush();
   /* WELCOME, or REFUSE and the simulator closes */

@@ -25,6 +25,9 @@ extern "C" {
 /// Open the link to the simulator; returns the module id to ask for in HELLO (USSR_ANY_MODULE:
 /// any).
 uint16_t ussr_transport_open(void);
+/// Copy the module's HELLO token (the secret the simulator gave this controller) into buf, at most
+/// max bytes; returns its length (0: none, as on an MCU, whose bridge adds it).
+uint8_t ussr_transport_token(uint8_t* buf, uint8_t max);
 /// Queue n bytes for the simulator; they go out at the latest with ussr_transport_flush.
 void ussr_transport_write(const uint8_t* data, uint16_t n);
 /// Send every queued byte now (at the end of each turn).

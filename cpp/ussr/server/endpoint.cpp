@@ -42,7 +42,9 @@ Listener::Listener(const std::string& endpoint) : endpoint_(endpoint) {
     hints.ai_family = AF_INET;
     hints.ai_socktype = SOCK_STREAM;
     hints.ai_flags = AI_PASSIVE | AI_NUMERICSERV;
-    if (int rc = getaddrinfo(host.empty() ? nullptr : host.c_str(), port.c_str(), &hints, &res); rc != 0)
+    // no host: the loopback interface only; another machine must be asked for by address
+    if (host.empty()) host = "127.0.0.1";
+    if (int rc = getaddrinfo(host.c_str(), port.c_str(), &hints, &res); rc != 0)
       fail(endpoint, gai_strerror(rc));
     fd_ = socket(res->ai_family, res->ai_socktype, 0);
     int one = 1;
@@ -57,7 +59,7 @@ Listener::Listener(const std::string& endpoint) : endpoint_(endpoint) {
     sockaddr_in bound{};
     socklen_t len = sizeof bound;
     getsockname(fd_, reinterpret_cast<sockaddr*>(&bound), &len);
-    endpoint_ = cat("tcp:", host.empty() ? "0.0.0.0" : host, ":", ntohs(bound.sin_port));
+    endpoint_ = cat("tcp:", host, ":", ntohs(bound.sin_port));
   } else {
     std::string path = endpoint.rfind("unix:", 0) == 0 ? endpoint.substr(5) : endpoint;
     sockaddr_un addr{};

@@ -36,14 +36,23 @@ struct Slot {
   bool in_turn = false;    // a tick was sent, no SLEEP yet
   int fd = -1;
   pid_t pid = -1;
-  std::string args, program;
+  std::string args, program, token;
   std::uint32_t wake_ms = 0;
   std::uint8_t sleep_flags = 0, sense = 0;
   std::vector<std::uint8_t> in;
   std::vector<Command> commands;
-  std::int64_t turns = 0;
+  std::int64_t turns = 0, turn_frames = 0;
   double turn_started = 0;  // wall time [s]
+  double turn_cpu = 0;      // the process's CPU time when its turn started [s]
 };
+
+// tokens compared in time independent of where they differ
+bool same_token(const std::string& a, const std::uint8_t* b, size_t n) {
+  if (a.size() != n) return false;
+  unsigned diff = 0;
+  for (size_t i = 0; i < n; ++i) diff |= static_cast<unsigned char>(a[i]) ^ b[i];
+  return diff == 0;
+}
 
 struct Pending {
   int fd;
@@ -109,7 +118,7 @@ struct ControllerHost::Impl {
   std::vector<HostEvent> events;
   bool closed = false;
   HostTimings timings;
-  std::int64_t steps = 0, next_check = 20;  // physics steps run; when to look at sleepers next
+  std::int64_t steps = 0;  // physics steps run
 
   Impl(World& w, const HostConfig& c, std::uint64_t s)
       : world(w), cfg(c), seed(s), listener(c.endpoint), comm(w, s), slots(w.num_modules()) {}
@@ -169,28 +178,38 @@ struct ControllerHost::Impl {
     std::uint16_t len = 0;
     int8_t st = ussr_frame_peek(p.in.data(), static_cast<std::uint16_t>(std::min<size_t>(p.in.size(), 65535)), &len);
     if (st == USSR_E_SHORT) return false;
-    if (st != USSR_OK || p.in[2] != USSR_OP_HELLO || len != 5) {
+    if (st != USSR_OK || p.in[2] != USSR_OP_HELLO || len < 5) {
       refuse(p.fd, "expected a HELLO frame first");
       return true;
     }
-    UssrCursor c = ussr_cursor(p.in.data() + 3, 4);
+    UssrCursor c = ussr_cursor(p.in.data() + 3, static_cast<std::uint16_t>(len - 1));
     std::uint16_t version = ussr_get_u16(&c), id = ussr_get_u16(&c);
+    // the version first: a controller of another version may lay out the rest differently
     if (version != USSR_PROTOCOL_VERSION) {
       refuse(p.fd, cat("protocol version ", version, " is not supported (this simulator speaks ", USSR_PROTOCOL_VERSION, ")"));
       return true;
     }
+    const std::uint8_t token_len = len >= 6 ? ussr_get_u8(&c) : 0;
+    if (len != 6 + token_len || token_len > USSR_MAX_TOKEN) {
+      refuse(p.fd, "malformed HELLO (expected version, module and a token of at most 32 bytes)");
+      return true;
+    }
+    const std::uint8_t* token = p.in.data() + 8;
+    // a wrong token gets the same answer whether or not the module exists, so it tells nothing
+    const char* wrong = "no module is waiting for a controller with this token (USSR_TOKEN)";
     int m = -1;
     if (id == USSR_ANY_MODULE) {
       for (size_t k = 0; k < slots.size() && m < 0; ++k)
-        if (slots[k].expected && !slots[k].connected && slots[k].pid < 0) m = static_cast<int>(k);
+        if (slots[k].expected && !slots[k].connected && slots[k].pid < 0 && same_token(slots[k].token, token, token_len))
+          m = static_cast<int>(k);
       if (m < 0) {
-        refuse(p.fd, "no module is waiting for an external controller");
+        refuse(p.fd, wrong);
         return true;
       }
     } else {
       m = id;
-      if (m >= static_cast<int>(slots.size()) || !slots[m].expected) {
-        refuse(p.fd, cat("module ", id, " does not exist or has no controller"));
+      if (m >= static_cast<int>(slots.size()) || !slots[m].expected || !same_token(slots[m].token, token, token_len)) {
+        refuse(p.fd, wrong);
         return true;
       }
       if (slots[m].connected) {
@@ -220,7 +239,7 @@ struct ControllerHost::Impl {
     ussr_put_u8(&w, static_cast<std::uint8_t>(args.size()));
     ussr_put_bytes(&w, reinterpret_cast<const std::uint8_t*>(args.data()), static_cast<std::uint16_t>(args.size()));
     ussr_frame_end(&w, start);
-    std::string err = write_all(s.fd, buf, w.pos, cfg.turn_timeout);
+    std::string err = write_all(s.fd, buf, w.pos, cfg.blocked_timeout);
     event(m, HostEventKind::connected, cat(who(m), ": controller connected"));
     if (!err.empty()) cut_off(m, HostEventKind::exited, "could not be welcomed: " + err);
     return true;
@@ -351,8 +370,10 @@ struct ControllerHost::Impl {
     }
     s.in_turn = true;
     s.commands.clear();
+    s.turn_frames = 0;
     s.turn_started = wall_now();
-    std::string err = write_all(s.fd, out.data(), c.pos, cfg.turn_timeout);
+    s.turn_cpu = s.pid > 0 ? process_cpu_time(s.pid) : 0;
+    std::string err = write_all(s.fd, out.data(), c.pos, cfg.blocked_timeout);
     if (!err.empty()) cut_off(m, HostEventKind::exited, "stopped listening: " + err);
   }
 
@@ -427,11 +448,13 @@ struct ControllerHost::Impl {
     return "";
   }
 
-  // parse complete frames in module m's buffer; false if it was cut off
+  // parse complete frames of module m's turn; false if it was cut off. Bytes after the SLEEP stay
+  // in the buffer: they are judged at the module's next tick (boundary_check), a fixed point of
+  // simulated time, whenever they happen to arrive.
   bool parse_frames(int m) {
     Slot& s = slots[m];
     size_t pos = 0;
-    while (s.alive && pos < s.in.size()) {
+    while (s.alive && s.in_turn && pos < s.in.size()) {
       std::uint16_t len = 0;
       size_t avail = std::min<size_t>(s.in.size() - pos, 65535);
       int8_t st = ussr_frame_peek(s.in.data() + pos, static_cast<std::uint16_t>(avail), &len);
@@ -441,8 +464,8 @@ struct ControllerHost::Impl {
         cut_off(m, HostEventKind::protocol, cat("sent a frame of length ", claimed, " (allowed 1 to ", USSR_MAX_FRAME, ")"));
         return false;
       }
-      if (!s.in_turn) {
-        cut_off(m, HostEventKind::protocol, "sent a frame outside its turn");
+      if (++s.turn_frames > USSR_MAX_TURN_FRAMES) {
+        cut_off(m, HostEventKind::protocol, cat("sent more than ", USSR_MAX_TURN_FRAMES, " frames in one turn"));
         return false;
       }
       std::string err = decode(m, s.in.data() + pos + 2, len);
@@ -455,14 +478,25 @@ struct ControllerHost::Impl {
         cut_off(m, HostEventKind::protocol, "sent a bad frame: " + err);
         return false;
       }
-      if (!s.in_turn) break;  // SLEEP ends the turn; anything after it is out of turn
     }
     s.in.erase(s.in.begin(), s.in.begin() + static_cast<long>(pos));
-    if (s.alive && !s.in_turn && !s.in.empty()) {
+    return s.alive;
+  }
+
+  // before module m's tick: what it sent since its SLEEP, or that it closed the link, is judged
+  // now; false if it was cut off
+  bool boundary_check(int m) {
+    Slot& s = slots[m];
+    long r = read_some(s.fd, s.in);
+    if (!s.in.empty()) {
       cut_off(m, HostEventKind::protocol, "sent a frame outside its turn");
       return false;
     }
-    return s.alive;
+    if (r == 0 || r == -2) {
+      cut_off(m, HostEventKind::exited, "closed its connection");
+      return false;
+    }
+    return true;
   }
 
   // read from module m's socket; false if it was cut off
@@ -493,32 +527,32 @@ struct ControllerHost::Impl {
           oldest = std::min(oldest, slots[m].turn_started);
         }
       if (fds.empty()) return;
-      double left = oldest + cfg.turn_timeout - wall_now();
-      if (left <= 0) {
-        for (int m : who_fd)
-          if (wall_now() - slots[m].turn_started >= cfg.turn_timeout)
-            cut_off(m, HostEventKind::hung,
-                    slots[m].in.empty()
-                        ? cat("did not answer within ", cfg.turn_timeout, " s of wall time (hung)")
-                        : cat("sent a truncated frame and nothing more within ", cfg.turn_timeout, " s (hung)"));
-        continue;
-      }
-      int n = poll(fds.data(), fds.size(), static_cast<int>(std::ceil(left * 1000)));
-      if (n <= 0) continue;
-      for (size_t i = 0; i < fds.size(); ++i)
-        if (fds[i].revents) pump(who_fd[i]);
+      if (poll(fds.data(), fds.size(), 50) > 0)
+        for (size_t i = 0; i < fds.size(); ++i)
+          if (fds[i].revents) pump(who_fd[i]);
+      // a quick answer needs no clock; a turn older than 50 ms is judged at each wake-up
+      if (wall_now() - oldest >= 0.05)
+        for (int m : who_fd) judge_hung(m);
     }
   }
 
-  // a sleeping controller that died or talks out of turn is noticed here
-  void check_sleepers() {
-    std::vector<pollfd> fds;
-    std::vector<int> who_fd;
-    for (size_t m = 0; m < slots.size(); ++m)
-      if (slots[m].alive && !slots[m].in_turn) fds.push_back({slots[m].fd, POLLIN, 0}), who_fd.push_back(static_cast<int>(m));
-    if (fds.empty() || poll(fds.data(), fds.size(), 0) <= 0) return;
-    for (size_t i = 0; i < fds.size(); ++i)
-      if (fds[i].revents) pump(who_fd[i]);
+  // cut module m off if its turn took too long: a controller we started by the CPU time it used
+  // (the same on a loaded machine) or, if it waits without using any, by blocked_timeout of wall
+  // time; an external one, whose CPU time we cannot see, by turn_timeout of wall time
+  void judge_hung(int m) {
+    Slot& s = slots[m];
+    if (!s.alive || !s.in_turn) return;
+    const double wall = wall_now() - s.turn_started;
+    const char* truncated = s.in.empty() ? "" : " after a truncated frame";
+    if (s.pid > 0) {
+      const double cpu = process_cpu_time(s.pid);
+      if (cpu >= 0 && cpu - s.turn_cpu >= cfg.turn_timeout)
+        cut_off(m, HostEventKind::hung, cat("used ", cfg.turn_timeout, " s of CPU time in one turn without answering", truncated, " (hung)"));
+      else if (wall >= cfg.blocked_timeout)
+        cut_off(m, HostEventKind::hung, cat("waited ", cfg.blocked_timeout, " s of wall time in one turn without answering", truncated, " (blocked)"));
+    } else if (wall >= cfg.turn_timeout) {
+      cut_off(m, HostEventKind::hung, cat("did not answer within ", cfg.turn_timeout, " s of wall time", truncated, " (hung)"));
+    }
   }
 
   void apply(int m) {
@@ -545,7 +579,7 @@ struct ControllerHost::Impl {
   void control_point() {
     std::vector<int> awake;
     for (int m = 0; m < static_cast<int>(slots.size()); ++m)
-      if (due(m)) awake.push_back(m);
+      if (due(m) && boundary_check(m)) awake.push_back(m);
     if (awake.empty()) return;
     for (int m : awake) send_tick(m);
     collect_turns(awake);
@@ -582,7 +616,6 @@ struct ControllerHost::Impl {
       comm.advance();
       steps += n;
       const double t3 = wall_now();
-      if (steps >= next_check) check_sleepers(), next_check = steps + 20;
       timings.controllers += (t1 - t0) + (wall_now() - t3);
       timings.comm += t3 - t2;
     }
@@ -611,6 +644,7 @@ struct ControllerHost::Impl {
 
 ControllerHost::ControllerHost(World& world, const HostConfig& cfg, std::uint64_t seed) {
   USSR_THROW_UNLESS(cfg.turn_timeout > 0, "turn_timeout must be positive, got ", cfg.turn_timeout);
+  USSR_THROW_UNLESS(cfg.blocked_timeout > 0, "blocked_timeout must be positive, got ", cfg.blocked_timeout);
   USSR_THROW_UNLESS(cfg.proximity_range > 0, "proximity_range must be positive, got ", cfg.proximity_range);
   impl_ = std::make_unique<Impl>(world, cfg, seed);
 }
@@ -629,15 +663,16 @@ void ControllerHost::launch(int m, const std::vector<std::string>& argv, const s
   Slot& s = impl_->slots[m];
   USSR_THROW_UNLESS(!s.expected, "module ", m, " already has a controller");
   USSR_THROW_UNLESS(!argv.empty(), "launch needs an executable");
-  s.expected = true, s.args = args, s.program = argv[0];
-  s.pid = spawn_process(argv, {"USSR_SOCKET=" + endpoint(), cat("USSR_MODULE=", m)});
+  s.expected = true, s.args = args, s.program = argv[0], s.token = random_token(16);
+  s.pid = spawn_process(argv, {"USSR_SOCKET=" + endpoint(), cat("USSR_MODULE=", m), "USSR_TOKEN=" + s.token});
 }
 
-void ControllerHost::expect(int m, const std::string& args) {
+void ControllerHost::expect(int m, const std::string& args, const std::string& token) {
   USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
   Slot& s = impl_->slots[m];
   USSR_THROW_UNLESS(!s.expected, "module ", m, " already has a controller");
-  s.expected = true, s.args = args;
+  USSR_THROW_UNLESS(token.size() <= USSR_MAX_TOKEN, "a controller token has at most ", USSR_MAX_TOKEN, " bytes, got ", token.size());
+  s.expected = true, s.args = args, s.token = token;
 }
 
 bool ControllerHost::wait_hellos(double timeout) { return impl_->wait_hellos(timeout); }

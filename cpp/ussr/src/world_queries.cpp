@@ -106,6 +106,22 @@ Eigen::Vector3d World::center_of_mass() const {
   return mass > 0 ? Eigen::Vector3d(sum / mass) : sum;
 }
 
+Eigen::Vector3d World::center_of_mass(const std::vector<int>& modules) const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double mass = 0;
+  for (int m : modules) {
+    USSR_CHECK_INDEX(m, num_modules(), "module");
+    const ModuleRt& mod = impl_->modules[m];
+    for (int k = 0; k < num_parts(m); ++k) {
+      const PartSpec& ps = mod.spec.parts[k];
+      const Pose pose = part_pose(m, k);
+      sum += ps.mass * (pose.pos + pose.rot * ps.com);
+      mass += ps.mass;
+    }
+  }
+  return mass > 0 ? Eigen::Vector3d(sum / mass) : sum;
+}
+
 double World::total_mass() const {
   double mass = 0;
   for (const auto& p : impl_->parts) mass += impl_->modules[p.module].spec.parts[p.index].mass;

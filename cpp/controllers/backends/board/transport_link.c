@@ -7,6 +7,12 @@
 #include "board.h"
 #include "protocol.h"
 
+/* no token on the MCU: the firmware-in-the-loop bridge adds the one it was given */
+uint8_t ussr_transport_token(uint8_t* buf, uint8_t max) {
+  (void)buf, (void)max;
+  return 0;
+}
+
 uint16_t ussr_transport_open(void) {
   board_init();
   return USSR_ANY_MODULE;

@@ -27,6 +27,12 @@ USSR_NORETURN static void misuse(void) {
   ussr_transport_exit(USSR_EXIT_PROTOCOL, "board: the SDK sent a malformed or unexpected frame");
 }
 
+/* the local peer takes any HELLO */
+uint8_t ussr_transport_token(uint8_t* buf, uint8_t max) {
+  (void)buf, (void)max;
+  return 0;
+}
+
 uint16_t ussr_transport_open(void) {
   board_init();
   board_clock_start();

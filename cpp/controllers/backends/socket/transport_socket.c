@@ -2,6 +2,7 @@
 /* The host transport: a POSIX stream socket to the simulator, named by the environment.
  *   USSR_SOCKET  unix:/path, /path (a bare path), or tcp:HOST:PORT (HOST may be [v6addr])
  *   USSR_MODULE  the module index to ask for (absent or empty: any free module)
+ *   USSR_TOKEN   the secret that proves the module is ours (given by the simulator)
  * Outbound bytes are buffered for the whole turn and sent at flush; inbound bytes are read in
  * blocks. Setup errors exit with status 2, the end of the link with status 0. */
 #define _POSIX_C_SOURCE 200809L
@@ -159,6 +160,17 @@ static uint16_t module_from_env(void) {
     exit(USSR_EXIT_SETUP);
   }
   return (uint16_t)id;
+}
+
+uint8_t ussr_transport_token(uint8_t* buf, uint8_t max) {
+  const char* v = getenv("USSR_TOKEN");
+  size_t n = v ? strlen(v) : 0;
+  if (n > max) {
+    fprintf(stderr, "ussr: USSR_TOKEN has %u bytes (at most %u)\n", (unsigned)n, (unsigned)max);
+    exit(USSR_EXIT_SETUP);
+  }
+  memcpy(buf, v ? v : "", n);
+  return (uint8_t)n;
 }
 
 uint16_t ussr_transport_open(void) {

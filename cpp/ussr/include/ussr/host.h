@@ -15,7 +15,11 @@ namespace ussr {
 /// Settings of a controller host.
 struct HostConfig {
   std::string endpoint;          ///< "unix:/path" (or a bare path) or "tcp:HOST:PORT" (PORT 0 picks one).
-  double turn_timeout = 5.0;     ///< Wall time a controller may take to answer one tick [s].
+  /// CPU time a controller the host started may use to answer one tick [s] (wall time for an
+  /// external controller, whose CPU time the host cannot see).
+  double turn_timeout = 5.0;
+  /// Wall time a started controller may wait inside one turn without using CPU [s] (blocked).
+  double blocked_timeout = 60.0;
   bool strict = false;           ///< Any controller fault stops the run with ControllerError.
   double proximity_range = 0.3;  ///< Range of the proximity sensors [m].
 };
@@ -58,10 +62,11 @@ class ControllerHost {
 
   /// The endpoint controllers connect to (with the TCP port resolved).
   const std::string& endpoint() const;
-  /// Start a controller process for module m: argv[0] is the executable; args go to it in WELCOME.
+  /// Start a controller process for module m (argv[0] the executable; args go to it in WELCOME),
+  /// with its own random HELLO token in USSR_TOKEN.
   void launch(int m, const std::vector<std::string>& argv, const std::string& args);
-  /// Expect an externally started controller for module m.
-  void expect(int m, const std::string& args);
+  /// Expect an externally started controller for module m, which must say hello with token.
+  void expect(int m, const std::string& args, const std::string& token);
   /// Accept hellos for up to timeout [s wall]; true once every expected controller has connected or died.
   bool wait_hellos(double timeout);
   /// Modules still waiting for their controller's hello.

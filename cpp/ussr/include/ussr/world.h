@@ -134,6 +134,8 @@ class World {
   Eigen::Vector3d module_velocity(int m) const;
   /// Mass-weighted centre of all parts [m].
   Eigen::Vector3d center_of_mass() const;
+  /// Mass-weighted centre of the parts of the given modules [m] (a robot without a module it lost).
+  Eigen::Vector3d center_of_mass(const std::vector<int>& modules) const;
   /// Total mass of all modules [kg].
   double total_mass() const;
 
