@@ -313,3 +313,51 @@ def test_gait_table_trials_learn_tables_on_every_robot_and_are_analysed(tmp_path
     assert re.fullmatch(r"\d of 4 \(\d+%\)", summary["converged"]), summary["converged"]
     assert all(summary[r]["accelerated"] > 0 and summary[r]["random"] > 0 for r in gait_table.ROBOTS)
     assert (tmp_path / "figures" / "fig11_gait_table.png").stat().st_size > 10_000
+
+
+def test_a_lost_module_detaches_itself_and_leaves_the_reward(tmp_path):
+    from ussr.experiments import module_loss
+    from ussr.experiments.trial import build_model
+
+    spec = module_loss.specs(1, 1.0, seed=3)[0]
+    assert spec.lose_at == 28.0 and spec.mode == "table"
+    model = build_model(spec)
+    lost = [i for i, m in enumerate(model.modules) if "lost" in m.labels]
+    assert [model.modules[i].name for i in lost] == ["leg_fl"]
+    with Simulation(model, seed=spec.seed) as sim:
+        sup = RewardSupervisor(sim, spec.period)
+        sim.every(spec.period, sup)
+        sim.run(spec.lose_at)
+        m = lost[0]
+        assert sim.world.is_connected(m, 4)
+        sup.lose(lost)
+        sim.run(14.0)
+        assert not any(sim.world.is_connected(m, c) for c in range(8))  # it opened its only latch
+        assert sup.robot == [i for i in range(8) if i != m]
+        assert sup.records[-1][2] > 0  # the rest still earns a reward
+        assert any(e.module == m and "detached" in e.text for e in sim.logs)
+        assert not sim.faults
+        # and learns no more: no learner lines of it after the loss
+        late = [e for e in sim.logs if e.module == m and e.time > spec.lose_at + 1]
+        assert late == []
+
+
+def test_module_loss_trials_are_analysed_with_the_changed_share(tmp_path):
+    from ussr.experiments import EXPERIMENTS, module_loss, run_trial
+
+    assert EXPERIMENTS["module-loss"] is module_loss
+    full = module_loss.specs(**module_loss.FULL, seed=1)
+    assert len(full) == 10 + module_loss.RANDOM_TRIALS and {s.lose_at for s in full} == {7000.0}
+    assert {s.minutes for s in full} == {2000 * 7 / 60}
+    (tmp_path / "trials").mkdir()
+    paths = []
+    for spec in module_loss.specs(trials=1, minutes=2.0, seed=2):
+        paths.append(tmp_path / "trials" / f"{spec.key}.parquet")
+        pq.write_table(run_trial(spec), paths[-1])
+    summary = module_loss.analyse(tmp_path, paths, 2.0, "test")
+    text = (tmp_path / "report.md").read_text()
+    assert "| accelerated | 1 |" in text and "| random | 1 |" in text
+    n, of = map(int, re.search(r"trial seed 2: (\d+) of (\d+) entries changed", text).groups())
+    assert of == 35 and summary["changed"] == [n / 35]
+    assert "[" in text.split("at the end")[1]  # the lost module's column, frozen
+    assert (tmp_path / "figures" / "fig17_module_loss.png").stat().st_size > 10_000

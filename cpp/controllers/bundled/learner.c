@@ -21,7 +21,8 @@
  *                                        one module and spreads over IR at 10 Hz (Sect. 5.3)
  *
  * Messages: reward 'R' u16 iteration f32 reward [m/s]; pause 'P'; learn (resume) 'L'; the IR state
- * beacon 'S' u8 learning u16 iteration f32 reward. Logs one line per iteration (per table row in
+ * beacon 'S' u8 learning u16 iteration f32 reward; detach 'D': the module opens every latch it has
+ * closed, stops its joints where they are and learns no more (Sect. 6.7's lost limb). Logs one line per iteration (per table row in
  * table mode; M-TRAN adds the actuator): "it=K R=reward [row=r [joint=j]] a=action q=Q0,Q1,..." */
 #include "ussr/learning.h"
 #include "ussr/atron.h"
@@ -45,7 +46,7 @@ static uint8_t plan_len = 0, plan_next = 0;
 static int8_t plan_dir = 0;
 
 /* what the handler tells the main loop */
-static uint8_t pending = 0, paused = 0, resumed = 0, learning_state = 1;
+static uint8_t pending = 0, paused = 0, resumed = 0, learning_state = 1, detach = 0;
 static uint16_t iteration = 0;
 static float reward = 0.0f;
 
@@ -77,6 +78,8 @@ static void on_message(uint8_t channel, const uint8_t* data, uint8_t size) {
     if ((int16_t)(step - iteration) <= 0) return;  /* not newer (wrap-safe) */
     iteration = step, learning_state = data[1], reward = get_f32(data + 4), pending = 1;
     paused = (uint8_t)!learning_state;
+  } else if (size == 1 && data[0] == 'D') {
+    detach = 1;
   } else if (size == 1 && (data[0] == 'P' || data[0] == 'L')) {
     if (paused && data[0] == 'L') resumed = 1;
     paused = data[0] == 'P';
@@ -172,6 +175,17 @@ static void beacon(void) {
     if (mtran ? mtran_is_nearby(c) : atron_is_nearby(c)) ussr_send(c, msg, sizeof msg);
 }
 
+/* leave the robot: open our latches, stop, and stay out of the learning for good */
+static void leave_robot(void) {
+  uint8_t c, j;
+  for (c = 0; c < ussr_connector_count(); ++c)
+    if (mtran ? mtran_is_connected(c) : atron_is_connected(c)) (void)(mtran ? mtran_disconnect(c) : atron_disconnect(c));
+  for (j = 0; j < joints; ++j) (void)(mtran ? mtran_stop(j) : atron_stop());
+  ussr_log("learner: detached");
+  ussr_set_message_handler(0);
+  for (;;) ussr_delay(USSR_FOREVER);
+}
+
 static uint8_t parse_explore(void) {
   if (ussr_arg_is("explore", "other")) return USSR_LEARN_EXPLORE_OTHER;
   if (ussr_arg_has("explore") && !ussr_arg_is("explore", "any")) ussr_log("learner: unknown explore, using any");
@@ -237,6 +251,7 @@ int main(void) {
   for (r = 0; r < n_learners; ++r) log_learner(r, &learners[r]);  /* it=0: the first choices */
   for (;;) {
     uint32_t now = ussr_time_ms(), wake = USSR_FOREVER;
+    if (detach) leave_robot();
     if (pending) {
       /* a new reward: learn from the iteration that ended, start the next one */
       pending = 0;

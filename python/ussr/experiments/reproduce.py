@@ -29,7 +29,7 @@ SECTIONS = (
     ("6.4", "gait-table", "gait tables on joint-limited ATRON robots"),
     ("6.5", None, "gait tables on M-TRAN robots"),
     ("6.6", None, "self-reconfiguration during learning"),
-    ("6.7", None, "module loss"),
+    ("6.7", "module-loss", "module loss"),
     ("6.8", None, "scalability: millipedes of 4 to 36 legs"),
 )
 

@@ -47,6 +47,8 @@ class TrialSpec:
     reward: str = "radio"            # radio | ir (Sect. 5.3)
     extra: str = ""                  # further learner arguments
     world_preset: str = ""           # a named world preset (`<world preset>`, e.g. "ussr-ase"); "": the robot's own
+    lose_at: float = 0.0             # Sect. 6.7: at this time [s] the modules labelled lose_label detach (0: never)
+    lose_label: str = "lost"
     tags: tuple = field(default_factory=tuple)  # experiment-specific (key, value) pairs
 
     @property
@@ -84,9 +86,24 @@ class RewardSupervisor:
 
     def __init__(self, sim: Simulation, period: float, mode: str = "radio", entry: int = 0):
         self.sim, self.period, self.mode, self.entry = sim, period, mode, entry
-        self.last = sim.center_of_mass[:2].copy()
+        self.robot: Optional[list[int]] = None  # the modules that make the robot (None: all)
+        self.last = self.center()
         self.records: list[tuple[int, float, float]] = []  # (iteration, time, reward)
         self.paused = False
+
+    def center(self) -> np.ndarray:
+        """The robot's centre of mass in the horizontal plane [m]."""
+        if self.robot is None:
+            return np.asarray(self.sim.center_of_mass)[:2].copy()
+        return np.asarray(self.sim.world.center_of_mass(self.robot))[:2].copy()
+
+    def lose(self, modules: list[int]) -> None:
+        """The robot loses these modules: each is told to detach itself (learner 'D'), and the reward
+        follows the centre of mass of the rest from now on."""
+        for m in modules:
+            self.sim.send_to(m, b"D")
+        self.robot = [m for m in range(self.sim.world.num_modules()) if m not in modules]
+        self.last = self.center()
 
     def pause(self) -> None:
         """Stop learning: modules go home and hold, no rewards are sent (the robot may be moved)."""
@@ -96,13 +113,13 @@ class RewardSupervisor:
     def resume(self) -> None:
         """Go on learning: each module restarts its iteration; the reward window starts now."""
         self.paused = False
-        self.last = self.sim.center_of_mass[:2].copy()
+        self.last = self.center()
         self.sim.broadcast(b"L")
 
     def __call__(self, sim: Simulation) -> None:
         if self.paused:
             return
-        now = sim.center_of_mass[:2].copy()
+        now = self.center()
         # on Python floats, not np.linalg.norm: numpy's norm rounds differently where it uses FMA, and
         # the reward must be bit-identical on every machine (the learners' choices depend on it)
         dx, dy = float(now[0] - self.last[0]), float(now[1] - self.last[1])
@@ -160,7 +177,16 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
     with Simulation(model, seed=spec.seed, record=record) as sim:
         sup = RewardSupervisor(sim, spec.period, spec.reward)
         sim.every(spec.period, sup)
-        sim.run(spec.minutes * 60.0)
+        end = spec.minutes * 60.0
+        if 0 < spec.lose_at < end:
+            lost = [i for i, m in enumerate(model.modules) if spec.lose_label in m.labels]
+            if not lost:
+                raise ValueError(f"trial {spec.key}: no module of {spec.robot} has the label '{spec.lose_label}'")
+            # run() calls the supervisor at lose_at before it returns: the iteration that ends there is
+            # rewarded for the whole robot, the next ones for the rest
+            sim.run(spec.lose_at)
+            sup.lose(lost)
+        sim.run(end - sim.time)
         names = [m.name for m in sim.modules]
         labels = [" ".join(m.labels) for m in model.modules]
         logs = [(e.module, e.text) for e in sim.logs]
