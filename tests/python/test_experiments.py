@@ -361,3 +361,36 @@ def test_module_loss_trials_are_analysed_with_the_changed_share(tmp_path):
     assert of == 35 and summary["changed"] == [n / 35]
     assert "[" in text.split("at the end")[1]  # the lost module's column, frozen
     assert (tmp_path / "figures" / "fig17_module_loss.png").stat().st_size > 10_000
+
+
+def test_a_fall_is_a_tilt_held_above_the_limit():
+    from ussr.experiments.mtran_gait_table import FALL_HOLD, PERIOD, fall_time
+
+    t = np.arange(1, 101) * PERIOD
+    tilt = np.full(100, 20.0)
+    tilt[10:15] = 90.0  # a stumble: shorter than FALL_HOLD
+    assert fall_time(t, tilt) is None
+    n = int(np.ceil(FALL_HOLD / PERIOD))
+    tilt[40:40 + n] = 80.0
+    assert fall_time(t, tilt) == t[40]
+
+
+def test_mtran_trials_record_the_tilt_and_are_analysed(tmp_path):
+    from ussr.experiments import EXPERIMENTS, mtran_gait_table as mt, run_trial
+
+    assert EXPERIMENTS["mtran-gait-table"] is mt
+    full = mt.specs(**mt.FULL, seed=1)
+    assert len(full) == 3 * (mt.FULL["trials"] + mt.RANDOM_TRIALS)
+    assert {(s.alpha, s.epsilon, s.period, s.minutes) for s in full} == {(0.0333, 0.04, 1.5, 120.0)}
+    (tmp_path / "trials").mkdir()
+    paths = []
+    for spec in mt.specs(trials=1, minutes=0.5, seed=2, quick=True):
+        table = run_trial(spec)
+        tilt = [a for a, m in zip(table.column("tilt").to_pylist(), table.column("module").to_pylist()) if m == -1]
+        assert len(tilt) == 20 and all(0 <= a <= 180 for a in tilt)
+        paths.append(tmp_path / "trials" / f"{spec.key}.parquet")
+        pq.write_table(table, paths[-1])
+    summary = mt.analyse(tmp_path, paths, 0.5, "test")
+    assert all(summary[r]["accelerated"]["trials"] == 1 for r in mt.ROBOTS)
+    assert "| mtran-walker | accelerated | 1 |" in (tmp_path / "report.md").read_text()
+    assert (tmp_path / "figures" / "fig13_mtran.png").stat().st_size > 10_000

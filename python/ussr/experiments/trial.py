@@ -80,6 +80,14 @@ def learner_args(spec: TrialSpec, labels, name: str) -> str:
     return " ".join(args)
 
 
+def rotation(q) -> np.ndarray:
+    """The rotation matrix of a unit quaternion (w, x, y, z)."""
+    w, x, y, z = (float(v) for v in q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
 class RewardSupervisor:
     """Every period: the velocity of the centre of mass in the horizontal plane, sent to every
     module by radio (or, in ``ir`` mode, into one module to spread over IR)."""
@@ -88,6 +96,12 @@ class RewardSupervisor:
         self.sim, self.period, self.mode, self.entry = sim, period, mode, entry
         self.robot: Optional[list[int]] = None  # the modules that make the robot (None: all)
         self.last = self.center()
+        # each module's up direction at the start, in its own frame: the robot's tilt is how far the
+        # modules have turned away from it (a fall-over detector, Sect. 6.5)
+        world = getattr(sim, "world", None)  # tests pass stand-ins without a world
+        self.ups = None if world is None else [rotation(world.module_pose(m).rot).T @ (0.0, 0.0, 1.0)
+                                                for m in range(world.num_modules())]
+        self.tilts: list[float] = []  # per iteration: the median over modules of that angle [deg]
         self.records: list[tuple[int, float, float]] = []  # (iteration, time, reward)
         self.paused = False
 
@@ -96,6 +110,15 @@ class RewardSupervisor:
         if self.robot is None:
             return np.asarray(self.sim.center_of_mass)[:2].copy()
         return np.asarray(self.sim.world.center_of_mass(self.robot))[:2].copy()
+
+    def tilt(self) -> float:
+        """The median over the robot's modules of the angle between each one's starting up
+        direction and the vertical now [deg]: about 0 for a robot that only moves its joints, 90 on
+        its side, 180 upside down."""
+        w = self.sim.world
+        modules = range(w.num_modules()) if self.robot is None else self.robot
+        cos = [float(np.clip((rotation(w.module_pose(m).rot) @ self.ups[m])[2], -1.0, 1.0)) for m in modules]
+        return float(np.degrees(np.arccos(np.median(cos))))
 
     def lose(self, modules: list[int]) -> None:
         """The robot loses these modules: each is told to detach itself (learner 'D'), and the reward
@@ -127,6 +150,8 @@ class RewardSupervisor:
         self.last = now
         k = len(self.records) + 1
         self.records.append((k, sim.time, reward))
+        if self.ups is not None:
+            self.tilts.append(self.tilt())
         recorder = getattr(sim, "recorder", None)  # a Simulation that records (tests pass stand-ins)
         if recorder is not None:
             recorder.reward(reward, k)
@@ -194,8 +219,9 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
     if faults:
         raise RuntimeError(f"trial {spec.key}: controller faults: {faults[:3]}")
     rewards = {k: (t, r) for k, t, r in sup.records}
+    tilts = dict(zip((k for k, *_ in sup.records), sup.tilts))
     cols = {c: [] for c in ("iteration", "time", "reward", "module", "name", "labels", "row", "joint", "action",
-                            "q")}
+                            "q", "tilt")}
     for module, text in logs:
         m = _LOG.match(text)
         if not m:
@@ -212,9 +238,10 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
         cols["joint"].append(int(m["joint"] or 0))
         cols["action"].append(int(m["action"]))
         cols["q"].append([float(x) for x in m["q"].split(",")])
+        cols["tilt"].append(math.nan)
     # the reward trace itself, one row per iteration with module -1, so disabled-only robots keep it
     for k, (t, r) in rewards.items():
-        for c, v in zip(cols, (k, t, r, -1, "", "", 0, 0, -1, [])):
+        for c, v in zip(cols, (k, t, r, -1, "", "", 0, 0, -1, [], tilts.get(k, math.nan))):
             cols[c].append(v)
     table = pa.table({
         "iteration": pa.array(cols["iteration"], pa.int32()),
@@ -227,6 +254,7 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
         "joint": pa.array(cols["joint"], pa.int8()),  # M-TRAN: the actuator whose table the row is
         "action": pa.array(cols["action"], pa.int8()),
         "q": pa.array(cols["q"], pa.list_(pa.float32())),
+        "tilt": pa.array(cols["tilt"], pa.float32()),  # the reward rows: the robot's tilt [deg] (fall-over)
     })
     table = with_setting_columns(table, spec)
     meta = {k: json.dumps(v) for k, v in asdict(spec).items()}
