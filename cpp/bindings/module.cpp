@@ -326,6 +326,8 @@ PYBIND11_MODULE(_core, m) {
       .def("stop", &World::stop, py::arg("m"), py::arg("j") = 0)
       .def("power_off", &World::power_off, py::arg("m"))
       .def("tilt", &World::tilt, py::arg("m"))
+      .def("push", &World::push, py::arg("m"), py::arg("force"), py::arg("duration"))
+      .def("pushes_pending", &World::pushes_pending)
       .def("num_connectors", &World::num_connectors, py::arg("m"))
       .def("is_male", &World::is_male, py::arg("m"), py::arg("c"))
       .def("connector_state", &World::connector_state, py::arg("m"), py::arg("c"))

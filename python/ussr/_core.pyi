@@ -816,6 +816,10 @@ class World:
         """
         The frames kept since the last call as numpy arrays (time, part_pos, part_quat, joint_angle) and connection_changes, a list of (time, connected, module_a, connector_a, module_b, connector_b).
         """
+    def push(self, m: typing.SupportsInt | typing.SupportsIndex, force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], duration: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def pushes_pending(self) -> int:
+        ...
     def tilt(self, m: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
     def total_mass(self) -> float:

@@ -94,3 +94,25 @@ TEST_CASE("fixed-joint and merged rigid connections both hold a chain together")
     CHECK(d == doctest::Approx(2 * 0.08 * std::sqrt(2.0)).epsilon(0.01));
   }
 }
+
+TEST_CASE("push: a force on a module for a duration gives it F t / m of momentum, then stops") {
+  World w(robot("<module cell=\"0 0 0\"/>", "gravity=\"0\""));
+  const double mass = w.total_mass(), force = 2.0, duration = 0.2;
+  w.push(0, Eigen::Vector3d(force, 0, 0), duration);
+  CHECK(w.pushes_pending() == 20);  // 0.2 s of 10 ms steps
+  w.step(20);
+  CHECK(w.pushes_pending() == 0);
+  const Eigen::Vector3d v = w.module_velocity(0);
+  CHECK(v.x() == doctest::Approx(force * duration / mass).epsilon(0.05));
+  CHECK(std::abs(v.y()) < 1e-3 * v.x());
+  CHECK(std::abs(v.z()) < 1e-3 * v.x());
+  w.step(20);  // no force any more: the speed stays (up to damping)
+  CHECK(w.module_velocity(0).x() == doctest::Approx(v.x()).epsilon(0.05));
+  CHECK_THROWS_AS(w.push(1, Eigen::Vector3d(1, 0, 0), 0.1), std::out_of_range);
+  CHECK_THROWS_AS(w.push(0, Eigen::Vector3d(1, 0, 0), 0), std::invalid_argument);
+  CHECK_THROWS_AS(w.push(0, Eigen::Vector3d(NAN, 0, 0), 0.1), std::invalid_argument);
+  w.push(0, Eigen::Vector3d(1, 0, 0), 0.001);  // shorter than a step: one step
+  CHECK(w.pushes_pending() == 1);
+  w.reset(0);
+  CHECK(w.pushes_pending() == 0);
+}

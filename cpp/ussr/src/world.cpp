@@ -4,7 +4,9 @@
 
 #include <ode/ode.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "collision.h"
 #include "ode_guard.h"
@@ -34,6 +36,7 @@ void World::Impl::step_once(World& w) {
   update_connectors();
   if (recluster_pending) recluster();
   apply_motors();
+  apply_pushes();  // after reclustering: forces go to this step's bodies
   const double t0 = wall_seconds();
   NearData near{this, false};
   dSpaceCollide(space, &near, &near_callback);
@@ -150,6 +153,35 @@ bool World::is_rotating(int m, int j) const {
   USSR_CHECK_INDEX(j, num_joints(m), "joint");
   const JointRt& jr = impl_->modules[m].joints[j];
   return (jr.mode == JointMode::velocity || jr.mode == JointMode::position) && jr.active;
+}
+
+void World::push(int m, const Eigen::Vector3d& force, double duration) {
+  USSR_CHECK_INDEX(m, num_modules(), "module");
+  USSR_THROW_UNLESS(force.allFinite(), "push force must be finite");
+  USSR_THROW_UNLESS(std::isfinite(duration) && duration > 0, "push duration must be positive, got ", duration);
+  const int steps = std::max(1, static_cast<int>(std::lround(duration / impl_->model.world.dt)));
+  impl_->pushes.push_back(PushRt{m, force, steps});
+}
+
+int World::pushes_pending() const {
+  int n = 0;
+  for (const PushRt& p : impl_->pushes) n += p.steps_left;
+  return n;
+}
+
+void World::Impl::apply_pushes() {
+  for (PushRt& p : pushes) {
+    const ModuleRt& mod = modules[p.module];
+    const int np = static_cast<int>(mod.spec.parts.size());
+    const Eigen::Vector3d at = parts[mod.first_part].world.pos, f = p.force / np;
+    for (int k = 0; k < np; ++k) {
+      dBodyID b = clusters[parts[mod.first_part + k].cluster].body;
+      dBodyAddForceAtPos(b, f.x(), f.y(), f.z(), at.x(), at.y(), at.z());
+    }
+    --p.steps_left;
+  }
+  pushes.erase(std::remove_if(pushes.begin(), pushes.end(), [](const PushRt& p) { return p.steps_left <= 0; }),
+               pushes.end());
 }
 
 void World::set_behaviour(int m, const std::string& spec) {

@@ -33,7 +33,7 @@ void World::Impl::destroy() {
   shapes.clear();
   dWorldDestroy(world);             // destroys bodies and joints
   world = nullptr, space = nullptr, contacts = nullptr;
-  parts.clear(), clusters.clear(), modules.clear(), links.clear(), hinges.clear(), pins.clear();
+  parts.clear(), clusters.clear(), modules.clear(), links.clear(), hinges.clear(), pins.clear(), pushes.clear();
 }
 
 void World::Impl::build(std::uint64_t s) {

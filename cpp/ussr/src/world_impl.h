@@ -77,6 +77,13 @@ struct ContactEdge {
   int a, b, n;
 };
 
+/// A push in progress (World::push).
+struct PushRt {
+  int module;
+  Eigen::Vector3d force;
+  int steps_left;
+};
+
 struct PinRt {
   int part;  // its cluster's body is made kinematic
 };
@@ -105,6 +112,7 @@ struct World::Impl {
   std::vector<Link> links;
   std::vector<HingeRt> hinges;
   std::vector<PinRt> pins;
+  std::vector<PushRt> pushes;
   std::map<std::tuple<std::string, bool, int>, std::unique_ptr<ShapeData>> shapes;  // (type, legacy, part)
   std::vector<std::vector<int>> neighbours;  // per module: the modules it is latched to, once per link
   bool recluster_pending = false;  // a rigid-when-held joint started or stopped moving
@@ -150,6 +158,7 @@ struct World::Impl {
   void keep_frame();
   void apply_behaviours(World& w);
   void apply_motors();
+  void apply_pushes();
   void update_connectors();
   void step_once(World& w);
   void solve(double dt);

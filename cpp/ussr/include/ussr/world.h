@@ -155,6 +155,11 @@ class World {
   void stop(int m, int j = 0);
   /// Switch every motor of module m off, so its joints turn freely (until the next command).
   void power_off(int m);
+  /// Push module m: add `force` [N, world frame] at its centre every step for `duration` [s] (at least one
+  /// step), split evenly over its parts; pushes add up. For poking a module from a live view; reset clears them.
+  void push(int m, const Eigen::Vector3d& force, double duration);
+  /// Steps left of the pushes in progress, all modules.
+  int pushes_pending() const;
   /// Tilt of module m: angle of each axis of the tilt part above the horizontal [deg], in [-90, 90].
   Eigen::Vector3d tilt(int m) const;
 
