@@ -18,7 +18,9 @@ from .errors import ControllerError, Error
 from .firmware.cli import add_compile_parser
 from .robots import bundled_robots, find_description, generate
 from .sim import PROFILE_STAGES, Simulation
+from .steering import save_steering
 from .viewer.commands import add_subcommands as add_viewer_commands
+from .viewer.commands import camera_arg
 
 
 def _progress_bar(enabled: bool, after: float = 2.0):
@@ -59,25 +61,56 @@ class _EventPrinter:
 def run_description(description: str, duration: Optional[float], seed: Optional[int], progress: bool,
                     controllers: bool = True, extern: bool = False, strict: bool = False,
                     endpoint: Optional[str] = None, turn_timeout: float = 5.0, show_logs: bool = True,
-                    legs: Optional[int] = None, record: Optional[str] = None, profile: bool = False) -> dict:
+                    legs: Optional[int] = None, record: Optional[str] = None, profile: bool = False,
+                    view: bool = False, open_browser: Optional[bool] = None, realtime: Optional[str] = None,
+                    paused: bool = False, port: int = 0, camera=None, steer: Optional[str] = None,
+                    steer_log: Optional[str] = None) -> dict:
     """Run a description headless and return the summary as a dict. `legs` sizes a generated millipede;
     `record` names a recording file to write (docs/recording.md); `profile` adds where the wall time went
-    (Simulation.profile) under "profile"."""
+    (Simulation.profile) under "profile". `view` serves a live view (docs/viewing.md: `paused`, `port`,
+    `camera`, `open_browser`); `realtime` is a factor or "max" (default: 1 with a view, else "max");
+    `steer` replays a steering log, `steer_log` writes the actions applied."""
     model = generate(description, legs=legs)  # None unless a generated robot ("millipede")
     path = find_description(description) if model is None else model.source
     if duration is not None and duration <= 0:
         raise ValueError(f"--duration must be positive, got {duration}")
+    pace = _realtime(realtime, view)
     printer = _EventPrinter(show_logs)
     source = path if model is None else model
     with Simulation(source, seed=seed, controllers=controllers, extern=extern, strict=strict,
                     endpoint=endpoint, turn_timeout=turn_timeout, on_event=printer, record=record) as sim:
         printer.names = [m.name for m in sim.modules]
-        summary = _run_and_summarise(sim, path, sim.model.duration if duration is None else duration, progress)
+        try:
+            if steer is not None:
+                sim.steer(steer)
+            if view:
+                sim.view(port=port, paused=paused, open_browser=open_browser, camera=camera)
+            sim.realtime = pace
+            summary = _run_and_summarise(sim, path, sim.model.duration if duration is None else duration, progress)
+        finally:
+            if steer_log is not None:  # also after Ctrl-C: the actions so far replay the run so far
+                save_steering(steer_log, sim.steering)
+        summary["steering"] = len(sim.steering)
         if profile:
             summary["profile"] = sim.profile()
     if record is not None:
         summary["recording"] = str(record)
     return summary
+
+
+def _realtime(text: Optional[str], view: bool) -> Optional[float]:
+    """--realtime: a factor, or "max" for as fast as possible; unset: real time with a view."""
+    if text is None:
+        return 1.0 if view else None
+    if str(text).lower() == "max":
+        return None
+    try:
+        f = float(text)
+    except ValueError:
+        f = float("nan")
+    if not 0 < f <= 1000:
+        raise ValueError(f"--realtime must be a factor in (0, 1000] or 'max', got {text!r}")
+    return f
 
 
 def _run_and_summarise(sim: Simulation, path, end: float, progress: bool) -> dict:
@@ -127,6 +160,8 @@ def _print_summary(s: dict) -> None:
               f"received {p['received']}, dropped {p['dropped']}")
     if "recording" in s:
         print(f"  recorded to {s['recording']} (replay: ussr view {s['recording']})")
+    if s.get("steering"):
+        print(f"  {s['steering']} steering actions")
     if "profile" in s:
         print(format_profile(s["profile"]))
 
@@ -164,13 +199,35 @@ def _add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--profile", action="store_true",
                    help="also print where the wall time went: collision, solver, the core, controllers, "
                         "recording, logging, Python")
+    g = p.add_argument_group("watching and steering (docs/viewing.md)")
+    g.add_argument("--view", action="store_true",
+                   help="watch and steer the run live in a browser: serves a page on 127.0.0.1 and prints its URL")
+    g.add_argument("--no-browser", action="store_true", help="with --view: do not open a browser, only print the URL")
+    g.add_argument("--paused", action="store_true", help="with --view: start paused (press Play on the page)")
+    g.add_argument("--port", type=int, default=0, help="with --view: the port (default: a free one)")
+    g.add_argument("--camera", type=camera_arg, default=None, metavar="AZ,EL[,ZOOM]",
+                   help="with --view: camera azimuth and elevation [deg] and zoom (default -120,30,1)")
+    g.add_argument("--realtime", nargs="?", const="1", default=None, metavar="FACTOR",
+                   help="run at FACTOR times real time (default 1; 'max': as fast as possible, the default "
+                        "without --view); pacing only sleeps between steps")
+    g.add_argument("--steer", default=None, metavar="FILE",
+                   help="replay the steering actions of FILE (from --steer-log) at their simulated times")
+    g.add_argument("--steer-log", default=None, metavar="FILE",
+                   help="write the steering actions applied in this run to FILE (JSON), for --steer")
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    if not args.view:
+        given = [o for o, v in (("--paused", args.paused), ("--port", args.port), ("--camera", args.camera)) if v]
+        if given:
+            raise ValueError(f"{', '.join(given)} only apply with --view")
     summary = run_description(args.description, args.duration, args.seed, progress=not args.quiet,
                               controllers=not args.no_controllers, extern=args.extern, strict=args.strict,
                               endpoint=args.endpoint, turn_timeout=args.turn_timeout, show_logs=not args.quiet,
-                              legs=args.legs, record=args.record, profile=args.profile)
+                              legs=args.legs, record=args.record, profile=args.profile, view=args.view,
+                              open_browser=False if args.no_browser else None, realtime=args.realtime,
+                              paused=args.paused, port=args.port, camera=args.camera, steer=args.steer,
+                              steer_log=args.steer_log)
     if args.json:
         print(json.dumps(summary))
     else:
@@ -317,7 +374,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p_sweep.set_defaults(fn=_cmd_sweep)
     add_viewer_commands(sub)  # view, render
     add_calibrate_parser(sub)  # calibrate
-    argv = _join_negative_values(list(sys.argv[1:] if argv is None else argv), ("--view",))
+    argv = _join_negative_values(list(sys.argv[1:] if argv is None else argv), ("--view", "--camera"))
     args = parser.parse_args(argv)
     args.argv = argv
     return _guarded("ussr", args.fn, args)
@@ -327,7 +384,7 @@ def run_main(argv: Optional[Sequence[str]] = None) -> int:
     """Entry point of ``ussr-run``."""
     parser = argparse.ArgumentParser(prog="ussr-run", description="Run a robot description headless.")
     _add_run_arguments(parser)
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_join_negative_values(list(sys.argv[1:] if argv is None else argv), ("--camera",)))
     return _guarded("ussr-run", _cmd_run, args)
 
 

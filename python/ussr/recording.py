@@ -18,7 +18,8 @@ The file (format ``ussr-recording`` version 1, docs/recording.md) is a ZIP archi
 ``messages.npy``   int32 [K,M,3]  packets sent, received, dropped by each module since the
                                   recording started, at those times
 ``events.json``    JSON           connections at the start and their changes, controller log
-                                  lines, faults, learner iterations, supervisor rewards
+                                  lines, faults, learner iterations, supervisor rewards, steering
+                                  actions (docs/viewing.md)
 =================  =============  ===========================================================
 
 The world copies the state into memory inside its step loop (``World.keep_frames``); every 5
@@ -243,7 +244,8 @@ class Recorder:
                 _write_npy(z, "message_time", np.frombuffer(self._message_times, np.float64))
                 for name, dtype in _ARRAYS.items():
                     _write_npy_file(z, name, os.path.join(self._tmp, name), dtype, shapes[name])
-                z.writestr("events.json", json.dumps({**self._events, **self._controller_events()}))
+                steering = [e for e in self._sim.steering if e["time"] >= self._start - 1e-9]  # docs/viewing.md
+                z.writestr("events.json", json.dumps({**self._events, **self._controller_events(), "steering": steering}))
             os.replace(partial, self.path)
         finally:
             shutil.rmtree(self._tmp, ignore_errors=True)

@@ -21,6 +21,7 @@ from .controllers import controller_command
 from .errors import ControllerError, description_error
 from .recording import DEFAULT_FPS, Recorder
 from .robots import load
+from .steering import apply_action, check_action, load_steering
 
 Description = Union[str, "os.PathLike[str]", _core.Model]
 
@@ -131,6 +132,12 @@ class ModuleHandle:
     def connector_state(self, connector: int) -> _core.ConnectorState:
         return self._world.connector_state(self.index, connector)
 
+    def push(self, force, duration: float = 0.2) -> None:
+        """Push the module: `force` [N, world frame, at its centre] for `duration` [s] of simulated
+        time, from the next step on (logged in sim.steering like a push from the live page)."""
+        self._sim.steer_now({"action": "push", "module": self.index, "force": [float(v) for v in force],
+                             "duration": float(duration)})
+
     @property
     def controller_alive(self) -> bool:
         """True while the module's controller process is connected and answering."""
@@ -153,6 +160,9 @@ class _Periodic:
 
 # the stages of Simulation.profile(), in the order they are printed
 PROFILE_STAGES = ("collision", "solver", "core", "comm", "controllers", "recording", "logging", "python")
+
+# simulated seconds between pacing sleeps (and live-view frames) when running at a real-time factor
+PACE_SLICE = 0.02
 
 
 class Simulation:
@@ -182,6 +192,11 @@ class Simulation:
         host: the ControllerHost, None without controllers.
         events: every controller event so far (logs, faults), in simulated-time order.
         recorder: the Recorder while recording, else None.
+        steering: every steering action applied so far (radio packets, connects, disconnects, pushes from
+            a live view, steer_now() or steer()), with its simulated time and step (docs/viewing.md).
+        realtime: run at this many times real time (pacing only sleeps between steps), None: as fast as
+            possible.
+        live: the LiveView while one is open (view()), else None.
 
     Example:
         >>> with Simulation("two-wheeler", seed=1) as sim:
@@ -208,6 +223,11 @@ class Simulation:
         self._tmpdir: Optional[str] = None
         self._finalizer = None
         self.recorder: Optional[Recorder] = None
+        self.steering: List[dict] = []
+        self._scheduled: List[dict] = []  # steer(): checked actions by step, not yet applied
+        self.realtime: Optional[float] = None
+        self._pace_anchor: Optional[tuple] = None  # (wall, simulated time, factor) pacing counts from
+        self.live = None
         wanted = [m for m in self.modules if m.controller] if controllers else []
         if wanted:
             self._start_controllers(wanted, extern, strict, endpoint, turn_timeout,
@@ -298,6 +318,8 @@ class Simulation:
     def close(self) -> None:
         """Write the recording, if any, stop the controller processes and remove the socket (idempotent)."""
         try:
+            if self.live is not None:
+                self.live.close()
             if self.recorder is not None:
                 self.recorder.close()
         finally:
@@ -348,6 +370,67 @@ class Simulation:
         self.recorder = Recorder(self, path, fps)
         return self.recorder
 
+    # ---- steering and watching ----------------------------------------------------------
+
+    def steer_now(self, action: dict) -> dict:
+        """Apply a steering action now, between steps: {"action": "radio", "module": M, "text": ...} (or
+        "hex"), {"action": "connect" / "disconnect", "module": M, "connector": C}, {"action": "push",
+        "module": M, "force": [FX, FY, FZ], "duration": S}; M is an index or a name. Returns the entry
+        logged in `steering`; raises SteeringError for a bad action."""
+        entry = apply_action(self, check_action(self, action))
+        self.steering.append(entry)
+        return entry
+
+    def steer(self, log) -> int:
+        """Replay a steering log (a JSON file, e.g. from ``ussr-run --steer-log``, or the list): each
+        action is applied when the run reaches its step. Returns the number of actions scheduled."""
+        actions = load_steering(self, log)
+        now = int(round(self.time / self.dt))
+        late = [a for a in actions if a["step"] < now]
+        if late:
+            raise ValueError(f"steering log: an action at step {late[0]['step']} is before now (step {now})")
+        self._scheduled = sorted(self._scheduled + actions, key=lambda a: a["step"])
+        return len(actions)
+
+    def _steer_due(self) -> None:
+        now = int(round(self.time / self.dt))
+        while self._scheduled and self._scheduled[0]["step"] <= now:
+            a = self._scheduled.pop(0)
+            a = {k: v for k, v in a.items() if k != "step"}
+            self.steering.append(apply_action(self, a))
+
+    def view(self, *, port: int = 0, paused: bool = False, realtime: Optional[float] = 1.0,
+             open_browser: Optional[bool] = None, camera=None):
+        """Serve a live view of this simulation on http://127.0.0.1:PORT (a random free port by default,
+        a random token in the URL): the page shows every run() as it happens, can pause, single-step,
+        change the pace, inspect modules and steer them (docs/viewing.md). `realtime` sets sim.realtime
+        (None: as fast as possible); `paused` starts paused; `open_browser` (default: when a desktop is
+        there) opens the page. In Jupyter the returned LiveView shows the page inline."""
+        from .viewer.live import LiveView
+
+        if self.live is not None:
+            return self.live
+        self.realtime = realtime
+        self.live = LiveView(self, port=port, paused=paused, open_browser=open_browser, camera=camera)
+        return self.live
+
+    def _pace(self) -> None:
+        """Sleep until the wall clock catches up with simulated time / realtime."""
+        f = self.realtime
+        if not f:
+            self._pace_anchor = None
+            return
+        now = time.perf_counter()
+        if self._pace_anchor is None or self._pace_anchor[2] != f:
+            self._pace_anchor = (now, self.time, f)
+            return
+        wall0, sim0, _ = self._pace_anchor
+        ahead = wall0 + (self.time - sim0) / f - now
+        if ahead > 0:
+            time.sleep(ahead)
+        elif ahead < -0.25:  # far behind (a slow machine): do not race to catch up
+            self._pace_anchor = (now, self.time, f)
+
     # ---- lifetime and stepping ------------------------------------------------------------
 
     def __enter__(self) -> "Simulation":
@@ -397,12 +480,34 @@ class Simulation:
         and the every() callbacks at their times."""
         if duration < 0:
             raise ValueError(f"duration must be non-negative, got {duration}")
+        if self.realtime is not None and not (self.realtime > 0 and np.isfinite(self.realtime)):
+            raise ValueError(f"realtime must be a positive factor or None, got {self.realtime!r}")
         dt = self.dt
         end = self.time + round(duration / dt) * dt
+        self._pace_anchor = None
+        if self.live is not None:
+            self.live.running(self, True)
+        try:
+            self._run_to(end, progress, chunk)
+        finally:
+            if self.live is not None:
+                self.live.running(self, False)
+
+    def _run_to(self, end: float, progress, chunk: float) -> None:
+        dt = self.dt
         while self.time < end - 0.5 * dt:
+            self._steer_due()
+            # the live view applies the page's actions here; it blocks while paused (then allows one step)
+            limit = self.live.gate(self) if self.live is not None else None
             target = min(end, self.time + chunk)
             for p in self._periodic:
                 target = min(target, p.next)
+            if self._scheduled:
+                target = min(target, self._scheduled[0]["step"] * dt)
+            if limit is not None:
+                target = min(target, self.time + limit)
+            if self.realtime or self.live is not None:
+                target = min(target, self.time + PACE_SLICE)
             # targets on the step grid, at least one step ahead
             target = max(self.time + dt, round(target / dt) * dt)
             t0 = time.perf_counter()
@@ -417,6 +522,7 @@ class Simulation:
             if progress is not None:
                 progress(self.time, end)
             self._wall["run"] += time.perf_counter() - t0
+            self._pace()
 
     def profile(self) -> Dict[str, float]:
         """Where the wall time of run() went since the start [s], by stage (PROFILE_STAGES):
@@ -446,6 +552,7 @@ class Simulation:
         if self.recorder is not None and not self.recorder.closed:
             raise ValueError(f"reset() while recording to {self.recorder.path}: close the recording first")
         self.world.reset(self.world.seed if seed is None else int(seed))
+        self.steering, self._scheduled = [], []
         self._wall = dict.fromkeys(self._wall, 0.0)
 
     @property

@@ -170,12 +170,21 @@ class Browser:
 
     def open(self, path: os.PathLike, fragment: str = "") -> None:
         """Load a local HTML file (with an optional URL fragment) and wait for its load event."""
+        self.open_url(Path(path).resolve().as_uri() + (f"#{fragment}" if fragment else ""))
+
+    def open_url(self, url: str) -> None:
+        """Load a page by its URL (a live view's http://127.0.0.1 address) and wait for its load event."""
         self._events.clear()
-        url = Path(path).resolve().as_uri() + (f"#{fragment}" if fragment else "")
         result = self._call("Page.navigate", {"url": url}, session=True)
         if result.get("errorText"):
-            raise ViewerError(f"chromium cannot open {path}: {result['errorText']}")
+            raise ViewerError(f"chromium cannot open {url}: {result['errorText']}")
         self._wait_event("Page.loadEventFired")
+
+    def click(self, x: float, y: float) -> None:
+        """A left mouse click at (x, y) CSS pixels of the page, as a person's."""
+        for kind, buttons in (("mouseMoved", 0), ("mousePressed", 1), ("mouseReleased", 0)):
+            self._call("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left" if kind != "mouseMoved" else "none",
+                                                    "buttons": buttons, "clickCount": 1}, session=True)
 
     def open_viewer(self, path: os.PathLike, fragment: str = "") -> None:
         """Load a replay page and check that its viewer started."""

@@ -41,7 +41,7 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
-def _view(text: str) -> tuple[float, ...]:
+def camera_arg(text: str) -> tuple[float, ...]:
     try:
         v = tuple(float(x) for x in text.split(","))
     except ValueError:
@@ -107,7 +107,8 @@ def add_subcommands(sub) -> None:
     p.add_argument("--fps", type=float, default=None, help="video frames per second (default: the recording's)")
     p.add_argument("--speed", type=float, default=1.0, help="video: simulated seconds per second (default 1)")
     p.add_argument("--size", type=_size, default=(960, 640), help="WIDTHxHEIGHT in pixels (default 960x640)")
-    p.add_argument("--view", type=_view, default=None, metavar="AZ,EL[,ZOOM]",
+    # --camera, as for ussr-run's live view (whose --view turns the view on); --view is its old name
+    p.add_argument("--camera", "--view", dest="view", type=camera_arg, default=None, metavar="AZ,EL[,ZOOM]",
                    help="camera azimuth and elevation [deg] and zoom (default -120,30,1)")
     p.add_argument("--no-label", action="store_true", help="no time label in the picture")
     p.add_argument("--no-progress", action="store_true", help="no progress line while making a video")

@@ -105,11 +105,16 @@ def _embed_script(code: str) -> str:
 
 def build_page(rec: Recording, start: Optional[float] = None, end: Optional[float] = None) -> str:
     """The whole replay page as a string."""
-    data = page_data(rec, start, end)
+    return page_html(page_data(rec, start, end))
+
+
+def page_html(data: dict, live: bool = False) -> str:
+    """The page for viewer data: a replay (page_data), or with live.js the live view (viewer/live.py)."""
+    scripts = ["viewer.js", "live.js"] if live else ["viewer.js"]
     fields = {
-        "TITLE": html.escape(f"ussr replay: {data['title']}"),
+        "TITLE": html.escape(f"ussr {'live' if live else 'replay'}: {data['title']}"),
         "DATA": json.dumps(data, separators=(",", ":")).replace("</", "<\\/"),
-        "SCRIPTS": "\n".join(_embed_script(s) for s in (*_three_scripts(), (HERE / "viewer.js").read_text("utf-8"))),
+        "SCRIPTS": "\n".join(_embed_script(s) for s in (*_three_scripts(), *((HERE / n).read_text("utf-8") for n in scripts))),
     }
     template = (HERE / "template.html").read_text(encoding="utf-8")
     # one pass over the template, so nothing substituted is substituted again

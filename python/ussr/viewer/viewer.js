@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The ussr replay viewer: draws a recording (embedded as JSON by `ussr view`) with three.js.
+// The ussr replay viewer: draws a recording (embedded as JSON by `ussr view`) with three.js. The live
+// view (live.js) draws with it too, one frame at a time from the running simulation (core.setFrame).
 // World frame: z up, metres. URL fragment options (docs/recording.md): t, ui=0, label=0, follow=0,
 // actions=0, speed, az, el, zoom, e.g. run.html#t=12.5&follow=0.
 (function () {
@@ -13,10 +14,10 @@
     return new Type(bytes.buffer);
   }
   const TIME = decode(D.time, Float64Array);           // [F] s since the first frame
-  const POS = decode(D.pos, Float32Array);             // [F, P, 3]
-  const QUAT = decode(D.quat, Int16Array);             // [F, P, 4] (w, x, y, z) * quat_scale
+  let POS = decode(D.pos, Float32Array);               // [F, P, 3] (live: the latest frame)
+  let QUAT = decode(D.quat, Int16Array);               // [F, P, 4] (w, x, y, z) * quat_scale
   const MSG_TIME = decode(D.message_time, Float64Array);  // [K] s since the first frame
-  const MSG = decode(D.messages, Int32Array);          // [K, 3] packets sent, received, dropped so far
+  let MSG = decode(D.messages, Int32Array);            // [K, 3] packets sent, received, dropped so far
   const F = D.frames, P = D.parts, DURATION = TIME[F - 1];
 
   const opts = {};
@@ -26,6 +27,7 @@
   });
   const renderMode = opts.ui === '0';
   if (renderMode) document.body.classList.add('render');
+  if (D.live) document.body.classList.add('live');
   if (opts.label === '0') document.getElementById('label').style.visibility = 'hidden';
 
   // ---- colours: ATRON as USSR draws it (north blue, south red; male connectors black, female white) ----
@@ -124,30 +126,35 @@
   }
 
   const partMeshes = [];  // in the data's part order
-  const modules = D.modules.map(function (m) {
+  const modules = D.modules.map(function (m, mi) {
     const group = new THREE.Group();
     group.name = m.name;
     const meshes = m.parts.map(function (part) {
       const mesh = new THREE.Mesh(geometries[part.shape], material(partColour(m, part)));
       mesh.userData.base = mesh.material;
+      mesh.userData.module = mi;  // for picking
       group.add(mesh);
       partMeshes.push(mesh);
       return mesh;
     });
-    m.connectors.forEach(function (c) {
+    const marks = m.connectors.map(function (c) {
       const n = new THREE.Vector3().fromArray(c.normal);
       const mark = new THREE.Mesh(c.male ? maleGeom : femaleGeom, c.male ? maleMat : femaleMat);
       mark.quaternion.setFromUnitVectors(c.male ? yAxis : zAxis, n);
       mark.position.fromArray(c.pos).addScaledVector(n, c.male ? 0 : 0.0008);
+      mark.userData.base = mark.material;
       meshes[c.part].add(mark);
+      return mark;
     });
     scene.add(group);
-    return { def: m, group: group, meshes: meshes };
+    return { def: m, group: group, meshes: meshes, marks: marks };
   });
   if (partMeshes.length !== P) console.error('ussr viewer: the data has ' + P + ' parts, the modules ' + partMeshes.length);
 
   // connections: a line between the two module centres through the shared connector point
-  const maxBonds = D.connections.initial.length + D.connections.changes.length + 1;
+  // (live: any connector may latch, so room for half of them)
+  const maxBonds = Math.max(D.connections.initial.length + D.connections.changes.length,
+    D.live ? D.modules.reduce(function (n, m) { return n + m.connectors.length; }, 0) / 2 : 0) + 1;
   const bondPos = new Float32Array(maxBonds * 12);
   const bondGeom = new THREE.BufferGeometry();
   bondGeom.setAttribute('position', new THREE.BufferAttribute(bondPos, 3));
@@ -373,7 +380,8 @@
     drawChart();
   }
   // the last few controller log lines up to time t (textContent: a log line is text, never markup)
-  const LOG_T = D.logs.map(function (l) { return l[0]; }), LOG_LINES = 6;
+  let LOG_T = D.logs.map(function (l) { return l[0]; });
+  const LOG_LINES = 6;
   function showLogs(t) {
     const n = LOG_T.length && t + 1e-9 >= LOG_T[0] ? lastAt(LOG_T, t) + 1 : 0;
     ui.log.style.display = n ? 'block' : 'none';
@@ -397,11 +405,11 @@
     if (playing && state.t >= DURATION) state.t = 0;
     lastWall = performance.now();
   }
-  ui.play.addEventListener('click', function () { setPlaying(!playing); });
+  if (!D.live) ui.play.addEventListener('click', function () { setPlaying(!playing); });
   ui.scrub.addEventListener('input', function () { setPlaying(false); setTime(parseFloat(ui.scrub.value)); });
   [ui.follow, ui.bonds, ui.actions].forEach(function (el) { el.addEventListener('change', function () { setTime(state.t); }); });
   document.addEventListener('keydown', function (ev) {
-    if (ev.code === 'Space' && ev.target.tagName !== 'INPUT' && ev.target.tagName !== 'SELECT') {
+    if (!D.live && ev.code === 'Space' && ev.target.tagName !== 'INPUT' && ev.target.tagName !== 'SELECT') {
       ev.preventDefault(); setPlaying(!playing);
     }
   });
@@ -444,6 +452,24 @@
     // azimuth and elevation of the camera [deg] and zoom, about the robot as framed at the first frame
     view: function (az, el, zoom) { frameCamera(az, el, zoom || 1); setTime(state.t); return afterPaint().then(stats); },
     play: function () { setPlaying(true); },
+  };
+  // for live.js: the scene, and a frame of the running simulation (viewer/live.py's frame message)
+  window.ussrViewer.core = {
+    D: D, THREE: THREE, scene: scene, camera: camera, renderer: renderer, modules: modules, partMeshes: partMeshes,
+    ui: ui, render: render, afterPaint: afterPaint, stats: stats, connectorWorld: connectorWorld, maleMat: maleMat,
+    femaleMat: femaleMat, material: material,
+    setFrame: function (fr) {
+      POS = decode(fr.pos, Float32Array);
+      QUAT = decode(fr.quat, Int16Array);
+      D.t0 = fr.t;
+      D.connections = { initial: fr.connections, changes: [] };
+      MSG = new Int32Array(fr.packets);
+      D.logs = fr.logs.map(function (l) { return [l[0] - fr.t, l[1], l[2]]; });
+      LOG_T = D.logs.map(function (l) { return l[0]; });
+      D.faults = new Array(fr.faults).fill(fr.t);
+      state.t = 0;
+      update();
+    },
   };
 
   const num = function (k, v) { return k in opts && isFinite(parseFloat(opts[k])) ? parseFloat(opts[k]) : v; };
