@@ -122,7 +122,7 @@ def load_steering(sim: "Simulation", source: Union[str, "os.PathLike[str]", List
     """A steering log (a JSON file or the list itself) checked against the simulation: each entry's
     action with its step, in step order."""
     where = "steering log"
-    if not isinstance(source, list):
+    if isinstance(source, (str, os.PathLike)):
         where = str(source)
         try:
             source = json.loads(Path(source).read_text(encoding="utf-8"))

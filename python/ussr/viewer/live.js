@@ -107,7 +107,7 @@
 
   // ---- overlays: connector states, IR links ------------------------------------------------------
   const STATE_COLOURS = [null, 0xffd600, 0x00c853, 0xff6d00];  // idle (as drawn), connecting, connected, disconnecting
-  const irPos = new Float32Array(4096 * 6);
+  const irPos = new Float32Array(4096 * 18);
   const irGeom = new THREE.BufferGeometry();
   irGeom.setAttribute('position', new THREE.BufferAttribute(irPos, 3));
   const irLines = new THREE.LineSegments(irGeom, new THREE.LineBasicMaterial({ color: 0x00b8d4, depthTest: false, transparent: true, opacity: 0.9 }));
@@ -130,7 +130,8 @@
     if (ui.ir.checked) drawIr();
   }
   // the pairs the communication model lets talk: within range, normals facing within the cone
-  // (cpp/ussr/src/comm.cpp, Comm::deliver)
+  // (cpp/ussr/src/comm.cpp, Comm::deliver); drawn like a connection, centre - connector - connector -
+  // centre, so a pair of touching connectors shows too (latched ones always face each other)
   function drawIr() {
     const pts = [];
     C.modules.forEach(function (m, mi) {
@@ -146,10 +147,12 @@
       for (let j = i + 1; j < pts.length && n < 4096; ++j) {
         const b = pts[j];
         if (b.m === pts[i].m || pa.distanceTo(b.p) > L.ir_range || -na.dot(b.n) < cosHalf) continue;
-        irPos.set([pa.x, pa.y, pa.z, b.p.x, b.p.y, b.p.z], 6 * n++);
+        const ca = C.modules[pts[i].m].meshes[0].position, cb = C.modules[b.m].meshes[0].position;
+        irPos.set([ca.x, ca.y, ca.z, pa.x, pa.y, pa.z, pa.x, pa.y, pa.z, b.p.x, b.p.y, b.p.z,
+          b.p.x, b.p.y, b.p.z, cb.x, cb.y, cb.z], 18 * n++);
       }
     }
-    irGeom.setDrawRange(0, 2 * n);
+    irGeom.setDrawRange(0, 6 * n);
     irGeom.attributes.position.needsUpdate = true;
     live.irLinks = n;
   }
@@ -247,7 +250,7 @@
     const joints = d.joints.map(function (a, j) { return a.toFixed(1) + ' deg (' + d.joint_modes[j] + ')'; }).join(', ');
     const ctrl = d.controller ? d.controller + (d.alive ? ' (running, ' + d.turns + ' turns)' : ' (stopped)') : 'none';
     const k = d.counters;
-    fields.summary.textContent = d.family + ' ' + d.type + ', module ' + m + '\ncontroller: ' + ctrl +
+    fields.summary.textContent = d.family + (d.type !== d.family ? ' (' + d.type + ')' : '') + ', module ' + m + '\ncontroller: ' + ctrl +
       '\njoint' + (d.joints.length > 1 ? 's' : '') + ': ' + joints +
       '\nposition: ' + d.position.map(function (v) { return v.toFixed(3); }).join(', ') + ' m' +
       (k ? '\npackets: sent ' + k.sent + ', received ' + k.received + ', dropped ' + k.dropped : '');
