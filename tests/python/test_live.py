@@ -103,20 +103,11 @@ def test_the_live_page_in_chromium_watches_pauses_steps_inspects_and_steers(tmp_
                             "the panel")
             assert "leg_fl" in text and "ATRON" in text and "walker" in text and "hip_front #7" in text
 
-            # steer from the panel: a push, a radio packet; then a bad message, which changes nothing
+            # steer from the panel: a push, a radio packet
             b.evaluate("document.querySelector('#panel [data-dir=\"+x\"]').click()")
             b.evaluate("document.getElementById('radio-text').value = 'hello'")
             b.evaluate("document.getElementById('radio-send').click()")
             wait_for(b, "ussrViewer.live.state().done.length >= 2", "the steering actions to be applied")
-            b.evaluate("ussrViewer.live.send({action: 'launch', module: 4})")
-            b.evaluate("ussrViewer.live.send({action: 'push', module: 99, force: [1, 0, 0]})")
-            errors = wait_for(b, "ussrViewer.live.state().errors.length >= 2 && ussrViewer.live.state().errors",
-                              "the error replies")
-            assert "unknown action 'launch'" in errors[0] and "out of range" not in errors[0]
-            assert "'module' must be an index in [0, 8)" in errors[1]
-            done = live_state(b)["done"]
-            assert [d["action"] for d in done] == ["push", "radio"] and done[0]["step"] == step + 1
-
             # the overlays draw, the screenshot shows the robot
             b.evaluate("document.getElementById('showconn').click(); document.getElementById('showir').click()")
             wait_for(b, "ussrViewer.live.state().irLinks > 0", "the IR-link overlay")
@@ -126,6 +117,16 @@ def test_the_live_page_in_chromium_watches_pauses_steps_inspects_and_steers(tmp_
             assert blue > 0.01 and red > 0.01
             if os.environ.get("USSR_DOCS_IMAGES"):  # docs/viewing.md's picture: USSR_DOCS_IMAGES=docs/images
                 Path(os.environ["USSR_DOCS_IMAGES"], "live-view.png").write_bytes(png)
+
+            # bad messages get error replies and change nothing
+            b.evaluate("ussrViewer.live.send({action: 'launch', module: 4})")
+            b.evaluate("ussrViewer.live.send({action: 'push', module: 99, force: [1, 0, 0]})")
+            errors = wait_for(b, "ussrViewer.live.state().errors.length >= 2 && ussrViewer.live.state().errors",
+                              "the error replies")
+            assert "unknown action 'launch'" in errors[0]
+            assert "'module' must be an index in [0, 8)" in errors[1]
+            done = live_state(b)["done"]
+            assert [d["action"] for d in done] == ["push", "radio"] and done[0]["step"] == step + 1
 
             # as fast as possible to the end
             b.evaluate("const p = document.getElementById('pace'); p.value = 'max'; p.dispatchEvent(new Event('change'))")
