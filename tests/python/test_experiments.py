@@ -394,3 +394,28 @@ def test_mtran_trials_record_the_tilt_and_are_analysed(tmp_path):
     assert all(summary[r]["accelerated"]["trials"] == 1 for r in mt.ROBOTS)
     assert "| mtran-walker | accelerated | 1 |" in (tmp_path / "report.md").read_text()
     assert (tmp_path / "figures" / "fig13_mtran.png").stat().st_size > 10_000
+
+
+def test_scalability_counts_hips_that_drive_the_robot_its_way():
+    from ussr.experiments import EXPERIMENTS, scalability as sc
+    from ussr.experiments.trial import HOME_STOP, LEFT_ROTATE as L, RIGHT_ROTATE as R
+
+    assert EXPERIMENTS["scalability"] is sc
+    full = sc.specs(**sc.FULL, seed=1)
+    assert len(full) == 90 and {dict(s.robot_params)["legs"] for s in full} == set(range(4, 37, 4))
+    assert full[0].key == "millipede-legs4-accelerated-s1"
+    # four hips (two left, two right) and a spine module whose actions do not count
+    labels = {0: "leg hip left pair0", 1: "leg hip right pair0", 2: "leg hip left pair1", 3: "leg hip right pair1",
+              4: "body spine pair0"}
+    plan = {1: (L, R, L, R), 2: (L, R, L, L), 3: (R, L, R, L), 4: (HOME_STOP, R, L, R), 5: (R, R, R, R),
+            6: (HOME_STOP,) * 4}
+    cols = {"iteration": [], "module": [], "labels": [], "q": []}
+    for it, acts in plan.items():
+        for m, a in enumerate(acts + (L,)):
+            q = [0.0, 0.0, 0.0]
+            q[a] = 1.0
+            cols["iteration"].append(it), cols["module"].append(m), cols["labels"].append(labels[m]), cols["q"].append(q)
+    share = sc.contributing(cols)
+    assert share == {1: 1.0, 2: 0.75, 3: 1.0, 4: 0.75, 5: 0.5, 6: 0.0}  # 3: all backwards, also coherent
+    assert sc.converge_and_diverge(share) == (7.0, 1)
+    assert sc.converge_and_diverge({1: 0.5, 2: 0.8}) == (None, 0)

@@ -30,7 +30,7 @@ SECTIONS = (
     ("6.5", "mtran-gait-table", "gait tables on M-TRAN robots"),
     ("6.6", None, "self-reconfiguration during learning"),
     ("6.7", "module-loss", "module loss"),
-    ("6.8", None, "scalability: millipedes of 4 to 36 legs"),
+    ("6.8", "scalability", "scalability: millipedes of 4 to 36 legs"),
 )
 
 

@@ -32,7 +32,7 @@ class TrialSpec:
     """Everything that defines one trial; its fields are stored with the results."""
 
     experiment: str
-    robot: str                       # bundled robot name or description path
+    robot: str                       # bundled robot name or description path, or a generated robot
     strategy: str = "accelerated"    # normal | accelerated | random
     seed: int = 0
     minutes: float = 60.0            # simulated time
@@ -49,12 +49,14 @@ class TrialSpec:
     world_preset: str = ""           # a named world preset (`<world preset>`, e.g. "ussr-ase"); "": the robot's own
     lose_at: float = 0.0             # Sect. 6.7: at this time [s] the modules labelled lose_label detach (0: never)
     lose_label: str = "lost"
+    robot_params: tuple = ()         # ((name, value), ...) of a generated robot, e.g. (("legs", 12),)
     tags: tuple = field(default_factory=tuple)  # experiment-specific (key, value) pairs
 
     @property
     def key(self) -> str:
         """A file-name-safe identifier, unique within an experiment."""
-        parts = [self.robot.replace("/", "_").replace(".xml", ""), self.strategy, f"s{self.seed}"]
+        robot = self.robot.replace("/", "_").replace(".xml", "") + "".join(f"-{k}{v}" for k, v in self.robot_params)
+        parts = [robot, self.strategy, f"s{self.seed}"]
         parts += [f"{k}{v}" for k, v in self.tags]
         return "-".join(parts)
 
@@ -164,7 +166,7 @@ class RewardSupervisor:
 def build_model(spec: TrialSpec, firmware: bool = False):
     """The trial's robot with the learner in every module; `firmware` runs each learner as
     ATmega128 firmware in the loop (docs/firmware.md) instead of a host process."""
-    model = load(spec.robot)
+    model = load(spec.robot, **dict(spec.robot_params))
     modules = list(model.modules)
     for m in modules:
         m.controller = "fil:learner" if firmware else "learner"
