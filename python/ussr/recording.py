@@ -31,11 +31,15 @@ from __future__ import annotations
 
 import io
 import json
+import math
 import os
 import re
 import shutil
+import struct
 import tempfile
+import tokenize
 import zipfile
+import zlib
 from array import array
 from dataclasses import dataclass
 from pathlib import Path
@@ -319,80 +323,218 @@ class Recording:
         return now
 
 
+# Low-level failures of a damaged or forged archive, turned into a RecordingError naming the member.
+# (zipfile: BadZipFile for CRC and structure, NotImplementedError for an unknown compression method,
+# RuntimeError for an encrypted member; zlib.error for damaged deflate data; struct.error for a
+# truncated record.)
+_ZIP_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, struct.error, OSError, EOFError,
+               ValueError, NotImplementedError, RuntimeError, OverflowError)
+# The most bytes a deflated member can expand to per compressed byte is about 1032 (deflate's own
+# limit); a member claiming more is forged, and is refused before its bytes are read.
+_MAX_RATIO = 1100
+# dtype of each array member (the frame arrays and the two time arrays)
+_DTYPES = {"time": "<f8", "message_time": "<f8", **_ARRAYS}
+
+
 def load_recording(path: PathLike) -> Recording:
-    """Read a recording file; raises RecordingError saying what is wrong with it."""
+    """Read a recording file; raises RecordingError saying what is wrong with it and where (the
+    member, and within it the field, array or byte offset). Memory stays within what the members'
+    checked sizes allow: a header claiming more frames than the file holds is refused first."""
     path = Path(path)
     if not path.is_file():
         raise RecordingError(f"{path}: no such recording file")
     try:
-        with zipfile.ZipFile(path) as z:
-            names = set(z.namelist())
-            for need in ("header.json", "events.json", "time.npy", "message_time.npy",
-                         *(k + ".npy" for k in _ARRAYS)):
-                if need not in names:
-                    raise RecordingError(f"{path}: not a ussr recording (no {need} in the archive)")
-            header = _json(path, z, "header.json")
-            if header.get("format") != FORMAT:
-                raise RecordingError(f"{path}: header.json: format is {header.get('format')!r}, not {FORMAT!r}")
-            if header.get("version") != VERSION:
-                raise RecordingError(f"{path}: header.json: version {header.get('version')!r} is not "
-                                     f"supported (this ussr reads version {VERSION})")
-            events = _json(path, z, "events.json")
-            arrays = {k: _npy(path, z, k) for k in ("time", "message_time", *_ARRAYS)}
-    except zipfile.BadZipFile as e:
+        z = zipfile.ZipFile(path)
+    except _ZIP_ERRORS as e:
         raise RecordingError(f"{path}: not a ussr recording (not a ZIP archive: {e})") from None
-    _check(path, header, events, arrays)
+    with z:
+        infos = _members(path, z)
+        header = _json(path, z, infos["header.json"])
+        _check_header(path, header)
+        events = _json(path, z, infos["events.json"])
+        _check_events(path, events, len(header["modules"]))
+        frames = header["frames"]
+        parts = sum(len(m["parts"]) for m in header["modules"])
+        joints = sum(m["joints"] for m in header["modules"])
+        want = {"time": (frames,), "message_time": (None,), "part_pos": (frames, parts, 3),
+                "part_quat": (frames, parts, 4), "joint_angle": (frames, joints)}
+        arrays = {k: _npy(path, z, infos[k + ".npy"], _DTYPES[k], shape) for k, shape in want.items()}
+        samples = len(arrays["message_time"])
+        arrays["messages"] = _npy(path, z, infos["messages.npy"], _DTYPES["messages"],
+                                  (samples, len(header["modules"]), 3))
+    for name in ("time", "message_time"):
+        a = arrays[name]
+        if not np.all(np.isfinite(a)) or not np.all(np.diff(a) > 0):
+            raise RecordingError(f"{path}: {name}.npy: times are not finite and increasing")
     quat = arrays["part_quat"].astype(np.float32) / np.float32(QUAT_SCALE)
     return Recording(path, header, arrays["time"], arrays["part_pos"], quat, arrays["joint_angle"],
                      arrays["message_time"], arrays["messages"], events)
 
 
-def _json(path: Path, z: zipfile.ZipFile, name: str) -> dict:
+def _members(path: Path, z: zipfile.ZipFile) -> dict[str, zipfile.ZipInfo]:
+    """The archive's members by name, each present once, none claiming an impossible size."""
+    infos: dict[str, zipfile.ZipInfo] = {}
+    for i in z.infolist():
+        if i.filename in infos:
+            raise RecordingError(f"{path}: {i.filename}: in the archive twice")
+        infos[i.filename] = i
+        if i.file_size > _MAX_RATIO * i.compress_size + 4096:
+            raise RecordingError(f"{path}: {i.filename}: claims {i.file_size} bytes from {i.compress_size} "
+                                 f"compressed ones, more than deflate can make (a damaged or forged archive)")
+    for need in ("header.json", "events.json", *(k + ".npy" for k in _DTYPES)):
+        if need not in infos:
+            raise RecordingError(f"{path}: not a ussr recording (no {need} in the archive)")
+    return infos
+
+
+def _json(path: Path, z: zipfile.ZipFile, info: zipfile.ZipInfo) -> dict:
+    name = info.filename
     try:
-        value = json.loads(z.read(name).decode("utf-8"))
-    except (ValueError, UnicodeDecodeError) as e:
+        raw = z.read(info)
+    except _ZIP_ERRORS as e:
+        raise RecordingError(f"{path}: {name}: damaged in the archive ({e})") from None
+    try:
+        value = json.loads(raw.decode("utf-8"))
+    except (ValueError, UnicodeDecodeError) as e:  # the message has the line, column and offset
         raise RecordingError(f"{path}: {name}: not valid JSON ({e})") from None
+    except RecursionError:  # json's parser stops at Python's recursion limit, raising this
+        raise RecordingError(f"{path}: {name}: nested too deeply to be a recording's JSON") from None
     if not isinstance(value, dict):
         raise RecordingError(f"{path}: {name}: expected a JSON object")
     return value
 
 
-def _npy(path: Path, z: zipfile.ZipFile, name: str) -> np.ndarray:
+def _npy(path: Path, z: zipfile.ZipFile, info: zipfile.ZipInfo, dtype: str, shape: tuple) -> np.ndarray:
+    """One .npy member of this dtype and shape (None: any length there), its size checked against
+    the member's before any array is allocated."""
+    name = info.filename
+    fmt = np.lib.format
     try:
-        with z.open(name + ".npy") as f:
-            return np.lib.format.read_array(f, allow_pickle=False)
-    except (ValueError, OSError, zipfile.BadZipFile, EOFError) as e:
-        raise RecordingError(f"{path}: {name}.npy: unreadable ({e})") from None
+        with z.open(info) as f:
+            try:
+                version = fmt.read_magic(f)
+                if version == (1, 0):
+                    got, fortran, dt = fmt.read_array_header_1_0(f)
+                elif version == (2, 0):
+                    got, fortran, dt = fmt.read_array_header_2_0(f)
+                else:
+                    raise ValueError(f"npy format version {version} (this ussr reads 1.0 and 2.0)")
+            # (numpy parses the header with ast and, for old headers, tokenize)
+            except (ValueError, TypeError, SyntaxError, RecursionError, MemoryError, tokenize.TokenError) as e:
+                raise RecordingError(f"{path}: {name}: not a .npy array header ({e})") from None
+            if dt != np.dtype(dtype) or fortran:
+                raise RecordingError(f"{path}: {name}: dtype {dt}{' (Fortran order)' if fortran else ''}, "
+                                     f"expected {np.dtype(dtype)}")
+            if len(got) != len(shape) or any(g < 0 or (w is not None and g != w) for g, w in zip(got, shape)):
+                want = tuple("any" if w is None else w for w in shape)
+                raise RecordingError(f"{path}: {name}: shape {got}, expected {want} from header.json")
+            start = f.tell()
+            nbytes = math.prod(got) * dt.itemsize  # Python ints: no overflow
+            if start + nbytes != info.file_size:
+                raise RecordingError(f"{path}: {name}: {info.file_size - start} bytes of data after the "
+                                     f"header at offset {start}, shape {got} needs {nbytes}")
+            buf = bytearray(nbytes)
+            if f.readinto(buf) != nbytes:
+                raise RecordingError(f"{path}: {name}: the data ends early")
+    except _ZIP_ERRORS as e:
+        raise RecordingError(f"{path}: {name}: damaged in the archive ({e})") from None
+    return np.frombuffer(buf, dt).reshape(got)
 
 
-def _check(path: Path, header: dict, events: dict, a: dict) -> None:
-    """Every field the readers rely on is there and the array shapes agree with the header."""
-    for key in ("fps", "dt", "frames", "modules", "shapes"):
-        if key not in header:
-            raise RecordingError(f"{path}: header.json: missing field '{key}'")
-    for key in ("initial_connections", "connections", "logs", "faults", "learning", "rewards"):
-        if not isinstance(events.get(key), list):
-            raise RecordingError(f"{path}: events.json: missing list '{key}'")
-    modules, shapes = header["modules"], header["shapes"]
-    try:
-        parts = sum(len(m["parts"]) for m in modules)
-        joints = sum(int(m["joints"]) for m in modules)
-        for i, m in enumerate(modules):
-            for p in m["parts"]:
-                if not 0 <= p["shape"] < len(shapes):
-                    raise RecordingError(f"{path}: header.json: modules[{i}] ({m['name']}): part shape "
-                                         f"{p['shape']} is not one of the {len(shapes)} shapes")
-    except (KeyError, TypeError) as e:
-        raise RecordingError(f"{path}: header.json: malformed module entry ({e!r})") from None
-    frames, samples = int(header["frames"]), len(a["message_time"])
-    want = {"time": (frames,), "part_pos": (frames, parts, 3), "part_quat": (frames, parts, 4),
-            "joint_angle": (frames, joints), "messages": (samples, len(modules), 3)}
-    for name, shape in want.items():
-        if a[name].shape != shape:
-            raise RecordingError(f"{path}: {name}.npy: shape {a[name].shape}, expected {shape} "
-                                 f"from header.json ({frames} frames, {len(modules)} modules, {parts} parts)")
-    if frames == 0:
-        raise RecordingError(f"{path}: the recording has no frames")
-    for name in ("time", "message_time"):
-        if not np.all(np.diff(a[name]) > 0):
-            raise RecordingError(f"{path}: {name}.npy: times are not increasing")
+# ---- the header's and events' fields, checked before anything relies on them --------------------
+
+def _is_int(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _is_num(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _is_time(v) -> bool:
+    return _is_num(v) and math.isfinite(v)
+
+
+def _fail(path: Path, where: str, what: str):
+    raise RecordingError(f"{path}: {where}: {what}")
+
+
+def _check_header(path: Path, h: dict) -> None:
+    """Every header field the readers (this module, the viewer) use has the type and range they need."""
+    w = "header.json"
+    if h.get("format") != FORMAT:
+        _fail(path, w, f"format is {h.get('format')!r}, not {FORMAT!r}")
+    if h.get("version") != VERSION or not _is_int(h.get("version")):
+        _fail(path, w, f"version {h.get('version')!r} is not supported (this ussr reads version {VERSION})")
+    for key in ("fps", "dt"):
+        if not (_is_time(h.get(key)) and h[key] > 0):
+            _fail(path, w, f"'{key}' must be a positive number, got {h.get(key)!r}")
+    if not (_is_int(h.get("frames")) and h["frames"] >= 1):
+        _fail(path, w, f"'frames' must be an integer >= 1, got {h.get('frames')!r}")
+    d = h.get("description", {})
+    if not isinstance(d, dict) or not isinstance(d.get("source", ""), (str, type(None))):
+        _fail(path, w, "'description' must be an object whose 'source' is a string")
+    shapes, modules = h.get("shapes"), h.get("modules")
+    if not isinstance(shapes, list):
+        _fail(path, w, "missing list 'shapes'")
+    for i, s in enumerate(shapes):
+        pts = s.get("points") if isinstance(s, dict) else None
+        faces = s.get("faces") if isinstance(s, dict) else None
+        if not (isinstance(pts, list) and len(pts) % 3 == 0 and all(_is_time(v) for v in pts)):
+            _fail(path, f"{w}: shapes[{i}]", "'points' must be a list of x, y, z numbers")
+        n = len(pts) // 3
+        if not (isinstance(faces, list) and all(isinstance(f, list) and all(_is_int(k) and 0 <= k < n for k in f)
+                                                for f in faces)):
+            _fail(path, f"{w}: shapes[{i}]", f"'faces' must be lists of indices of its {n} points")
+    if not isinstance(modules, list):
+        _fail(path, w, "missing list 'modules'")
+    part = joint = 0
+    for i, m in enumerate(modules):
+        where = f"{w}: modules[{i}]"
+        if not isinstance(m, dict):
+            _fail(path, where, "not an object")
+        for key in ("name", "type", "kind"):
+            if not isinstance(m.get(key), str):
+                _fail(path, where, f"'{key}' must be a string, got {m.get(key)!r}")
+        parts, conns = m.get("parts"), m.get("connectors")
+        if not isinstance(parts, list) or not isinstance(conns, list):
+            _fail(path, where, "'parts' and 'connectors' must be lists")
+        for j, p in enumerate(parts):
+            if not (isinstance(p, dict) and isinstance(p.get("name"), str) and _is_int(p.get("shape"))
+                    and 0 <= p["shape"] < len(shapes)):
+                _fail(path, f"{where}.parts[{j}]", f"needs a 'name' and a 'shape' index of the {len(shapes)} shapes")
+        for j, c in enumerate(conns):
+            if not (isinstance(c, dict) and _is_int(c.get("part")) and 0 <= c["part"] < len(parts)
+                    and isinstance(c.get("male"), bool)
+                    and all(isinstance(c.get(k), list) and len(c[k]) == 3 and all(_is_time(v) for v in c[k])
+                            for k in ("pos", "normal"))):
+                _fail(path, f"{where}.connectors[{j}]", "needs 'part' (an index of its parts), 'pos', 'normal' "
+                      "(3 numbers each) and 'male' (true or false)")
+        if m.get("first_part") != part or m.get("first_joint") != joint:
+            _fail(path, where, f"'first_part' and 'first_joint' must be {part} and {joint} (the modules before it), "
+                  f"got {m.get('first_part')!r} and {m.get('first_joint')!r}")
+        if not (_is_int(m.get("joints")) and m["joints"] >= 0):
+            _fail(path, where, f"'joints' must be an integer >= 0, got {m.get('joints')!r}")
+        part, joint = part + len(parts), joint + m["joints"]
+
+
+# the events' rows: t a finite time, i an integer, m a module index, s a string, n any number,
+# i? an integer or null, or a tuple of the allowed values
+_EVENT_ROWS = {"initial_connections": ("m", "i", "m", "i"),
+               "connections": ("t", ("connect", "disconnect"), "m", "i", "m", "i"),
+               "logs": ("t", "m", "s"), "faults": ("t", "m", "s", "s"),
+               "learning": ("t", "m", "i", "i", "i", "n"), "rewards": ("t", "i?", "n")}
+
+
+def _check_events(path: Path, events: dict, modules: int) -> None:
+    ok = {"t": _is_time, "i": _is_int, "m": lambda v: _is_int(v) and 0 <= v < modules,
+          "s": lambda v: isinstance(v, str), "n": _is_num, "i?": lambda v: v is None or _is_int(v)}
+    for key, row in _EVENT_ROWS.items():
+        rows = events.get(key)
+        if not isinstance(rows, list):
+            _fail(path, "events.json", f"missing list '{key}'")
+        for k, r in enumerate(rows):
+            if not (isinstance(r, list) and len(r) == len(row)
+                    and all(v in f if isinstance(f, tuple) else ok[f](v) for v, f in zip(r, row))):
+                _fail(path, f"events.json: {key}[{k}]", f"expected [{', '.join(map(str, row))}] "
+                      f"(t: time, m: module index of {modules}, i: integer, s: string, n: number), got {str(r)[:80]}")

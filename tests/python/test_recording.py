@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Recordings: what a run writes, that reading it back gives the same state, and clear errors for bad files."""
 
+import io
 import json
 import zipfile
 
@@ -157,10 +158,138 @@ def test_bad_recording_files_are_clear_errors(tmp_path):
                  if n == "header.json" else d): "version 9 is not supported",
         _rewrite(good, tmp_path / "frames.rec", lambda n, d: d.replace(b'"frames": 6', b'"frames": 7')
                  if n == "header.json" else d): r"time.npy: shape \(6,\), expected \(7,\) from header.json",
-        _rewrite(good, tmp_path / "npy.rec", lambda n, d: d[:60] if n == "part_pos.npy" else d): "part_pos.npy: unreadable",
+        _rewrite(good, tmp_path / "npy.rec", lambda n, d: d[:60] if n == "part_pos.npy" else d): "part_pos.npy: not a .npy array header",
     }
     for path, message in cases.items():
         with pytest.raises(RecordingError, match=message):
             load_recording(path)
     r = run_cli("view", str(tmp_path / "ver.rec"), "-o", str(tmp_path / "x.html"))
     assert r.returncode == 2 and "version 9 is not supported" in r.stderr and "Traceback" not in r.stderr
+
+
+def _check_one_clear_error(path):
+    """Loading `path` gives a recording or one RecordingError naming the file, nothing else."""
+    try:
+        load_recording(path)
+    except RecordingError as e:
+        assert str(path) in str(e) and "\n" not in str(e), e
+
+
+def test_byte_flipped_recordings_load_or_give_a_recording_error(tmp_path):
+    import random
+
+    data = _good(tmp_path).read_bytes()
+    rng = random.Random(18)  # fixed: the same 300 files every run
+    bad = tmp_path / "flipped.rec"
+    for _ in range(300):
+        b = bytearray(data)
+        for _ in range(rng.randint(1, 4)):
+            b[rng.randrange(len(b))] ^= 1 << rng.randrange(8)
+        bad.write_bytes(b)
+        _check_one_clear_error(bad)  # zlib.error, NotImplementedError, ... were tracebacks
+    r = run_cli("view", str(bad), "-o", str(tmp_path / "x.html"))  # the last one: damaged or not, one line
+    assert r.returncode in (0, 2) and "Traceback" not in r.stderr and len(r.stderr.splitlines()) <= 1, r.stderr
+    bad.write_bytes(data[: len(data) // 2])  # cut in half: no ZIP directory at all
+    for cmd in (["view", str(bad), "-o", str(tmp_path / "x.html")], ["render", str(bad), "--png", "x.png"]):
+        r = run_cli(*cmd, cwd=tmp_path)
+        assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+        assert "flipped.rec: not a ussr recording (not a ZIP archive" in r.stderr, r.stderr
+
+
+def _npy_header(dtype, shape) -> bytes:
+    buf = io.BytesIO()
+    np.lib.format.write_array_header_1_0(buf, {"descr": dtype, "fortran_order": False, "shape": shape})
+    return buf.getvalue()
+
+
+def test_a_header_claiming_huge_arrays_is_refused_before_allocating(tmp_path):
+    import tracemalloc
+
+    good = _good(tmp_path)
+    frames = 10**12
+
+    def claim(name, data):
+        if name == "header.json":
+            return data.replace(b'"frames": 6', f'"frames": {frames}'.encode())
+        if name == "time.npy":  # the array claims as many frames, with 8 bytes of data
+            return _npy_header("<f8", (frames,)) + bytes(8)
+        return data
+
+    bad = _rewrite(good, tmp_path / "huge.rec", claim)
+    tracemalloc.start()
+    try:
+        with pytest.raises(RecordingError, match=r"time.npy: 8 bytes of data after the header at offset 128, "
+                                                 r"shape \(1000000000000,\) needs 8000000000000"):
+            load_recording(bad)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 10 << 20  # a few small members, not the 8 TB claimed
+    # 40 MB claimed by a 2 kB file: refused on the size, not read then found short
+    frames = 5_000_000
+    bad = _rewrite(good, tmp_path / "big.rec", claim)
+    tracemalloc.start()
+    try:
+        with pytest.raises(RecordingError, match="time.npy: 8 bytes of data"):
+            load_recording(bad)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 10 << 20
+
+
+def _central_size(data: bytes, member: str, size: int) -> bytes:
+    """The archive with the uncompressed size its central directory gives `member` set to `size`."""
+    b = bytearray(data)
+    i = b.index(b"PK\x01\x02")  # the first central directory entry
+    while True:
+        name_len = int.from_bytes(b[i + 28:i + 30], "little")
+        if b[i + 46:i + 46 + name_len] == member.encode():
+            b[i + 24:i + 28] = size.to_bytes(4, "little")
+            return bytes(b)
+        i = b.index(b"PK\x01\x02", i + 46)
+
+
+def test_a_member_claiming_more_than_deflate_can_make_is_refused(tmp_path):
+    good = _good(tmp_path)
+    bad = tmp_path / "bomb.rec"
+    bad.write_bytes(_central_size(good.read_bytes(), "events.json", 0xFFFF0000))
+    with pytest.raises(RecordingError, match="events.json: claims 4294901760 bytes from .* compressed ones"):
+        load_recording(bad)
+
+
+@pytest.mark.parametrize("member, change, message", [
+    ("header.json", lambda h: "[" * 100_000, "header.json: nested too deeply"),
+    ("events.json", lambda e: '{"logs": ' + "[" * 100_000, "events.json: nested too deeply"),
+    ("header.json", lambda h: h | {"fps": "25"}, "'fps' must be a positive number, got '25'"),
+    ("header.json", lambda h: h | {"frames": 6.5}, "'frames' must be an integer >= 1, got 6.5"),
+    ("header.json", lambda h: h | {"modules": "abc"}, "missing list 'modules'"),
+    ("header.json", lambda h: h | {"description": "x"}, "'description' must be an object"),
+    ("header.json", lambda h: h | {"modules": [dict(h["modules"][0], parts=5)] + h["modules"][1:]},
+     r"modules\[0\]: 'parts' and 'connectors' must be lists"),
+    ("header.json", lambda h: h | {"modules": [dict(h["modules"][0], first_part=99)] + h["modules"][1:]},
+     r"modules\[0\]: 'first_part' and 'first_joint' must be 0 and 0"),
+    ("header.json", lambda h: h | {"shapes": [dict(h["shapes"][0], faces=[[0, 1, 10**6]])]},
+     r"shapes\[0\]: 'faces' must be lists of indices"),
+    ("events.json", lambda e: e | {"logs": [[0.1, 999, "hi"]]}, r"events.json: logs\[0\]: expected \[t, m, s\]"),
+    ("events.json", lambda e: e | {"connections": [[0.1, "connect", 0, 1]]}, r"connections\[0\]: expected"),
+    ("events.json", lambda e: e | {"learning": [[float("nan"), 0, 1, 0, 0, 0.0]]}, r"learning\[0\]: expected"),
+    ("part_pos.npy", lambda d: _npy_header("<f8", (6, 8, 3)) + bytes(6 * 8 * 24),
+     "part_pos.npy: dtype float64, expected float32"),
+    ("time.npy", lambda d: _npy_header("|O", (6,)) + bytes(6 * 8), "time.npy: dtype object"),
+    ("time.npy", lambda d: d[:10] + b"\x00\xff" + d[12:], "time.npy: not a .npy array header"),
+    ("time.npy", lambda d: d[:-8] + np.float64(np.nan).tobytes(), "time.npy: times are not finite and increasing"),
+])
+def test_crafted_members_are_recording_errors_naming_the_place(tmp_path, member, change, message):
+    good = _good(tmp_path)
+
+    def edit(name, data):
+        if name != member:
+            return data
+        if name.endswith(".json"):
+            out = change(json.loads(data))
+            return (out if isinstance(out, str) else json.dumps(out)).encode()
+        return change(data)
+
+    with pytest.raises(RecordingError, match=message):
+        load_recording(_rewrite(good, tmp_path / "crafted.rec", edit))

@@ -83,3 +83,45 @@ def test_a_seed_out_of_range_is_a_clear_error():
             ussr.Simulation("two-wheeler", seed=seed, controllers=False)
     r = run_cli("run", "two-wheeler", "--seed", str(2**64))
     assert r.returncode == 2 and "seed must be an integer" in r.stderr and "Traceback" not in r.stderr
+
+
+HOSTILE_NAMES = ["<!--<script>", "</script>", "a&b>c\u2028\u2029<!--"]
+
+
+def _hostile_page(tmp_path):
+    import ussr
+    from ussr.recording import load_recording
+    from ussr.viewer.page import build_page
+
+    cells = ("0 0 0", "1 1 0", "2 0 0")
+    xml = "<ussr><robot>" + "".join(
+        f'<module name="{n.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")}" cell="{c}"/>'
+        for n, c in zip(HOSTILE_NAMES, cells)) + "</robot></ussr>"
+    with ussr.Simulation(ussr._core.parse_description(xml, "hostile.xml"), controllers=False,
+                         record=tmp_path / "h.rec"):
+        pass
+    return build_page(load_recording(tmp_path / "h.rec"))
+
+
+def test_module_names_cannot_break_out_of_the_replay_pages_data(tmp_path):
+    import json
+    import re
+
+    page = _hostile_page(tmp_path)
+    m = re.search(r'<script type="application/json" id="ussr-data">(.*?)</script>', page, re.S)
+    data = m.group(1)
+    # no '<' at all: neither "</script>" nor "<!--" (which, before a "<script>", makes the browser
+    # ignore the next "</script>") can appear, so the element ends where the template ends it
+    assert not set(data) & {"<", ">", "&", "\u2028", "\u2029"}
+    assert [mod["name"] for mod in json.loads(data)["modules"]] == HOSTILE_NAMES  # the data round-trips
+
+
+def test_the_replay_page_of_hostile_module_names_starts_in_a_browser(tmp_path):
+    from ussr.viewer import Browser
+
+    page = tmp_path / "h.html"
+    page.write_text(_hostile_page(tmp_path), encoding="utf-8")
+    with Browser(320, 240) as b:
+        b.open_viewer(page)  # raises if the viewer did not start
+        names = b.evaluate("JSON.parse(document.getElementById('ussr-data').textContent).modules.map(m => m.name)")
+        assert names == HOSTILE_NAMES and b.errors == []

@@ -16,7 +16,8 @@ from ..recording import Recording, load_recording
 def open_source(name: str, legs=None) -> Recording:
     """A recording file, or a description (file, bundled or generated robot) recorded at its initial
     state (one frame, controllers off)."""
-    if os.path.isfile(name) and zipfile.is_zipfile(name):
+    # a damaged .rec is still a recording: its error must say so, not that it is not XML
+    if os.path.isfile(name) and (zipfile.is_zipfile(name) or name.endswith(".rec")):
         if legs is not None:
             raise ValueError("--legs applies only to the generated robots, not to a recording")
         return load_recording(name)

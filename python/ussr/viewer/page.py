@@ -98,6 +98,17 @@ def page_data(rec: Recording, start: Optional[float] = None, end: Optional[float
     }
 
 
+# Characters that could end or comment out the data's script element (<, >, &: "</script>", "<!--"),
+# or end a JavaScript line (U+2028/2029), as JSON escapes: the data parses back the same.
+_SCRIPT_SAFE = {ord("<"): "\\u003c", ord(">"): "\\u003e", ord("&"): "\\u0026",
+                0x2028: "\\u2028", 0x2029: "\\u2029"}
+
+
+def script_json(data) -> str:
+    """`data` as JSON that is safe inside a <script> element, whatever strings it holds."""
+    return json.dumps(data, separators=(",", ":")).translate(_SCRIPT_SAFE)
+
+
 def _embed_script(code: str) -> str:
     # nothing inside may close the script element early
     return "<script>\n" + code.replace("</script", "<\\/script") + "\n</script>"
@@ -108,7 +119,7 @@ def build_page(rec: Recording, start: Optional[float] = None, end: Optional[floa
     data = page_data(rec, start, end)
     fields = {
         "TITLE": html.escape(f"ussr replay: {data['title']}"),
-        "DATA": json.dumps(data, separators=(",", ":")).replace("</", "<\\/"),
+        "DATA": script_json(data),
         "SCRIPTS": "\n".join(_embed_script(s) for s in (*_three_scripts(), (HERE / "viewer.js").read_text("utf-8"))),
     }
     template = (HERE / "template.html").read_text(encoding="utf-8")
