@@ -202,7 +202,7 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     r = run_experiment(args.name, out, quick=args.quick, trials=args.trials, minutes=args.minutes, seed=args.seed,
                        world_preset=args.world_preset, workers=args.workers, scheduler=args.scheduler,
                        retries=args.retries, progress=not args.no_progress, record=args.record_trials,
-                       command="ussr " + " ".join(args.argv))
+                       command="ussr " + " ".join(args.argv), replace=args.replace)
     print(json.dumps(json_safe({k: r[k] for k in ("experiment", "out", "trials", "summary")}), allow_nan=False))
     return 0 if r["trials"] == r["planned"] else 1
 
@@ -227,7 +227,8 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     specs = sweep.trial_specs()
     out = Path(args.out or f"results/{sweep.experiment}")
     paths, failed = sweeps.run(specs, out, scheduler=args.scheduler, workers=args.workers, retries=args.retries,
-                               progress=not args.no_progress, sweep=sweep.as_dict(), record=args.record_trials)
+                               progress=not args.no_progress, sweep=sweep.as_dict(), record=args.record_trials,
+                               replace=args.replace)
     (out / "report.md").write_text(sweeps.summarise(sweep, paths, failed, "ussr " + " ".join(args.argv)))
     print(json.dumps({"sweep": sweep.experiment, "out": str(out), "trials": len(specs), "done": len(paths),
                       "failed": len(failed)}))
@@ -243,6 +244,8 @@ def _add_backend_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--record-trials", action="store_true",
                    help="record every trial into OUT/recordings/KEY.rec (for ussr view / render)")
+    p.add_argument("--replace", action="store_true",
+                   help="move trials of other settings already in OUT aside into OUT/replaced-DATE/ (else refused)")
 
 
 def _terminate(signum, frame):

@@ -7,12 +7,15 @@ settings (experiment, robot, strategy, seed, ..., tags as tag_NAME) as columns.
 
 Trial files written since the settings became columns read as one table with ``pyarrow.dataset``,
 pandas or polars directly; older ones keep them only in the file's metadata, which this adds back.
+Each file is checked against the SHA-256 the manifest stored when it was written (ResultsError if
+it differs); a directory from before checksums were stored is read with a ResultsWarning.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import warnings
 from pathlib import Path
 from typing import Union
 
@@ -20,6 +23,9 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from .experiments.trial import TrialSpec, with_setting_columns
+from .sweeps.store import ResultsError, ResultsWarning, read_manifest, verify_trial_file
+
+__all__ = ["ResultsError", "ResultsWarning", "load", "load_pandas"]
 
 
 def _spec(path: Path, table: pa.Table) -> TrialSpec:
@@ -41,8 +47,15 @@ def load(directory: Union[str, "os.PathLike[str]"]) -> pa.Table:
     files = sorted(folder.glob("*.parquet"))
     if not files:
         raise FileNotFoundError(f"{folder}: no trial files (*.parquet)")
+    out = folder.parent if folder.name == "trials" else folder
+    checksums = read_manifest(out).get("checksums")
+    if checksums is None:
+        warnings.warn(f"{out}: no checksums in {out / 'manifest.json'} (written before ussr stored them, or "
+                      f"not a results store): damaged trial files cannot be told from good ones", ResultsWarning,
+                      stacklevel=2)
     tables = []
     for f in files:
+        verify_trial_file(f, out, checksums)
         try:
             t = pq.read_table(f)
         except (OSError, pa.ArrowException) as e:

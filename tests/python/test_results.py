@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: MIT
 """A results folder as one table: settings as columns, old files (settings only in metadata) too."""
 
+import json
+
 import pyarrow as pa
 import pyarrow.dataset as ds
 import pyarrow.parquet as pq
@@ -35,14 +37,17 @@ def test_load_reads_old_files_whose_settings_are_only_metadata(tmp_path):
         t = pq.read_table(f)
         keep = [n for n in t.column_names if n in ("iteration", "time", "reward", "module", "action")]
         pq.write_table(t.select(keep).replace_schema_metadata(t.schema.metadata), f)
-    t = ussr.results.load(folder.parent)
+    with pytest.warns(ussr.results.ResultsWarning):  # no manifest, so no checksums
+        t = ussr.results.load(folder.parent)
     assert set(zip(t.column("seed").to_pylist(), t.column("strategy").to_pylist())) == {(1, "accelerated"),
                                                                                          (2, "random")}
-    df = ussr.results.load_pandas(folder.parent)
+    with pytest.warns(ussr.results.ResultsWarning):
+        df = ussr.results.load_pandas(folder.parent)
     means = df[df.module == -1].groupby("strategy").reward.mean()
     assert set(means.index) == {"accelerated", "random"} and (means > 0).all()
 
 
+@pytest.mark.filterwarnings("ignore::ussr.sweeps.store.ResultsWarning")  # no manifest here
 def test_load_names_the_bad_file(tmp_path):
     with pytest.raises(FileNotFoundError, match="no trial files"):
         ussr.results.load(tmp_path)
@@ -52,3 +57,45 @@ def test_load_names_the_bad_file(tmp_path):
     pq.write_table(pa.table({"x": [1]}), tmp_path / "broken.parquet")
     with pytest.raises(ValueError, match="broken.parquet: not a ussr trial file"):
         ussr.results.load(tmp_path)
+
+
+def _silently_corrupt(path):
+    """Flip one byte in the middle of a Parquet file so that it still reads, with other values."""
+    data, good = path.read_bytes(), pq.read_table(path)
+    for i in range(len(data) // 2, len(data)):
+        b = bytearray(data)
+        b[i] ^= 0x01
+        path.write_bytes(b)
+        try:
+            if not pq.read_table(path).equals(good):
+                return
+        except (OSError, pa.ArrowException):
+            pass
+    raise AssertionError("no silent corruption found")
+
+
+def test_a_trial_file_that_does_not_match_its_checksum_is_an_error_naming_it(tmp_path):
+    from ussr import sweeps
+    from ussr.experiments import report
+
+    specs = [TrialSpec("sum", "two-wheeler", seed=s, minutes=0.1, period=1.5) for s in (1, 2)]
+    paths, failed = sweeps.run(specs, tmp_path, workers=1, progress=False)
+    assert not failed and len(paths) == 2
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    assert sorted(manifest["checksums"]) == [f"trials/{s.key}.parquet" for s in specs]
+    assert ussr.results.load(tmp_path).num_rows > 0  # checked, no warning (warnings are errors here)
+    _silently_corrupt(paths[1])
+    with pytest.raises(ussr.results.ResultsError, match=f"{paths[1].name}: corrupt: its SHA-256"):
+        ussr.results.load(tmp_path)
+    with pytest.raises(ussr.results.ResultsError, match=f"{paths[1].name}: corrupt"):
+        report.load_trial(paths[1])  # what the experiments' reports read
+    report.load_trial(paths[0])
+    (tmp_path / "trials" / "extra.parquet").write_bytes(paths[0].read_bytes())
+    with pytest.raises(ussr.results.ResultsError, match="extra.parquet: no checksum for it"):
+        ussr.results.load(tmp_path / "trials")
+
+
+def test_a_directory_without_checksums_loads_with_a_warning(tmp_path):
+    folder = _trials(tmp_path)  # trial files written by hand: no manifest
+    with pytest.warns(ussr.results.ResultsWarning, match="no checksums"):
+        assert ussr.results.load(folder.parent).num_rows > 0

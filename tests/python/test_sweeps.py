@@ -199,3 +199,95 @@ def test_trials_can_be_recorded_for_the_viewer(tmp_path):
     assert not failed and len(paths) == 1
     rec = load_recording(tmp_path / "recordings" / f"{spec.key}.rec")
     assert rec.frames == 6 * 25 + 1   # 6 simulated seconds at 25 frames per second, both ends
+
+
+def _tiny(seeds=(1, 2)):
+    return [TrialSpec("sum", "two-wheeler", seed=s, minutes=0.1, period=1.5) for s in seeds]
+
+
+def test_a_damaged_or_unchecked_trial_file_is_moved_aside_and_run_again(tmp_path, capsys):
+    from test_results import _silently_corrupt
+
+    specs = _tiny((1, 2, 3))
+    paths, _ = sweeps.run(specs, tmp_path, workers=1, progress=False)
+    good = {p.name: pq.read_table(p) for p in paths}
+    _silently_corrupt(paths[0])             # reads, with other values
+    paths[1].unlink()                       # missing
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    del manifest["checksums"][f"trials/{paths[2].name}"]  # there, but not on record
+    (tmp_path / "manifest.json").write_text(json.dumps(manifest))
+    capsys.readouterr()
+    again, failed = sweeps.run(specs, tmp_path, workers=1, progress=False)
+    err = capsys.readouterr().err
+    assert not failed and again == paths
+    assert f"trial file {paths[0]}: its SHA-256 differs" in err and f"moved to {tmp_path / 'corrupt' / paths[0].name}" in err
+    assert f"trial file {paths[2]}: no checksum for it in the manifest" in err
+    assert sorted(p.name for p in (tmp_path / "corrupt").iterdir()) == [paths[0].name, paths[2].name]
+    for p in paths:  # rerun: the same tables as the first time (a trial depends only on its spec)
+        assert pq.read_table(p).equals(good[p.name]), p.name
+    sums = json.loads((tmp_path / "manifest.json").read_text())["checksums"]
+    assert sums == {f"trials/{p.name}": sweeps.store.sha256_file(p) for p in paths}
+
+
+def test_a_directory_from_before_checksums_is_adopted_with_a_warning(tmp_path, capsys):
+    specs = _tiny((1,))
+    paths, _ = sweeps.run(specs, tmp_path, workers=1, progress=False)
+    mtime = paths[0].stat().st_mtime_ns
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    del manifest["checksums"]
+    (tmp_path / "manifest.json").write_text(json.dumps(manifest))
+    capsys.readouterr()
+    assert sweeps.run(specs, tmp_path, workers=1, progress=False)[0] == paths  # done: nothing runs
+    assert "1 trial files in" in capsys.readouterr().err and paths[0].stat().st_mtime_ns == mtime
+    assert json.loads((tmp_path / "manifest.json").read_text())["checksums"] == {
+        f"trials/{paths[0].name}": sweeps.store.sha256_file(paths[0])}
+
+
+GRID = """
+experiment = "grid"
+trials = 1
+seed = 1
+robot = "two-wheeler"
+minutes = 0.1
+T = 1.5
+
+[grid]
+alpha = [0.1, 0.2]
+"""
+
+
+def test_a_changed_grid_is_refused_and_replace_moves_the_old_trials_aside(tmp_path):
+    import ussr.results
+
+    out = tmp_path / "out"
+    old = sweeps.parse_sweep(GRID)
+    sweeps.run(old.trial_specs(), out, workers=1, progress=False, sweep=old.as_dict())
+    first = {p.name: p.stat().st_mtime_ns for p in (out / "trials").glob("*.parquet")}
+    (tmp_path / "new.toml").write_text(GRID.replace("[0.1, 0.2]", "[0.1, 0.3]"))
+    r = run_cli("sweep", str(tmp_path / "new.toml"), "--out", str(out), "--no-progress")
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert "1 trials of other settings that would mix with this run's: grid alpha [0.1, 0.2] -> [0.1, 0.3]" in r.stderr
+    assert "two-wheeler-accelerated-s1-alpha0.2.parquet: not a trial of this run (alpha = 0.2" in r.stderr
+    assert "Use another --out directory, or --replace" in r.stderr
+    assert {p.name: p.stat().st_mtime_ns for p in (out / "trials").glob("*.parquet")} == first  # untouched
+    new = sweeps.parse_sweep(GRID.replace("[0.1, 0.2]", "[0.1, 0.3]"))
+    paths, _ = sweeps.run(new.trial_specs(), out, workers=1, progress=False, sweep=new.as_dict(), replace=True)
+    assert sorted(p.name for p in (out / "trials").glob("*.parquet")) == sorted(p.name for p in paths)
+    kept = "two-wheeler-accelerated-s1-alpha0.1.parquet"
+    assert (out / "trials" / kept).stat().st_mtime_ns == first[kept]  # a trial of both grids is kept
+    aside = list(out.glob("replaced-*/trials/*.parquet"))
+    assert [p.name for p in aside] == ["two-wheeler-accelerated-s1-alpha0.2.parquet"]
+    assert json.loads((aside[0].parents[1] / "manifest.json").read_text())["sweep"]["grid"] == {"alpha": [0.1, 0.2]}
+    assert set(ussr.results.load(out).column("alpha").to_pylist()) == {0.1, 0.3}  # never mixed
+
+
+def test_an_experiment_rerun_with_other_settings_is_refused(tmp_path):
+    out = str(tmp_path / "exp")
+    args = ("experiment", "two-wheeler", "--trials", "1", "--minutes", "0.25", "--workers", "1", "--out", out,
+            "--no-progress")
+    r = run_cli(*args)
+    assert r.returncode == 0, r.stderr
+    r = run_cli(*args, "--seed", "7")  # other seeds: the old trials would stay beside the new ones
+    assert r.returncode == 2 and "trials of other settings" in r.stderr and "(seed = 1" in r.stderr, r.stderr
+    r = run_cli(*args[:5], "0.3", *args[6:])  # the same keys, made with another minutes
+    assert r.returncode == 2 and "was made with minutes = 0.25, this run asks for 0.3" in r.stderr, r.stderr

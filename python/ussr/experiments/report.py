@@ -15,7 +15,11 @@ import pyarrow.parquet as pq
 
 
 def load_trial(path: Path):
-    """A trial's table as a dict of numpy columns, plus its spec (from the Parquet metadata)."""
+    """A trial's table as a dict of numpy columns, plus its spec (from the Parquet metadata); a
+    ResultsError if the file does not match the checksum its store's manifest has for it."""
+    from ..sweeps.store import trial_checksums, verify_trial_file
+
+    verify_trial_file(path, *trial_checksums(path))
     table = pq.read_table(path)
     meta = {k.decode()[5:]: json.loads(v.decode()) for k, v in (table.schema.metadata or {}).items()
             if k.decode().startswith("ussr.")}

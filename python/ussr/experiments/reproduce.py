@@ -37,9 +37,10 @@ SECTIONS = (
 def run_experiment(name: str, out: Path, *, quick: bool = False, trials: Optional[int] = None,
                    minutes: Optional[float] = None, seed: int = 1, world_preset: str = "",
                    workers: Optional[int] = None, scheduler: Optional[str] = None, retries: Optional[int] = None,
-                   progress: bool = True, record: bool = False, command: str = "") -> dict:
+                   progress: bool = True, record: bool = False, command: str = "", replace: bool = False) -> dict:
     """Run (or resume) one experiment into `out` and analyse it: its summary, trial counts,
-    simulated hours and wall time."""
+    simulated hours and wall time. Trials of other settings in `out` are refused, or with `replace`
+    moved aside."""
     from . import EXPERIMENTS, run_trials
 
     if name not in EXPERIMENTS:
@@ -55,7 +56,7 @@ def run_experiment(name: str, out: Path, *, quick: bool = False, trials: Optiona
         specs = [dataclasses.replace(s, world_preset=world_preset) for s in specs]
     t0 = time.perf_counter()
     paths = run_trials(specs, out, workers=workers, progress=progress, scheduler=scheduler, retries=retries,
-                       record=record)
+                       record=record, replace=replace)
     summary = exp.analyse(out, paths, minutes, command)
     return {"experiment": exp.NAME, "out": str(out), "trials": len(paths), "planned": len(specs),
             "simulated_hours": sum(s.minutes for s in specs) / 60.0, "wall_s": time.perf_counter() - t0,

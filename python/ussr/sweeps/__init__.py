@@ -16,17 +16,20 @@ from typing import Callable, Iterable, Optional
 from ..experiments.trial import TrialSpec
 from .backend import RETRIES, Backend, run_specs
 from .spec import Sweep, load_sweep, parse_sweep
-from .store import ResultStore
+from .store import ResultsError, ResultStore
 
-__all__ = ["RETRIES", "Backend", "ResultStore", "Sweep", "load_sweep", "parse_sweep", "run", "summarise"]
+__all__ = ["RETRIES", "Backend", "ResultsError", "ResultStore", "Sweep", "load_sweep", "parse_sweep", "run", "summarise"]
 
 
 def run(specs: Iterable[TrialSpec], out: Path, *, scheduler: Optional[str] = None, workers: Optional[int] = None,
         retries: int = RETRIES, progress: bool = True, sweep: Optional[dict] = None, record: bool = False,
-        on_done: Optional[Callable[[TrialSpec, Path], None]] = None) -> tuple[list[Path], dict[str, str]]:
+        on_done: Optional[Callable[[TrialSpec, Path], None]] = None,
+        replace: bool = False) -> tuple[list[Path], dict[str, str]]:
     """Run every spec not yet in the store at `out`; returns the paths of all finished trials (in
     spec order) and {key: reason} of the failed ones. With `record`, each trial is also recorded
-    into out/recordings/KEY.rec (docs/recording.md). The manifest is written even on Ctrl-C."""
+    into out/recordings/KEY.rec (docs/recording.md). The manifest is written even on Ctrl-C.
+    Trials of other settings already in `out` are refused (ResultsError), or with `replace` moved
+    aside into out/replaced-DATE/."""
     if workers is not None and workers < 1:
         raise ValueError(f"--workers must be >= 1, got {workers}")
     if workers is not None and scheduler:
@@ -35,8 +38,13 @@ def run(specs: Iterable[TrialSpec], out: Path, *, scheduler: Optional[str] = Non
         raise ValueError(f"--retries must be >= 0, got {retries}")
     specs = list(specs)
     store = ResultStore(out)
+    store.check_stale(specs, sweep, replace)
     failed: dict[str, str] = {}
     todo = [s for s in specs if not store.is_done(s)]
+    if store.adopted:
+        print(f"ussr: warning: {store.adopted} trial files in {store.trials} were written before checksums "
+              f"were stored; they were read whole and are taken as they are, with checksums from now on",
+              file=sys.stderr)
     try:
         if todo:
             with Backend(scheduler, workers=min(workers or os.cpu_count() or 1, len(todo))) as b:
