@@ -125,3 +125,34 @@ def test_the_replay_page_of_hostile_module_names_starts_in_a_browser(tmp_path):
         b.open_viewer(page)  # raises if the viewer did not start
         names = b.evaluate("JSON.parse(document.getElementById('ussr-data').textContent).modules.map(m => m.name)")
         assert names == HOSTILE_NAMES and b.errors == []
+
+
+# found by fuzz/ (the description and legacy harnesses): bytes that are not UTF-8 reached Python in
+# an error message or a module's strings, and pybind11's UTF-8 decoding raised UnicodeDecodeError
+NOT_UTF8 = {
+    "ours": (b'<ussr>\n<robot>\n<module name="a" type="ATRON rubber\xb1\x96" cell="0 0 0"/>\n</robot>\n</ussr>', 3),
+    "name": (b'<ussr>\n<robot>\n<module name="\xff" cell="0 0 0"/>\n</robot>\n</ussr>', 3),
+    "legacy": (b'<MODULES>\n<MODULE>\n<ID>0</ID>\n<TYPE>ATRON</TYPE>\n<NAME>a\xd2</NAME>\n</MODULE>\n</MODULES>', 5),
+    "surrogate": (b'<ussr>\n<robot>\n<module name="\xed\xa0\x80" cell="0 0 0"/>\n</robot>\n</ussr>', 3),
+}
+
+
+@pytest.mark.parametrize("case", sorted(NOT_UTF8))
+def test_text_that_is_not_utf8_is_a_description_error_with_its_line(tmp_path, case):
+    import ussr
+    from ussr.errors import DescriptionError
+
+    data, line = NOT_UTF8[case]
+    (tmp_path / "bad.xml").write_bytes(data)
+    with pytest.raises(DescriptionError, match=f"bad.xml:{line}: text that is not valid UTF-8"):
+        ussr._core.load_description(str(tmp_path / "bad.xml"))
+    r = run_cli("run", "bad.xml", "--duration", "0.1", cwd=tmp_path)
+    assert r.returncode == 2 and len(r.stderr.splitlines()) == 1 and "Traceback" not in r.stderr, r.stderr
+
+
+def test_a_latin1_file_that_says_so_still_loads(tmp_path):
+    import ussr
+
+    (tmp_path / "l1.xml").write_bytes(b'<?xml version="1.0" encoding="ISO-8859-1"?>\n'
+                                      b'<ussr><robot><module name="caf\xe9" cell="0 0 0"/></robot></ussr>')
+    assert [m.name for m in ussr._core.load_description(str(tmp_path / "l1.xml")).modules] == ["caf\u00e9"]

@@ -70,10 +70,58 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
+namespace {
+
+// Length of the valid UTF-8 sequence at s[i], or 0 (overlong forms, surrogates and code points
+// past U+10FFFF are invalid too).
+size_t utf8_length(const unsigned char* s, size_t i, size_t n) {
+  unsigned char c = s[i];
+  if (c < 0x80) return 1;
+  size_t len = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+  if (len == 0 || i + len > n) return 0;
+  for (size_t k = 1; k < len; ++k)
+    if ((s[i + k] & 0xC0) != 0x80) return 0;
+  if (c == 0xE0 && s[i + 1] < 0xA0) return 0;   // overlong
+  if (c == 0xED && s[i + 1] >= 0xA0) return 0;  // surrogate
+  if (c == 0xF0 && s[i + 1] < 0x90) return 0;   // overlong
+  if (c == 0xF4 && s[i + 1] >= 0x90) return 0;  // past U+10FFFF
+  return len;
+}
+
+bool valid_utf8(const char* text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text);
+  size_t n = std::char_traits<char>::length(text);
+  for (size_t i = 0; i < n;) {
+    size_t len = utf8_length(s, i, n);
+    if (len == 0) return false;
+    i += len;
+  }
+  return true;
+}
+
+// Every name and value of the document must be UTF-8: they become Python strings (module names,
+// types, labels, controller arguments) and parts of error messages. pugixml has converted a file
+// that declares another encoding (e.g. ISO-8859-1) already; raw bytes pass through unchecked.
+struct Utf8Check : pugi::xml_tree_walker {  // traverse() walks the tree without recursion
+  pugi::xml_node bad;
+  bool for_each(pugi::xml_node& n) override {
+    bool ok = valid_utf8(n.name()) && valid_utf8(n.value());
+    for (pugi::xml_attribute a : n.attributes()) ok = ok && valid_utf8(a.name()) && valid_utf8(a.value());
+    if (!ok) bad = n;
+    return ok;
+  }
+};
+
+}  // namespace
+
 pugi::xml_document parse_xml(const XmlSource& src) {
   pugi::xml_document doc;
   pugi::xml_parse_result r = doc.load_buffer(src.text->data(), src.text->size(), pugi::parse_default | pugi::parse_ws_pcdata_single);
   if (!r) throw DescriptionError(src.name, src.line_of(r.offset), cat("not well-formed XML: ", r.description()));
+  Utf8Check check;
+  if (!doc.traverse(check))
+    src.fail(check.bad, "text that is not valid UTF-8 (a file in another encoding must declare it, e.g. "
+                        "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>)");
   return doc;
 }
 
