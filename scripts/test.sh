@@ -9,4 +9,9 @@ cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DUSSR_BUILD_TESTS=O
 cmake --build build/cpp
 ctest --test-dir build/cpp --output-on-failure
 
+# fuzz the file readers for 10 s each from fresh corpora (docs/reliability.md, "Fuzzing"): any crash,
+# unexpected exception or hang fails the run
+rm -rf build/fuzz-ci
+.venv/bin/python -m fuzz.run --seconds 10 --out build/fuzz-ci
+
 .venv/bin/python -m pytest "$@"

@@ -1,0 +1,144 @@
+# SPDX-License-Identifier: MIT
+"""Run the fuzz harnesses (fuzz/harness.py), one after another, each in its own process:
+
+    python -m fuzz.run --seconds 12                  # every harness for 12 s (CI: scripts/test.sh)
+    python -m fuzz.run --runs 1000000 recording      # one harness for a million inputs
+
+Each harness starts from seeds made here (the bundled robots, the legacy test files, the parameter
+files, a small recording of a run) plus the corpus it grew before (OUT/NAME/corpus), with a
+dictionary of the tokens the readers know. Exit status 1 if any harness found something (a crash,
+an exception other than ussr's errors, an input slower than --timeout, memory over --rss-mb): the
+input is in OUT/NAME/ as crash-*, timeout-* or oom-*; replay it with
+``python -m fuzz.harness NAME OUT/NAME/crash-...``. One JSON line per harness (inputs, seconds,
+findings) is printed and appended to --report if given.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+HARNESSES = ("description", "legacy", "parameters", "recording")
+
+
+def _seeds(name: str, folder: Path) -> None:
+    """Write the harness's seed inputs into `folder`."""
+    if name == "description":
+        files = sorted((ROOT / "python" / "ussr" / "robots").glob("*.xml"))
+        files += [ROOT / "tests" / "data" / f for f in ("quadruped_behaviour.xml", "mtran_behaviour.xml")]
+    elif name == "legacy":
+        files = sorted((ROOT / "tests" / "data").glob("legacy_*.xml"))
+    elif name == "parameters":
+        files = sorted((ROOT / "calibration" / "parameters").glob("*.toml"))
+    else:
+        return _recording_seeds(folder)
+    for f in files:
+        shutil.copy(f, folder / f.name)
+
+
+def _recording_seeds(folder: Path) -> None:
+    """Small recordings of test runs, as files (first byte odd) and as members (even)."""
+    import zipfile
+
+    import ussr
+    from fuzz.members import MEMBERS, SEPARATOR
+
+    with tempfile.TemporaryDirectory() as tmp:
+        runs = {"snake": dict(controllers=False, seconds=0.2),
+                "two-wheeler": dict(controllers=True, seconds=1.2)}  # with packets, logs and a connection
+        for robot, o in runs.items():
+            path = Path(tmp) / f"{robot}.rec"
+            with ussr.Simulation(robot, seed=1, controllers=o["controllers"], record=path) as sim:
+                sim.run(o["seconds"])
+            data = path.read_bytes()
+            (folder / f"{robot}-file").write_bytes(b"\x01" + data)
+            with zipfile.ZipFile(path) as z:
+                (folder / f"{robot}-members").write_bytes(b"\x00" + SEPARATOR.join(z.read(m) for m in MEMBERS))
+
+
+def _dictionary(name: str, path: Path) -> None:
+    """The string literals of the reader's source (element, attribute, key and field names)."""
+    if name == "recording":
+        sources = [ROOT / "python" / "ussr" / "recording.py"]
+        extra = ['"{"', '"}"', '"["', '"]"', '":"', '"\\x93NUMPY"', '"descr"', '"shape"', '"fortran_order"',
+                 '"<f4"', '"<f8"', '"<i2"', '"<i4"', '"PK\\x03\\x04"', '"PK\\x01\\x02"', '"PK\\x05\\x06"']
+    else:
+        sources = [ROOT / "cpp" / "ussr" / "src" / f for f in ("description.cpp", "legacy.cpp", "parameters.cpp",
+                                                              "xml_util.cpp", "module_types.cpp")]
+        extra = (['"<"', '"</"', '"/>"', '">"', '"=\\""', '"<!--"', '"-->"', '"<![CDATA["', '"&amp;"',
+                  '"input.xml"', '"legacy_snake.xml"', '"p.toml"'] if name != "parameters" else
+                 ['"["', '"]"', '" = "', '"[["', '"]]"', '"\\"\\"\\""', '"inf"', '"nan"', '"1e308"'])
+    words = set()
+    for src in sources:
+        words |= set(re.findall(r'"([A-Za-z_][A-Za-z0-9_.-]{1,40})"', src.read_text(encoding="utf-8")))
+    path.write_text("\n".join([*(f'"{w}"' for w in sorted(words)), *extra]) + "\n")
+
+
+def run_one(name: str, out: Path, seconds: float | None, runs: int | None, timeout: float, rss_mb: int) -> dict:
+    work = out / name
+    corpus, seeds = work / "corpus", work / "seeds"
+    shutil.rmtree(seeds, ignore_errors=True)
+    for d in (corpus, seeds):
+        d.mkdir(parents=True, exist_ok=True)
+    _seeds(name, seeds)
+    _dictionary(name, work / "tokens.dict")
+    before = {p.name for p in work.iterdir()}
+    limit = [f"-max_total_time={int(seconds)}"] if seconds else []
+    limit += [f"-runs={runs}"] if runs else []
+    cmd = [sys.executable, "-m", "fuzz.harness", name, *limit, f"-timeout={int(timeout)}",
+           f"-rss_limit_mb={rss_mb}", "-print_final_stats=1", f"-dict={work / 'tokens.dict'}",
+           f"-artifact_prefix={work}/", str(corpus), str(seeds)]
+    t0 = time.monotonic()
+    # each input is written to a file here: tmpfs when there is one, so that costs microseconds
+    with tempfile.TemporaryDirectory(prefix="ussr-fuzz-", dir="/dev/shm" if Path("/dev/shm").is_dir() else None) as tmp:
+        p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace",
+                           env={**os.environ, "USSR_FUZZ_WORK": tmp})
+    wall = time.monotonic() - t0
+    (work / "last.log").write_text(p.stdout + p.stderr)
+    m = re.search(r"stat::number_of_executed_units: (\d+)", p.stderr)
+    found = sorted(q.name for q in work.iterdir() if q.name not in before
+                   and q.name.startswith(("crash-", "timeout-", "oom-", "leak-", "slow-unit-")))
+    result = {"harness": name, "inputs": int(m.group(1)) if m else None, "seconds": round(wall, 1),
+              "corpus": len(list(corpus.iterdir())), "exit": p.returncode, "findings": found,
+              "ok": p.returncode == 0 and not found}
+    if not result["ok"]:
+        tail = [line for line in p.stderr.splitlines() if line.strip()][-25:]
+        print(f"fuzz: {name}: FOUND SOMETHING (exit {p.returncode}); log in {work / 'last.log'}:\n  "
+              + "\n  ".join(tail), file=sys.stderr)
+    return result
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m fuzz.run", description=__doc__.split("\n\n")[0])
+    ap.add_argument("harness", nargs="*", choices=[[], *HARNESSES], help="harnesses to run (default: all)")
+    ap.add_argument("--seconds", type=float, default=None, help="wall seconds per harness")
+    ap.add_argument("--runs", type=int, default=None, help="inputs per harness")
+    ap.add_argument("--timeout", type=float, default=10, help="seconds one input may take (default 10)")
+    ap.add_argument("--rss-mb", type=int, default=2048, help="memory limit of a harness process (default 2048)")
+    ap.add_argument("--out", type=Path, default=ROOT / "build" / "fuzz", help="corpora and findings (build/fuzz)")
+    ap.add_argument("--report", type=Path, default=None, help="append one JSON line per harness here")
+    a = ap.parse_args(argv)
+    if not a.seconds and not a.runs:
+        ap.error("say how long: --seconds N and/or --runs N")
+    ok = True
+    for name in a.harness or HARNESSES:
+        r = run_one(name, a.out, a.seconds, a.runs, a.timeout, a.rss_mb)
+        print(json.dumps(r), flush=True)
+        if a.report:
+            with open(a.report, "a") as f:
+                f.write(json.dumps(r) + "\n")
+        ok &= r["ok"]
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
