@@ -91,7 +91,7 @@ def run_one(name: str, out: Path, seconds: float | None, runs: int | None, timeo
         d.mkdir(parents=True, exist_ok=True)
     _seeds(name, seeds)
     _dictionary(name, work / "tokens.dict")
-    before = {p.name for p in work.iterdir()}
+    before = {q.name for q in work.iterdir()}
     limit = [f"-max_total_time={int(seconds)}"] if seconds else []
     limit += [f"-runs={runs}"] if runs else []
     cmd = [sys.executable, "-m", "fuzz.harness", name, *limit, f"-timeout={int(timeout)}",
@@ -99,19 +99,20 @@ def run_one(name: str, out: Path, seconds: float | None, runs: int | None, timeo
            f"-artifact_prefix={work}/", str(corpus), str(seeds)]
     t0 = time.monotonic()
     # each input is written to a file here: tmpfs when there is one, so that costs microseconds
-    with tempfile.TemporaryDirectory(prefix="ussr-fuzz-", dir="/dev/shm" if Path("/dev/shm").is_dir() else None) as tmp:
-        p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, errors="replace",
-                           env={**os.environ, "USSR_FUZZ_WORK": tmp})
+    log = work / "last.log"  # libFuzzer's progress, as it runs
+    with tempfile.TemporaryDirectory(prefix="ussr-fuzz-", dir="/dev/shm" if Path("/dev/shm").is_dir() else None) as tmp, \
+            open(log, "w") as f:
+        p = subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT, env={**os.environ, "USSR_FUZZ_WORK": tmp})
     wall = time.monotonic() - t0
-    (work / "last.log").write_text(p.stdout + p.stderr)
-    m = re.search(r"stat::number_of_executed_units: (\d+)", p.stderr)
+    output = log.read_text(errors="replace")
+    m = re.search(r"stat::number_of_executed_units: (\d+)", output)
     found = sorted(q.name for q in work.iterdir() if q.name not in before
                    and q.name.startswith(("crash-", "timeout-", "oom-", "leak-", "slow-unit-")))
     result = {"harness": name, "inputs": int(m.group(1)) if m else None, "seconds": round(wall, 1),
               "corpus": len(list(corpus.iterdir())), "exit": p.returncode, "findings": found,
               "ok": p.returncode == 0 and not found}
     if not result["ok"]:
-        tail = [line for line in p.stderr.splitlines() if line.strip()][-25:]
+        tail = [line for line in output.splitlines() if line.strip()][-25:]
         print(f"fuzz: {name}: FOUND SOMETHING (exit {p.returncode}); log in {work / 'last.log'}:\n  "
               + "\n  ".join(tail), file=sys.stderr)
     return result
