@@ -53,7 +53,8 @@ def read_manifest(out: Path) -> dict:
     try:
         m = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError) as e:
-        raise ResultsError(f"{path}: not a readable manifest ({e})") from None
+        raise ResultsError(f"{path}: not a readable manifest ({e}); it holds the trials' checksums: restore it, "
+                           f"or move it away to use the trials unchecked") from None
     if not isinstance(m, dict) or not isinstance(m.get("checksums", {}), dict):
         raise ResultsError(f"{path}: not a ussr results manifest (expected an object with a 'checksums' object)")
     return m
@@ -75,10 +76,22 @@ def verify_trial_file(path: Path, out: Path, checksums: Optional[dict]) -> None:
                            f"when it was written; rerun the sweep or experiment into the same --out to redo it")
 
 
+_manifests: dict = {}  # manifest path -> ((mtime, size), checksums): a report reads many trials of one
+
+
 def trial_checksums(trial: Path) -> tuple[Path, Optional[dict]]:
     """(OUT, the manifest's checksums or None) for a trial file at OUT/trials/KEY.parquet."""
     out = Path(trial).parent.parent if Path(trial).parent.name == "trials" else Path(trial).parent
-    return out, read_manifest(out).get("checksums")
+    path = out / "manifest.json"
+    try:
+        st = path.stat()
+        stamp = (st.st_mtime_ns, st.st_size)
+    except OSError:
+        return out, None
+    cached = _manifests.get(path)
+    if cached is None or cached[0] != stamp:
+        cached = _manifests[path] = (stamp, read_manifest(out).get("checksums"))
+    return out, cached[1]
 
 
 def spec_metadata(spec: TrialSpec) -> dict[str, str]:
