@@ -83,7 +83,14 @@ def _dictionary(name: str, path: Path) -> None:
     path.write_text("\n".join([*(f'"{w}"' for w in sorted(words)), *extra]) + "\n")
 
 
-def run_one(name: str, out: Path, seconds: float | None, runs: int | None, timeout: float, rss_mb: int) -> dict:
+def _native_env(pkg: Path) -> dict:
+    """The harness's environment for a core built by fuzz/native.sh: that package first, and its
+    libFuzzer preloaded, so the core's coverage counters find their callbacks when it loads."""
+    return {"PYTHONPATH": str(pkg.resolve()), "LD_PRELOAD": str((pkg / "libfuzzer.so").resolve())}
+
+
+def run_one(name: str, out: Path, seconds: float | None, runs: int | None, timeout: float, rss_mb: int,
+            native: Path | None = None) -> dict:
     work = out / name
     corpus, seeds = work / "corpus", work / "seeds"
     shutil.rmtree(seeds, ignore_errors=True)
@@ -102,13 +109,14 @@ def run_one(name: str, out: Path, seconds: float | None, runs: int | None, timeo
     log = work / "last.log"  # libFuzzer's progress, as it runs
     with tempfile.TemporaryDirectory(prefix="ussr-fuzz-", dir="/dev/shm" if Path("/dev/shm").is_dir() else None) as tmp, \
             open(log, "w") as f:
-        p = subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT, env={**os.environ, "USSR_FUZZ_WORK": tmp})
+        env = {**os.environ, "USSR_FUZZ_WORK": tmp, **(_native_env(native) if native else {})}
+        p = subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT, env=env)
     wall = time.monotonic() - t0
     output = log.read_text(errors="replace")
     m = re.search(r"stat::number_of_executed_units: (\d+)", output)
     found = sorted(q.name for q in work.iterdir() if q.name not in before
                    and q.name.startswith(("crash-", "timeout-", "oom-", "leak-", "slow-unit-")))
-    result = {"harness": name, "inputs": int(m.group(1)) if m else None, "seconds": round(wall, 1),
+    result = {"harness": name, "native": bool(native), "inputs": int(m.group(1)) if m else None, "seconds": round(wall, 1),
               "corpus": len(list(corpus.iterdir())), "exit": p.returncode, "findings": found,
               "ok": p.returncode == 0 and not found}
     if not result["ok"]:
@@ -127,12 +135,14 @@ def main(argv=None) -> int:
     ap.add_argument("--rss-mb", type=int, default=2048, help="memory limit of a harness process (default 2048)")
     ap.add_argument("--out", type=Path, default=ROOT / "build" / "fuzz", help="corpora and findings (build/fuzz)")
     ap.add_argument("--report", type=Path, default=None, help="append one JSON line per harness here")
+    ap.add_argument("--native", type=Path, default=None, metavar="PKG",
+                    help="fuzz the core built with coverage counters by fuzz/native.sh (build/fuzz-clang/pkg)")
     a = ap.parse_args(argv)
     if not a.seconds and not a.runs:
         ap.error("say how long: --seconds N and/or --runs N")
     ok = True
     for name in a.harness or HARNESSES:
-        r = run_one(name, a.out, a.seconds, a.runs, a.timeout, a.rss_mb)
+        r = run_one(name, a.out, a.seconds, a.runs, a.timeout, a.rss_mb, a.native)
         print(json.dumps(r), flush=True)
         if a.report:
             with open(a.report, "a") as f:
