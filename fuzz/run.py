@@ -114,10 +114,13 @@ def run_one(name: str, out: Path, seconds: float | None, runs: int | None, timeo
     wall = time.monotonic() - t0
     output = log.read_text(errors="replace")
     m = re.search(r"stat::number_of_executed_units: (\d+)", output)
-    found = sorted(q.name for q in work.iterdir() if q.name not in before
-                   and q.name.startswith(("crash-", "timeout-", "oom-", "leak-", "slow-unit-")))
+    new = sorted(q.name for q in work.iterdir() if q.name not in before)
+    found = [n for n in new if n.startswith(("crash-", "timeout-", "oom-", "leak-"))]
+    # an input that took over -report_slow_units but less than -timeout: kept for a look, not a failure
+    # (on a shared machine a niced harness can be stalled for seconds; replay it to see)
+    slow = [n for n in new if n.startswith("slow-unit-")]
     result = {"harness": name, "native": bool(native), "inputs": int(m.group(1)) if m else None, "seconds": round(wall, 1),
-              "corpus": len(list(corpus.iterdir())), "exit": p.returncode, "findings": found,
+              "corpus": len(list(corpus.iterdir())), "exit": p.returncode, "findings": found, "slow": slow,
               "ok": p.returncode == 0 and not found}
     if not result["ok"]:
         tail = [line for line in output.splitlines() if line.strip()][-25:]
