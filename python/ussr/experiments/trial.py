@@ -240,10 +240,10 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
         cols["joint"].append(int(m["joint"] or 0))
         cols["action"].append(int(m["action"]))
         cols["q"].append([float(x) for x in m["q"].split(",")])
-        cols["tilt"].append(math.nan)
+        cols["tilt"].append(None)  # null, not NaN: tables with NaN never compare equal
     # the reward trace itself, one row per iteration with module -1, so disabled-only robots keep it
     for k, (t, r) in rewards.items():
-        for c, v in zip(cols, (k, t, r, -1, "", "", 0, 0, -1, [], tilts.get(k, math.nan))):
+        for c, v in zip(cols, (k, t, r, -1, "", "", 0, 0, -1, [], tilts.get(k))):
             cols[c].append(v)
     table = pa.table({
         "iteration": pa.array(cols["iteration"], pa.int32()),
