@@ -14,4 +14,8 @@ ctest --test-dir build/cpp --output-on-failure
 rm -rf build/fuzz-ci
 .venv/bin/python -m fuzz.run --seconds 10 --out build/fuzz-ci
 
+# every experiment of the paper in its quick form, into one fresh results tree with its index (issue 17)
+rm -rf build/reproduce-quick
+.venv/bin/ussr reproduce --quick --no-progress --out build/reproduce-quick
+
 .venv/bin/python -m pytest "$@"
