@@ -267,7 +267,7 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     r = run_experiment(args.name, out, quick=args.quick, trials=args.trials, minutes=args.minutes, seed=args.seed,
                        world_preset=args.world_preset, workers=args.workers, scheduler=args.scheduler,
                        retries=args.retries, progress=not args.no_progress, record=args.record_trials,
-                       command="ussr " + " ".join(args.argv), replace=args.replace)
+                       command="ussr " + " ".join(args.argv), replace=args.replace, analyse_only=args.analyse_only)
     print(json.dumps(json_safe({k: r[k] for k in ("experiment", "out", "trials", "summary")}), allow_nan=False))
     return 0 if r["trials"] == r["planned"] else 1
 
@@ -368,6 +368,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p_exp.add_argument("--world-preset", default="", metavar="NAME",
                        help="run every trial with this world preset (e.g. ussr-ase: USSR's settings of the paper's runs)")
     _add_backend_arguments(p_exp)
+    p_exp.add_argument("--analyse-only", action="store_true",
+                   help="run nothing: analyse the trials already in OUT (a partial run's results)")
     p_exp.set_defaults(fn=_cmd_experiment)
     p_rep = sub.add_parser("reproduce", help="run every experiment of the paper into one results tree with an index")
     p_rep.add_argument("--out", default=None, help="results directory (default: results/reproduce)")

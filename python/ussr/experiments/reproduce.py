@@ -37,10 +37,11 @@ SECTIONS = (
 def run_experiment(name: str, out: Path, *, quick: bool = False, trials: Optional[int] = None,
                    minutes: Optional[float] = None, seed: int = 1, world_preset: str = "",
                    workers: Optional[int] = None, scheduler: Optional[str] = None, retries: Optional[int] = None,
-                   progress: bool = True, record: bool = False, command: str = "", replace: bool = False) -> dict:
+                   progress: bool = True, record: bool = False, command: str = "", replace: bool = False,
+                   analyse_only: bool = False) -> dict:
     """Run (or resume) one experiment into `out` and analyse it: its summary, trial counts,
     simulated hours and wall time. Trials of other settings in `out` are refused, or with `replace`
-    moved aside."""
+    moved aside. `analyse_only`: run nothing, analyse the trials already there (a partial run)."""
     from . import EXPERIMENTS, run_trials
 
     if name not in EXPERIMENTS:
@@ -55,8 +56,17 @@ def run_experiment(name: str, out: Path, *, quick: bool = False, trials: Optiona
     if world_preset:
         specs = [dataclasses.replace(s, world_preset=world_preset) for s in specs]
     t0 = time.perf_counter()
-    paths = run_trials(specs, out, workers=workers, progress=progress, scheduler=scheduler, retries=retries,
-                       record=record, replace=replace)
+    if analyse_only:
+        from ..sweeps.store import ResultStore
+
+        store = ResultStore(out)
+        store.check_stale(specs)
+        paths = [store.path(s) for s in specs if store.is_done(s)]
+        if not paths:
+            raise ValueError(f"{out}: no finished trials of '{name}' to analyse")
+    else:
+        paths = run_trials(specs, out, workers=workers, progress=progress, scheduler=scheduler, retries=retries,
+                           record=record, replace=replace)
     summary = exp.analyse(out, paths, minutes, command)
     return {"experiment": exp.NAME, "out": str(out), "trials": len(paths), "planned": len(specs),
             "simulated_hours": sum(s.minutes for s in specs) / 60.0, "wall_s": time.perf_counter() - t0,
