@@ -5,6 +5,8 @@ A module's ``controller`` attribute names one of:
 
 - a bundled controller by name (``car``, ``walker``, ``snake``, ...), installed in ``bin/`` here;
 - a path to an executable built against the SDK;
+- a path to a ``.py`` file: a Python controller (``ussr.controller``), run by the interpreter that runs
+  the simulator (``sys.executable``), so ``ussr.controller`` is importable;
 - a path to a ``.c`` file, compiled with the host C compiler against the installed SDK and cached
   under ``$XDG_CACHE_HOME/ussr/controllers`` (``~/.cache`` by default), keyed by the source, the SDK
   and the compiler, so an edit recompiles and nothing else does;
@@ -20,6 +22,7 @@ import hashlib
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 from typing import Optional
@@ -33,7 +36,7 @@ SDK_DIR = PACKAGE_DIR.parent / "sdk"
 HOST_CFLAGS = ("-std=c99", "-O2", "-Wall", "-Wextra")
 
 __all__ = ["BIN_DIR", "SDK_DIR", "bundled_controllers", "compile_controller", "controller_command",
-           "resolve_controller"]
+           "python_controller", "resolve_controller"]
 
 
 def bundled_controllers() -> dict[str, Path]:
@@ -90,10 +93,25 @@ def compile_controller(source: Path, cache: Optional[Path] = None) -> Path:
     return exe
 
 
+def python_controller(path: Path) -> Path:
+    """Check a Python controller's file: it must exist and compile (a syntax error shows here, before the run)."""
+    if not path.is_file():
+        raise ControllerError(f"Python controller {path}: no such file")
+    try:
+        source = path.read_bytes()
+        compile(source, str(path), "exec", dont_inherit=True)
+    except SyntaxError as e:
+        where = f"{e.filename}:{e.lineno}" if e.lineno else str(path)
+        raise ControllerError(f"Python controller {where}: {type(e).__name__}: {e.msg}") from None
+    except (OSError, ValueError) as e:
+        raise ControllerError(f"Python controller {path}: cannot read it: {e}") from None
+    return path.resolve()
+
+
 def resolve_controller(program: str, base_dir: str | os.PathLike = ".") -> Path:
-    """Turn a description's controller program (bundled name, executable or .c path) into an executable."""
+    """Turn a description's controller program (bundled name, executable, .c or .py path) into its file."""
     bundled = bundled_controllers()
-    looks_like_path = "/" in program or program.endswith(".c") or program not in bundled
+    looks_like_path = "/" in program or program.endswith((".c", ".py")) or program not in bundled
     if not looks_like_path:
         return bundled[program]
     path = Path(program)
@@ -101,20 +119,27 @@ def resolve_controller(program: str, base_dir: str | os.PathLike = ".") -> Path:
         path = Path(base_dir) / path
     if program.endswith(".c"):
         return compile_controller(path)
+    if program.endswith(".py"):
+        return python_controller(path)
     if path.is_file():
         if not os.access(path, os.X_OK):
             raise ControllerError(f"controller {path} is not executable")
         return path.resolve()
     known = ", ".join(bundled) or "none installed"
     raise ControllerError(f"controller '{program}': not a bundled controller ({known}), "
-                          f"and no executable or .c file at {path}")
+                          f"and no executable, .c or .py file at {path}")
 
 
 def controller_command(program: str, base_dir: str | os.PathLike = ".", step: float = 0.005) -> list:
-    """The command line of a description's controller program: its executable, or for ``fil:...``
-    the firmware-in-the-loop bridge with the firmware (step: the physics step [s], its turn budget)."""
+    """The command line of a description's controller program: its executable; for a ``.py`` file this
+    interpreter and the file (its arguments come in WELCOME, as for every controller, not on the command
+    line); for ``fil:...`` the firmware-in-the-loop bridge with the firmware (step: the physics step [s],
+    its turn budget)."""
     if program.startswith("fil:"):
         from ..firmware.fil import fil_command  # cross-compiles: only when asked for
 
         return fil_command(program[4:], base_dir, step)
-    return [str(resolve_controller(program, base_dir))]
+    path = resolve_controller(program, base_dir)
+    if program.endswith(".py"):
+        return [sys.executable, str(path)]
+    return [str(path)]

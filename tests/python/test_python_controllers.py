@@ -1,0 +1,235 @@
+# SPDX-License-Identifier: MIT
+"""Module controllers in Python (ussr.controller): the same controller in C and in Python, on the same robot
+and seed, gives the same state hash; random numbers and arguments match the C SDK's; faults are clear."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import ussr
+from conftest import DATA, robot_xml
+from ussr.errors import ControllerError
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "docs" / "examples"
+CONTROLLERS = DATA / "controllers"
+
+
+@pytest.fixture(autouse=True)
+def _cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))  # the .c controllers compile on first use
+
+
+def two_wheeler(tmp_path: Path, program: str, name: str) -> str:
+    """The two-wheeler with each module's controller `program` (a bundled name or a path) and car arguments;
+    the wheels start after 0.5 s and every controller wakes every 10 ms (many turns)."""
+    modules = (f'<module name="driver" cell="0 0 0" controller="{program} speed=0 wake_ms=10"/>'
+               f'<module name="wl" type="ATRON rubberRing" cell="1 1 0" orientation="NS" '
+               f'controller="{program} speed=1 start_ms=500 wake_ms=10"/>'
+               f'<module name="wr" type="ATRON rubberRing" cell="1 -1 0" orientation="SN" '
+               f'controller="{program} speed=-0.75 start_ms=500 wake_ms=30"/>')
+    path = tmp_path / f"{name}.xml"
+    path.write_text(robot_xml(modules, world='ground="concrete"'))
+    return str(path)
+
+
+def run(scene: str, seconds: float, seed: int = 1):
+    with ussr.Simulation(scene, seed=seed) as sim:
+        sim.run(seconds)
+        logs = [(round(e.time, 3), e.module, e.text) for e in sim.logs]
+        faults = [e.text for e in sim.faults]
+        return sim.state_hash(), logs, faults, sim.modules[0].position
+
+
+def test_car_in_c_and_in_python_gives_the_same_state_hash(tmp_path):
+    c = run(two_wheeler(tmp_path, "car", "c"), 3.0)
+    py = run(two_wheeler(tmp_path, str(EXAMPLES / "car.py"), "py"), 3.0)
+    assert not c[2] and not py[2]
+    assert abs(c[3][0]) + abs(c[3][1]) > 0.02  # the car drove: the hash is of a run that did something
+    assert py[0] == c[0], f"state hash {py[0]:016x} (Python) != {c[0]:016x} (C)"
+
+
+def test_nudge_in_c_and_in_python_gives_the_same_state_hash_and_logs(tmp_path):
+    xml = (EXAMPLES / "nudge.xml").read_text()
+    scenes = {}
+    for lang, program in (("c", EXAMPLES / "nudge.c"), ("py", EXAMPLES / "nudge.py")):
+        path = tmp_path / f"nudge_{lang}.xml"
+        path.write_text(xml.replace('"nudge.c', f'"{program}'))
+        scenes[lang] = run(str(path), 7.0)
+    c, py = scenes["c"], scenes["py"]
+    assert not c[2] and not py[2]
+    # messages, wake() and wait_idle() at the same steps: the follower turned three times in both
+    assert py[1] == c[1]
+    assert [t for _, _, t in py[1] if "turned" in t] == [f"follower: turned to {d}" for d in (90, 180, 270)]
+    assert py[0] == c[0], f"state hash {py[0]:016x} (Python) != {c[0]:016x} (C)"
+
+
+def test_c_and_python_controllers_mix_in_one_run(tmp_path):
+    xml = (EXAMPLES / "nudge.xml").read_text()
+    path = tmp_path / "mixed.xml"
+    path.write_text(xml.replace('"nudge.c leader=1', f'"{EXAMPLES / "nudge.py"} leader=1')
+                       .replace('"nudge.c"', f'"{EXAMPLES / "nudge.c"}"'))
+    both_c = tmp_path / "c.xml"
+    both_c.write_text(xml.replace('"nudge.c', f'"{EXAMPLES / "nudge.c"}'))
+    assert run(str(path), 4.0)[:3] == run(str(both_c), 4.0)[:3]
+
+
+ARGS = "i=-42 big=99999999999 f=0.1 g=-1.5e-3 h=123456789.123 bad=1.2.3 fs=0.3,1e2,-7,x,9 flag mode=a mode=b"
+
+
+def test_random_numbers_args_and_time_match_the_c_sdk(tmp_path):
+    logs = {}
+    for lang in ("c", "py"):
+        path = tmp_path / f"probe_{lang}.xml"
+        program = CONTROLLERS / ("probe." + lang)
+        modules = "".join(f'<module name="m{i}" cell="{2 * i} 0 0" controller="{program} {ARGS}"/>'
+                          for i in range(2))
+        path.write_text(robot_xml(modules))
+        for seed in (1, 7):
+            h, log, faults, _ = run(str(path), 0.2, seed=seed)
+            assert not faults
+            logs[lang, seed] = log
+    assert logs["py", 1] == logs["c", 1]
+    assert logs["py", 7] == logs["c", 7]
+    texts = [t for _, m, t in logs["py", 1] if m == 0]
+    assert texts[:7] == ["id=0", "count=2", "m0", "family=1", "connectors=8", "joints=1", ARGS]
+    assert "i=-42" in texts and "big=-1" in texts and "has flag=1" in texts and "is mode=b=1" in texts
+    assert texts[-3:] == ["b", "t=40", "t=50"]  # delay(35) wakes at the first step at or after 35 ms
+    # the two modules and the two seeds draw different numbers
+    draws = lambda log, m: [t for _, mm, t in log if mm == m and t.startswith("u32=")]  # noqa: E731
+    assert draws(logs["py", 1], 0) != draws(logs["py", 1], 1) != draws(logs["py", 7], 1)
+
+
+# ---- faults ------------------------------------------------------------------------------------------
+
+
+def faulty(tmp_path: Path, body: str, name: str = "bad.py") -> str:
+    """A scene of a Python controller `body` on module "a" and the C car on "b"."""
+    (tmp_path / name).write_text(body)
+    path = tmp_path / "scene.xml"
+    path.write_text(robot_xml(f'<module name="a" cell="0 0 0" controller="{name}"/>'
+                              f'<module name="b" cell="2 0 0" controller="car speed=1"/>'))
+    return str(path)
+
+
+RAISES = """
+from ussr.controller import init, delay
+init()
+delay(100)
+def deep(x):
+    return 1 // x
+deep(0)
+"""
+
+
+def test_an_exception_is_a_fault_naming_the_module_and_the_exception(tmp_path, capfd):
+    with ussr.Simulation(faulty(tmp_path, RAISES), seed=1) as sim:
+        sim.run(1.0)
+        logs = [(round(e.time, 3), e.module, e.text) for e in sim.logs]
+        faults = [(round(e.time, 3), e.module, e.text) for e in sim.faults]
+        assert sim.modules[1].controller_alive and not sim.modules[0].controller_alive
+        assert sim.modules[1].is_rotating  # the run went on
+    err = capfd.readouterr().err
+    assert "Traceback (most recent call last)" in err and "ZeroDivisionError" in err and "deep" in err
+    assert logs == [(0.1, 0, "uncaught ZeroDivisionError: integer division or modulo by zero")]
+    assert len(faults) == 1 and faults[0][1] == 0 and faults[0][0] == 0.11
+    assert re.match(r"module 'a' \(0\): controller said goodbye \(it exited with status 1\)", faults[0][2])
+
+
+def test_an_exception_in_the_message_handler_is_a_fault_too(tmp_path, capfd):
+    body = """
+from ussr.controller import init, delay, set_message_handler, FOREVER
+def on_message(channel, data):
+    raise RuntimeError(f"bad packet on {channel}")
+set_message_handler(on_message)
+init()
+while True:
+    delay(FOREVER)
+"""
+    (tmp_path / "sender.py").write_text("""
+from ussr.controller import init, delay, send, connector_count
+init()
+while True:
+    for c in range(connector_count()):
+        send(c, b"x")
+    delay(500)
+""")
+    nudge = (EXAMPLES / "nudge.xml").read_text().replace('"nudge.c leader=1"', '"sender.py"') \
+        .replace('"nudge.c"', '"bad.py"')
+    (tmp_path / "bad.py").write_text(body)
+    (tmp_path / "scene.xml").write_text(nudge)
+    with ussr.Simulation(str(tmp_path / "scene.xml"), seed=1) as sim:
+        sim.run(1.0)
+        faults = [e.text for e in sim.faults]
+        logs = [e.text for e in sim.logs]
+        assert sim.modules[0].controller_alive and not sim.modules[1].controller_alive
+    assert len(faults) == 1 and faults[0].startswith("module 'b' (1): controller said goodbye")
+    assert len(logs) == 1 and re.fullmatch(r"uncaught RuntimeError: bad packet on \d", logs[0])
+    assert "RuntimeError: bad packet on" in capfd.readouterr().err
+
+
+def test_a_controller_that_exits_early_is_a_fault(tmp_path):
+    body = "import sys\nfrom ussr.controller import init, delay, log\ninit()\ndelay(50)\nlog('bye now')\n" \
+           "delay(10)\nsys.exit(4)\n"
+    with ussr.Simulation(faulty(tmp_path, body), seed=1) as sim:
+        sim.run(0.5)
+        faults = [e.text for e in sim.faults]
+        assert [e.text for e in sim.logs] == ["bye now"]
+        assert sim.modules[1].controller_alive
+    assert len(faults) == 1
+    assert re.match(r"module 'a' \(0\): controller closed its connection.* \(it exited with status 4\)",
+                    faults[0])
+
+
+def test_a_syntax_error_is_a_clear_error_before_the_run(tmp_path):
+    scene = faulty(tmp_path, "from ussr.controller import init\ninit(\nx = = 1\n")
+    with pytest.raises(ussr.DescriptionError) as e:
+        ussr.Simulation(scene, seed=1)
+    assert re.search(r"module 'a': Python controller .*bad\.py:\d+: SyntaxError", str(e.value))
+
+
+def test_a_missing_python_file_is_a_clear_error(tmp_path):
+    scene = faulty(tmp_path, "", name="absent.py")
+    (tmp_path / "absent.py").unlink()
+    with pytest.raises(ussr.DescriptionError) as e:
+        ussr.Simulation(scene, seed=1)
+    assert re.search(r"module 'a': Python controller .*absent\.py: no such file", str(e.value))
+
+
+def test_the_controller_command_of_a_py_file_is_this_interpreter_and_the_file(tmp_path):
+    from ussr.controllers import controller_command
+    (tmp_path / "c.py").write_text("pass\n")
+    assert controller_command("c.py", tmp_path) == [sys.executable, str((tmp_path / "c.py").resolve())]
+    with pytest.raises(ControllerError, match="no such file"):
+        controller_command("nope.py", tmp_path)
+
+
+def test_the_package_needs_only_the_standard_library():
+    """ussr.controller imports nothing of ussr's C extension: it runs in a bare interpreter."""
+    pkg = Path(ussr.__file__).parent / "controller"
+    code = ("import sys, importlib.util, types\n"
+            f"root = types.ModuleType('ussr'); root.__path__ = [{str(pkg.parent)!r}]\n"
+            "sys.modules['ussr'] = root\n"
+            "import ussr.controller as u\n"
+            "assert not [m for m in sys.modules if m.startswith('ussr.') and m.split('.')[1] != 'controller']\n"
+            "assert 'numpy' not in sys.modules\n"
+            "print(u.init.__module__)\n")
+    out = subprocess.run([sys.executable, "-I", "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "ussr.controller.session"
+
+
+def test_without_a_simulator_the_controller_says_why(tmp_path):
+    env = {"PATH": "/usr/bin:/bin", "USSR_SOCKET": f"unix:{tmp_path}/none.sock"}
+    (tmp_path / "c.py").write_text("import ussr.controller as u\nu.init()\n")
+    pkg_parent = str(Path(ussr.__file__).parent.parent)
+    out = subprocess.run([sys.executable, str(tmp_path / "c.py")], capture_output=True, text=True,
+                         env=dict(env, PYTHONPATH=pkg_parent))
+    assert out.returncode == 2
+    assert "ussr: cannot connect to the simulator at USSR_SOCKET=unix:" in out.stderr
+    del env["USSR_SOCKET"]
+    out = subprocess.run([sys.executable, str(tmp_path / "c.py")], capture_output=True, text=True,
+                         env=dict(env, PYTHONPATH=pkg_parent))
+    assert out.returncode == 2 and "USSR_SOCKET is not set" in out.stderr
