@@ -233,3 +233,137 @@ def test_without_a_simulator_the_controller_says_why(tmp_path):
     out = subprocess.run([sys.executable, str(tmp_path / "c.py")], capture_output=True, text=True,
                          env=dict(env, PYTHONPATH=pkg_parent))
     assert out.returncode == 2 and "USSR_SOCKET is not set" in out.stderr
+
+
+# ---- the wire, byte for byte, against a scripted simulator ---------------------------------------
+
+
+def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int = 3, seed: int = 99,
+                   welcome_version: int = 2, raw_after_hello: bytes = b""):
+    """Run one controller against a scripted simulator: WELCOME (an ATRON, with args), then each tick of
+    `ticks` (time, sensor block, packets) whatever the controller asked for, then BYE. Returns (HELLO,
+    the frames the controller sent after each tick, its exit status, its stderr)."""
+    from wire import PACKET, TICK, WELCOME, frame
+    import socket as so
+    import struct as st
+    path = str(tmp_path / f"fake{len(list(tmp_path.iterdir()))}.sock")
+    server = so.socket(so.AF_UNIX, so.SOCK_STREAM)
+    server.bind(path)
+    server.listen(1)
+    server.settimeout(120)
+    env = dict(__import__("os").environ, USSR_SOCKET=f"unix:{path}", USSR_MODULE=str(module), USSR_TOKEN="tok3n")
+    proc = subprocess.Popen(command, env=env, stdin=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    turns = []
+    try:
+        conn, _ = server.accept()
+        conn.settimeout(120)
+        buf = b""
+
+        def read_frame():
+            nonlocal buf
+            while True:
+                if len(buf) >= 2:
+                    n = buf[0] | buf[1] << 8
+                    if len(buf) >= 2 + n:
+                        f, buf = buf[2:2 + n], buf[2 + n:]
+                        return f
+                chunk = conn.recv(4096)
+                if not chunk:
+                    return None
+                buf += chunk
+        hello = read_frame()
+        if raw_after_hello:
+            conn.sendall(raw_after_hello)
+        else:
+            name, a = b"m3", args.encode()
+            conn.sendall(frame(WELCOME, st.pack("<HHHIIBBB", welcome_version, module, 5, seed, 0, 1, 8, 1) +
+                               bytes((len(name),)) + name + bytes((len(a),)) + a))
+            for t, block, packets in ticks:
+                conn.sendall(frame(TICK, st.pack("<IBB", t, len(packets), len(block)) + block) +
+                             b"".join(frame(PACKET, bytes((ch, len(d))) + d) for ch, d in packets))
+                sent = []
+                while True:
+                    f = read_frame()
+                    if f is None:
+                        break
+                    sent.append(f)
+                    if f[0] in (0x20, 0x30):  # SLEEP or BYE ends the turn
+                        break
+                turns.append(sent)
+                if not sent or sent[-1][0] == 0x30:
+                    break
+            else:
+                conn.sendall(frame(0x30))  # BYE
+        rest = read_frame() if not raw_after_hello else None
+        code = proc.wait(timeout=120)
+        conn.close()
+        return hello, turns, code, proc.stderr.read(), rest
+    finally:
+        server.close()
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        proc.stderr.close()
+
+
+def atron_block(angle: float, flags: int, connected: int, nearby: int, latch: int = 0) -> bytes:
+    import struct as st
+    return st.pack("<ffBBBBbbb", angle, 0.5, flags, connected, latch, nearby, 3, -4, 5)
+
+
+def scripted_ticks():
+    """Ticks of 10 ms with a joint that turns, stops and is idle, and requests 'N' on connector 7."""
+    ticks = []
+    for i in range(120):
+        angle = -3.1 + 0.0537 * i
+        rotating = 1 if 20 <= i % 40 < 35 else 0
+        packets = [(7, bytes((ord("N"), i // 10)))] if i % 25 == 3 else []
+        if i == 50:
+            packets.append((2, b"A\x01"))
+        ticks.append((i * 10, atron_block(angle, rotating, 0b10000001, 0b10000101), packets))
+    return ticks
+
+
+@pytest.mark.parametrize("example,args", [("car", "speed=0.3 start_ms=25 wake_ms=7"),
+                                          ("nudge", ""), ("nudge", "leader=1"),
+                                          ("probe", ARGS)])
+def test_python_and_c_put_the_same_bytes_on_the_wire(tmp_path, example, args):
+    """The same inputs give the same frames, turn by turn: every command, float bit and wake time."""
+    from ussr.controllers import bundled_controllers, compile_controller
+    if example == "car":
+        c_cmd, py = [str(bundled_controllers()["car"])], EXAMPLES / "car.py"
+    elif example == "nudge":
+        c_cmd, py = [str(compile_controller(EXAMPLES / "nudge.c"))], EXAMPLES / "nudge.py"
+    else:
+        c_cmd, py = [str(compile_controller(CONTROLLERS / "probe.c"))], CONTROLLERS / "probe.py"
+    c = fake_simulator(tmp_path, c_cmd, args, scripted_ticks())
+    p = fake_simulator(tmp_path, [sys.executable, str(py)], args, scripted_ticks())
+    assert c[0] == p[0] == b"\x01\x02\x00\x03\x00\x05tok3n"  # HELLO: version 2, module 3, the token
+    assert len(p[1]) == len(c[1]) == 120
+    assert sum(len(t) for t in p[1]) > 120  # more than the SLEEPs: commands went out
+    for i, (pt, ct) in enumerate(zip(p[1], c[1])):
+        assert pt == ct, f"turn {i}: Python sent {pt}, C sent {ct}"
+    assert p[2] == c[2] == 0  # BYE from the simulator: a normal end
+
+
+def test_refuse_version_and_protocol_errors_end_as_in_c(tmp_path):
+    from ussr.controllers import bundled_controllers
+    from wire import REFUSE, frame
+    c_cmd, py_cmd = [str(bundled_controllers()["car"])], [sys.executable, str(EXAMPLES / "car.py")]
+    cases = [(frame(REFUSE, b"\x04nope"), 2, "ussr: the simulator refused the session: nope"),
+             (b"\x00\x00", 3, "ussr: protocol error: frame length 0 from the simulator is not in 1..192"),
+             (frame(0x10, b"\x00" * 6), 3, "ussr: protocol error: unexpected opcode 0x10 (TICK) from the "
+                                           "simulator, expected WELCOME or REFUSE")]
+    for raw, code, message in cases:
+        for cmd in (c_cmd, py_cmd):
+            _, _, status, err, _ = fake_simulator(tmp_path, cmd, "", [], raw_after_hello=raw)
+            assert status == code and message in err, (cmd, err)
+    # another protocol version: a note, BYE, and the controller's own exit (car: 2)
+    for cmd in (c_cmd, py_cmd):
+        _, turns, status, err, rest = fake_simulator(tmp_path, cmd, "", [], welcome_version=3)
+        assert "the simulator speaks protocol version 3, this controller 2" in err
+        assert status == 2
+    # a TICK whose ATRON sensor block has the wrong length
+    for cmd in (c_cmd, py_cmd):
+        _, _, status, err, _ = fake_simulator(tmp_path, cmd, "", [(0, b"\x00" * 14, [])])
+        assert status == 3 and "TICK sensor block of 14 bytes, expected 15 or 23 for an ATRON" in err, err

@@ -355,7 +355,7 @@ def _read_frame() -> tuple:
     return frame[0], _Reader(frame[1:])
 
 
-def _read_packet() -> None:
+def _read_packet() -> tuple:
     op, c = _read_frame()
     if op != OP_PACKET:
         _fail_opcode(op, "PACKET")
@@ -364,12 +364,7 @@ def _read_packet() -> None:
         _fail(f"PACKET of {size} bytes is above USSR_MAX_PACKET")
     data = c.skip(size)
     _check_length(c, op)
-    if S.handler is not None:
-        S.in_handler = True
-        try:
-            S.handler(channel, data)
-        finally:
-            S.in_handler = False
+    return channel, data
 
 
 def _await_tick() -> None:
@@ -384,8 +379,16 @@ def _await_tick() -> None:
     if fam is not None:
         fam[1](block, length)
     S.motion = False
-    for _ in range(packets):
-        _read_packet()
+    # read the tick's packets, then hand them to the handler in order, whose commands join the turn (all
+    # read first, so an exception the controller catches leaves no frame of this tick behind)
+    inbound = [_read_packet() for _ in range(packets)]
+    for channel, data in inbound:
+        if S.handler is not None:
+            S.in_handler = True
+            try:
+                S.handler(channel, data)
+            finally:
+                S.in_handler = False
 
 
 def frame(op: int, payload: bytes = b"") -> bytes:
@@ -615,7 +618,10 @@ def set_message_handler(handler) -> None:
 
 def log(text) -> int:
     """One line of text to the simulator's log (cut at MAX_LOG bytes): OK or E_CLOSED."""
-    b = (text if isinstance(text, (bytes, bytearray)) else str(text).encode("utf-8", "replace"))[:MAX_LOG]
+    if text is None:
+        text = b""
+    b = bytes(text) if isinstance(text, (bytes, bytearray)) else str(text).encode("utf-8", "replace")
+    b = b[:MAX_LOG]
     if not S.open:
         return E_CLOSED
     return out(OP_LOG, bytes((len(b),)) + b)
@@ -694,13 +700,11 @@ def _excepthook(kind, value, tb) -> None:
         s.wbuf += frame(OP_LOG, bytes((len(b),)) + b)
         s.wbuf += frame(OP_SLEEP, struct.pack("<IB", s.time, 0))
         _flush()
-        while True:  # packets left of this tick (raised in the handler), then the next tick
-            op, c = _read_frame()
-            if op == OP_TICK:
-                c.u32()
-                for _ in range(c.u8()):
-                    _read_frame()
-                break
+        op, c = _read_frame()  # the next tick (its packets are not handled any more)
+        if op == OP_TICK:
+            c.u32()
+            for _ in range(c.u8()):
+                _read_frame()
         s.wbuf += frame(OP_BYE)
     _exit(EXIT_EXCEPTION)
 
