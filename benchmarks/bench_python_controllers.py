@@ -56,7 +56,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=100.0)
     a = ap.parse_args()
-    print(f"# {platform.node()} {platform.machine()} Python {sys.version.split()[0]}, {a.seconds:g} s simulated")
+    print(f"# {platform.node()} {platform.machine()} Python {sys.version.split()[0]}, "
+          f"{a.seconds:g} s simulated")
     with tempfile.TemporaryDirectory() as tmp:
         for lang, program in (("C", "car"), ("Python", str(ROOT / "docs" / "examples" / "car.py"))):
             path = scene(program, Path(tmp))

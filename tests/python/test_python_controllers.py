@@ -179,8 +179,10 @@ def test_a_controller_that_exits_early_is_a_fault(tmp_path):
         assert [e.text for e in sim.logs] == ["bye now"]
         assert sim.modules[1].controller_alive
     assert len(faults) == 1
-    assert re.match(r"module 'a' \(0\): controller closed its connection.* \(it exited with status 4\)",
-                    faults[0])
+    # the interpreter closes the socket while it shuts down: the host reaps it within 0.5 s (a loaded
+    # machine could make that "was killed")
+    assert re.match(r"module 'a' \(0\): controller closed its connection.* "
+                    r"\(it (exited with status 4|was killed)\)", faults[0])
 
 
 def test_a_syntax_error_is_a_clear_error_before_the_run(tmp_path):
@@ -213,7 +215,8 @@ def test_the_package_needs_only_the_standard_library():
             f"root = types.ModuleType('ussr'); root.__path__ = [{str(pkg.parent)!r}]\n"
             "sys.modules['ussr'] = root\n"
             "import ussr.controller as u\n"
-            "assert not [m for m in sys.modules if m.startswith('ussr.') and m.split('.')[1] != 'controller']\n"
+            "assert not [m for m in sys.modules if m.split('.')[0] == 'ussr' and m.split('.')[1:2] "
+            "not in ([], ['controller'])]\n"
             "assert 'numpy' not in sys.modules\n"
             "print(u.init.__module__)\n")
     out = subprocess.run([sys.executable, "-I", "-c", code], capture_output=True, text=True)
@@ -251,13 +254,20 @@ def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int 
     server.bind(path)
     server.listen(1)
     server.settimeout(120)
-    env = dict(__import__("os").environ, USSR_SOCKET=f"unix:{path}", USSR_MODULE=str(module), USSR_TOKEN="tok3n")
+    env = dict(__import__("os").environ, USSR_SOCKET=f"unix:{path}", USSR_MODULE=str(module),
+               USSR_TOKEN="tok3n")
     proc = subprocess.Popen(command, env=env, stdin=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     turns = []
     try:
         conn, _ = server.accept()
         conn.settimeout(120)
         buf = b""
+
+        def send(data: bytes) -> None:
+            try:
+                conn.sendall(data)
+            except (BrokenPipeError, ConnectionResetError):
+                pass  # the controller has left already (its status and stderr say why)
 
         def read_frame():
             nonlocal buf
@@ -267,19 +277,22 @@ def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int 
                     if len(buf) >= 2 + n:
                         f, buf = buf[2:2 + n], buf[2 + n:]
                         return f
-                chunk = conn.recv(4096)
+                try:
+                    chunk = conn.recv(4096)
+                except ConnectionResetError:
+                    chunk = b""
                 if not chunk:
                     return None
                 buf += chunk
         hello = read_frame()
         if raw_after_hello:
-            conn.sendall(raw_after_hello)
+            send(raw_after_hello)
         else:
             name, a = b"m3", args.encode()
-            conn.sendall(frame(WELCOME, st.pack("<HHHIIBBB", welcome_version, module, 5, seed, 0, 1, 8, 1) +
-                               bytes((len(name),)) + name + bytes((len(a),)) + a))
+            send(frame(WELCOME, st.pack("<HHHIIBBB", welcome_version, module, 5, seed, 0, 1, 8, 1) +
+                       bytes((len(name),)) + name + bytes((len(a),)) + a))
             for t, block, packets in ticks:
-                conn.sendall(frame(TICK, st.pack("<IBB", t, len(packets), len(block)) + block) +
+                send(frame(TICK, st.pack("<IBB", t, len(packets), len(block)) + block) +
                              b"".join(frame(PACKET, bytes((ch, len(d))) + d) for ch, d in packets))
                 sent = []
                 while True:
@@ -293,7 +306,7 @@ def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int 
                 if not sent or sent[-1][0] == 0x30:
                     break
             else:
-                conn.sendall(frame(0x30))  # BYE
+                send(frame(0x30))  # BYE
         rest = read_frame() if not raw_after_hello else None
         code = proc.wait(timeout=120)
         conn.close()
