@@ -96,7 +96,9 @@ def test_random_numbers_args_and_time_match_the_c_sdk(tmp_path):
     texts = [t for _, m, t in logs["py", 1] if m == 0]
     assert texts[:7] == ["id=0", "count=2", "m0", "family=1", "connectors=8", "joints=1", ARGS]
     assert "i=-42" in texts and "big=-1" in texts and "has flag=1" in texts and "is mode=b=1" in texts
-    assert texts[-3:] == ["b", "t=40", "t=50"]  # delay(35) wakes at the first step at or after 35 ms
+    i = texts.index("b")
+    assert texts[i:i + 3] == ["b", "t=40", "t=50"]  # delay(35) wakes at the first step at or after 35 ms
+    assert "rot=-10" in texts and "deg=-10" in texts and "cont=-10" in texts and "send=-10" in texts
     # the two modules and the two seeds draw different numbers
     draws = lambda log, m: [t for _, mm, t in log if mm == m and t.startswith("u32=")]  # noqa: E731
     assert draws(logs["py", 1], 0) != draws(logs["py", 1], 1) != draws(logs["py", 7], 1)

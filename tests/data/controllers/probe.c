@@ -3,6 +3,7 @@
  * arguments (floats as their bits), so the Python twin probe.py can be checked against it. */
 #include <string.h>
 
+#include "ussr/atron.h"
 #include "ussr/ussr.h"
 
 static uint32_t bits(float f) {
@@ -53,5 +54,30 @@ int main(void) {
   ussr_log_int("t=", (int32_t)ussr_time_ms());
   ussr_yield();
   ussr_log_int("t=", (int32_t)ussr_time_ms());
+  /* the ATRON calls: commands with computed angles, refused arguments, sensors, SENSE */
+  ussr_log_int("prox0=", atron_proximity(0));
+  ussr_log_int("to=", atron_rotate_to_deg(-270));
+  ussr_log_int("rad=", atron_rotate_to_rad(7.5f, -1));
+  ussr_log_int("rad=", atron_rotate_to_rad(-1e10f, 0));
+  ussr_log_int("rot=", atron_rotate(1));
+  ussr_log_int("rot=", atron_rotate(0));
+  ussr_log_int("deg=", atron_rotate_degrees(-135));
+  ussr_log_int("deg=", atron_rotate_degrees(360));
+  ussr_log_int("cont=", atron_rotate_continuous(1.5f));
+  ussr_log_int("cont=", atron_rotate_continuous(-0.3f));
+  ussr_log_int("con=", atron_connect(1));
+  ussr_log_int("con=", atron_connect(0));
+  ussr_log_int("dis=", atron_disconnect(2));
+  ussr_log_int("stop=", atron_stop());
+  ussr_log_int("send=", ussr_send(9, (const uint8_t*)"x", 1));
+  ussr_log_int("send=", ussr_send(USSR_CHANNEL_RADIO, (const uint8_t*)"r", 1));
+  ussr_log_int("idle=", atron_wait_idle(120));
+  ussr_log_int("angle=", atron_angle_deg());
+  ussr_log_int("quadrant=", atron_quadrant());
+  ussr_log_int("tilt=", atron_tilt_x() * 10000 + atron_tilt_y() * 100 + atron_tilt_z());
+  for (i = 0; i < 8; ++i) {
+    ussr_log_int("prox=", atron_proximity(i));
+    ussr_log_int("near=", atron_is_nearby(i) * 4 + atron_is_connected(i) * 2 + atron_is_latch_busy(i));
+  }
   for (;;) ussr_delay(USSR_FOREVER);
 }
