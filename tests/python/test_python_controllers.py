@@ -244,7 +244,7 @@ def test_without_a_simulator_the_controller_says_why(tmp_path):
 
 
 def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int = 3, seed: int = 99,
-                   welcome_version: int = 2, raw_after_hello: bytes = b""):
+                   welcome_version: int = 2, raw_after_hello: bytes = b"", family=(1, 8, 1)):
     """Run one controller against a scripted simulator: WELCOME (an ATRON, with args), then each tick of
     `ticks` (time, sensor block, packets) whatever the controller asked for, then BYE. Returns (HELLO,
     the frames the controller sent after each tick, its exit status, its stderr)."""
@@ -291,7 +291,7 @@ def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int 
             send(raw_after_hello)
         else:
             name, a = b"m3", args.encode()
-            send(frame(WELCOME, st.pack("<HHHIIBBB", welcome_version, module, 5, seed, 0, 1, 8, 1) +
+            send(frame(WELCOME, st.pack("<HHHIIBBB", welcome_version, module, 5, seed, 0, *family) +
                        bytes((len(name),)) + name + bytes((len(a),)) + a))
             for t, block, packets in ticks:
                 send(frame(TICK, st.pack("<IBB", t, len(packets), len(block)) + block) +
@@ -359,6 +359,29 @@ def test_python_and_c_put_the_same_bytes_on_the_wire(tmp_path, example, args):
     for i, (pt, ct) in enumerate(zip(p[1], c[1])):
         assert pt == ct, f"turn {i}: Python sent {pt}, C sent {ct}"
     assert p[2] == c[2] == 0  # BYE from the simulator: a normal end
+
+
+def test_python_and_c_put_the_same_bytes_on_the_wire_for_an_mtran(tmp_path):
+    import struct as st
+    from ussr.controllers import compile_controller
+    ticks = []
+    for i in range(60):
+        flags = (1 if 10 <= i < 30 else 0) | (2 if 15 <= i < 25 else 0)
+        block = st.pack("<ffffBBBBbbb", -1.5 + 0.051 * i, 0.7 - 0.023 * i, 0.1, -0.2, flags, 0b000011,
+                        0b100 if i < 12 else 0, 0b010011, -7, 8, 90)
+        if i >= 2:
+            block += bytes(range(40, 46))  # proximity, once SENSE asked for it
+        ticks.append((i * 10, block, []))
+    c = fake_simulator(tmp_path, [str(compile_controller(CONTROLLERS / "mtran_probe.c"))], "", ticks,
+                       family=(2, 6, 2))
+    p = fake_simulator(tmp_path, [sys.executable, str(CONTROLLERS / "mtran_probe.py")], "", ticks,
+                       family=(2, 6, 2))
+    assert len(p[1]) == len(c[1]) == 60 and sum(len(t) for t in p[1]) > 60
+    for i, (pt, ct) in enumerate(zip(p[1], c[1])):
+        assert pt == ct, f"turn {i}: Python sent {pt}, C sent {ct}"
+    assert p[2] == c[2] == 0
+    logs = [f[2:].decode() for t in p[1] for f in t if f[0] == 0x27]
+    assert "to=-10" in logs and "rad=-10" in logs and "con=-10" in logs and "prox=40" in logs
 
 
 def test_refuse_version_and_protocol_errors_end_as_in_c(tmp_path):
