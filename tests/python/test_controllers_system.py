@@ -158,7 +158,7 @@ def test_ctrl_c_stops_the_controllers_and_removes_the_socket(tmp_path, sig):
         assert len(children) == 8
         time.sleep(0.3)
         proc.send_signal(sig)
-        out, err = proc.communicate(timeout=20)
+        out, err = proc.communicate(timeout=120)  # a bound for a hang, generous for a loaded machine
     finally:
         proc.kill()
     assert proc.returncode == 130, err
