@@ -38,3 +38,11 @@ def one_robot(sim) -> bool:
             seen.add(j)
             todo.append(j)
     return len(seen) == n
+
+
+def sigint_default() -> None:
+    """preexec_fn for a child the test interrupts with SIGINT: a shell ignores SIGINT in commands it
+    starts in the background (pytest run with `&`), and the child would inherit that."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

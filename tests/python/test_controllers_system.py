@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 import ussr
-from conftest import DATA, robot_xml, run_cli
+from conftest import DATA, robot_xml, run_cli, sigint_default
 
 CONTROLLERS = DATA / "controllers"
 
@@ -147,7 +147,8 @@ def test_controller_problems_in_a_description_point_at_the_module(tmp_path, monk
 def test_ctrl_c_stops_the_controllers_and_removes_the_socket(tmp_path, sig):
     env = dict(os.environ, TMPDIR=str(tmp_path))
     proc = subprocess.Popen([sys.executable, "-m", "ussr.cli", "run", "quadruped", "--duration", "100000",
-                             "--quiet"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             "--quiet"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=sigint_default)
     try:
         children = []
         for _ in range(500):  # wait for the 8 controllers
@@ -158,7 +159,7 @@ def test_ctrl_c_stops_the_controllers_and_removes_the_socket(tmp_path, sig):
         assert len(children) == 8
         time.sleep(0.3)
         proc.send_signal(sig)
-        out, err = proc.communicate(timeout=120)  # a bound for a hang, generous for a loaded machine
+        out, err = proc.communicate(timeout=60)  # a bound for a hang, generous for a loaded machine
     finally:
         proc.kill()
     assert proc.returncode == 130, err

@@ -13,7 +13,7 @@ import time
 import pyarrow.parquet as pq
 import pytest
 
-from conftest import run_cli
+from conftest import run_cli, sigint_default
 from ussr import sweeps
 from ussr.experiments import TrialSpec
 
@@ -171,7 +171,7 @@ def test_an_interrupted_sweep_resumes_with_only_what_is_missing(tmp_path):
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "ussr.cli", "sweep", str(spec), "--workers", "1", "--out", str(out),
            "--no-progress"]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=sigint_default)
     deadline = time.monotonic() + 120
     while not list((out / "trials").glob("*.parquet")) and time.monotonic() < deadline:
         time.sleep(0.05)
