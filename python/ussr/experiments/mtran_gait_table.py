@@ -86,7 +86,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
             final = [float(r[t > minutes * 60 - tail].mean()) for t, r, *_ in done]
             rate = 100 * len(fell) / len(trials) if trials else float("nan")
             paper = PAPER["fall"][robot] if s == "accelerated" else None
-            rows.append([robot, s, len(trials), f"{len(fell)} ({rate:.0f}%)", "-" if paper is None else f"{paper}%",
+            rows.append([robot, s, len(trials), f"{len(fell)} ({rate:.0f}%)" if trials else "-",
+                         "-" if paper is None else f"{paper}%",
                          report.mean_std([x[2] / 60 for x in fell]), len(done), report.mean_std(final, 2, 100.0)])
             summary[robot][s] = {"trials": len(trials), "fell": len(fell),
                                  "final": float(np.mean(final)) if final else None}
