@@ -34,7 +34,7 @@ def _spec(path: Path, table: pa.Table) -> TrialSpec:
     fields = {k: v for k, v in meta.items() if k in TrialSpec.__dataclass_fields__}
     if "experiment" not in fields or "robot" not in fields:
         raise ValueError(f"{path}: not a ussr trial file (no ussr.experiment / ussr.robot in its metadata)")
-    for k in ("q0", "disabled_labels", "fixed", "tags"):  # JSON lists back to the spec's tuples
+    for k in ("q0", "disabled_labels", "fixed", "tags", "events"):  # JSON lists back to the spec's tuples
         if isinstance(fields.get(k), list):
             fields[k] = tuple(tuple(x) if isinstance(x, list) else x for x in fields[k])
     return TrialSpec(**fields)

@@ -19,14 +19,23 @@
  *                                        (ATRON -60,-30,0,30,60; M-TRAN -30,0,30)
  *   reward=radio|ir                      the reward arrives by radio to every module (default), or at
  *                                        one module and spreads over IR at 10 Hz (Sect. 5.3)
+ *   reconf=SCRIPT [reconf_at=MS]         ATRON: the robot's self-reconfiguration (reconfig.h, e.g. the
+ *                                        crawler into the quadruped "0o4,7o4,7o6,1t-90"), started by
+ *                                        the message 'C' or at time MS; learning stops meanwhile
+ *   fault_deg=N                          where a faulty module's joint stops, from home (default 90)
  *
  * Messages: reward 'R' u16 iteration f32 reward [m/s]; pause 'P'; learn (resume) 'L'; the IR state
  * beacon 'S' u8 learning u16 iteration f32 reward; detach 'D': the module opens every latch it has
- * closed, stops its joints where they are and learns no more (Sect. 6.7's lost limb). Logs one line per iteration (per table row in
+ * closed, stops its joints where they are and learns no more (Sect. 6.7's lost limb); reconfigure
+ * 'C' (and the step counter 'K', reconfig.h): learning stops, the modules do the script's steps, then
+ * learning goes on with the Q values it had, each module's home now the quadrant its joint is at;
+ * fault 'F': the joint turns fault_deg from home, holds there and learns no more until reactivate
+ * 'A' (Sect. 6.6). Logs one line per iteration (per table row in
  * table mode; M-TRAN adds the actuator): "it=K R=reward [row=r [joint=j]] a=action q=Q0,Q1,..." */
 #include "ussr/learning.h"
 #include "ussr/atron.h"
 #include "ussr/mtran.h"
+#include "ussr/reconfig.h"
 #include "ussr/ussr.h"
 
 #define PI_F 3.14159265f
@@ -47,6 +56,8 @@ static int8_t plan_dir = 0;
 
 /* what the handler tells the main loop */
 static uint8_t pending = 0, paused = 0, resumed = 0, learning_state = 1, detach = 0;
+static uint8_t reconf_go = 0, fault_go = 0, reactivate_go = 0;
+static UssrReconf reconf;
 static uint16_t iteration = 0;
 static float reward = 0.0f;
 
@@ -69,7 +80,6 @@ static void put_f32(uint8_t* p, float f) {
 }
 
 static void on_message(uint8_t channel, const uint8_t* data, uint8_t size) {
-  (void)channel;
   if (size == 7 && data[0] == 'R' && !ir_mode) {
     iteration = get_u16(data + 1), reward = get_f32(data + 3), pending = 1;
   } else if (size == 8 && data[0] == 'S' && ir_mode) {
@@ -80,6 +90,15 @@ static void on_message(uint8_t channel, const uint8_t* data, uint8_t size) {
     paused = (uint8_t)!learning_state;
   } else if (size == 1 && data[0] == 'D') {
     detach = 1;
+  } else if (size == 1 && data[0] == 'C') {
+    reconf_go = 1;
+  } else if (size == 1 && data[0] == 'F') {
+    fault_go = 1;
+  } else if (size == 1 && data[0] == 'A') {
+    reactivate_go = 1;
+  } else if (!mtran && ussr_reconf_handle(&reconf, channel, data, size)) {
+    /* woken by the helper when the step is newer */
+    return;
   } else if (size == 1 && (data[0] == 'P' || data[0] == 'L')) {
     if (paused && data[0] == 'L') resumed = 1;
     paused = data[0] == 'P';
@@ -201,9 +220,10 @@ static uint8_t parse_strategy(void) {
 }
 
 int main(void) {
-  float q0[USSR_LEARN_MAX_ACTIONS], alpha, epsilon;
-  uint8_t strategy, explore, have_q0, r, row = 0, n_learners;
-  uint32_t period, start, next_beacon;
+  float q0[USSR_LEARN_MAX_ACTIONS], alpha, epsilon, fault_rad;
+  uint8_t strategy, explore, have_q0, r, row = 0, n_learners, reconfiguring = 0, faulty = 0;
+  uint32_t period, start, next_beacon, reconf_at;
+  char script[128];
   if (ussr_init() != USSR_OK) return 2;
   mtran = ussr_family() == USSR_FAMILY_MTRAN;
   joints = mtran ? MTRAN_JOINTS : 1;
@@ -225,6 +245,13 @@ int main(void) {
   }
   ir_mode = ussr_arg_is("reward", "ir");
   continuous = ussr_arg_is("turn", "continuous");
+  fault_rad = (float)ussr_arg_int("fault_deg", 90) * (PI_F / 180.0f);
+  reconf_at = (uint32_t)ussr_arg_int("reconf_at", 0);
+  if (ussr_arg_copy("reconf", script, sizeof script) >= 0 &&
+      (mtran || ussr_reconf_load(&reconf, script) < 0)) {
+    ussr_log("learner: bad reconf script (ATRON only), ignored");
+    reconf_at = 0;
+  }
   period = (uint32_t)ussr_arg_int("period_ms", mtran ? 1500 : 7000);
   if (table_mode) {
     static const float atron_points[5] = {-60.0f, -30.0f, 0.0f, 30.0f, 60.0f};
@@ -252,6 +279,42 @@ int main(void) {
   for (;;) {
     uint32_t now = ussr_time_ms(), wake = USSR_FOREVER;
     if (detach) leave_robot();
+    if ((reconf_go || (reconf_at && now >= reconf_at)) && reconf.n && !reconf.started) ussr_reconf_start(&reconf);
+    reconf_go = 0;
+    if (reconf.started && !reconfiguring && reconf.n && reconf.step < reconf.n) {
+      /* the reconfiguration begins (by 'C', the time, or a step from a neighbour): hold at home */
+      reconfiguring = 1, plan_len = 0;
+      go_home();
+    }
+    if (reconfiguring) {
+      uint8_t st = ussr_reconf_poll(&reconf, &wake);
+      pending = 0;  /* no learning meanwhile */
+      if (st == USSR_RECONF_DONE || st == USSR_RECONF_FAILED) {
+        /* learning goes on from the new shape: home is the quadrant the joint stands at */
+        reconfiguring = 0, resumed = 1;
+        home[0] = (float)atron_quadrant() * (0.5f * PI_F);
+        ussr_log(st == USSR_RECONF_DONE ? "learner: reconfigured" : "learner: reconfiguration failed");
+      } else {
+        ussr_delay_until(wake);
+        continue;
+      }
+    }
+    if (fault_go) {
+      /* a module fault: stopped off home, deaf to rewards */
+      uint8_t j;
+      fault_go = 0, faulty = 1, plan_len = 0;
+      for (j = 0; j < joints; ++j) actuate(j, home[j] + fault_rad);
+      ussr_log("learner: fault");
+    }
+    if (reactivate_go) {
+      reactivate_go = 0;
+      if (faulty) faulty = 0, resumed = 1, ussr_log("learner: reactivated");
+    }
+    if (faulty) {
+      pending = 0;
+      ussr_delay_until(wake);
+      continue;
+    }
     if (pending) {
       /* a new reward: learn from the iteration that ended, start the next one */
       pending = 0;
@@ -282,6 +345,7 @@ int main(void) {
       if (now >= next_beacon) beacon(), next_beacon = now + BEACON_MS;
       if (next_beacon < wake) wake = next_beacon;
     }
+    if (reconf_at && reconf.n && !reconf.started && reconf_at < wake) wake = reconf_at > now ? reconf_at : now;
     if (!table_mode && plan_next < plan_len) {
       /* on to the next waypoint once the last is reached (or the next reward comes) */
       if (atron_wait_idle(wake == USSR_FOREVER ? USSR_FOREVER : wake - now) == USSR_OK && !pending) {

@@ -8,11 +8,12 @@ numbers beside the paper's. See docs/REPRODUCTION.md.
 
 from __future__ import annotations
 
-from . import gait_table, module_loss, morphology, mtran_gait_table, physical, quadruped, scalability, two_wheeler
+from . import (gait_table, module_loss, morphology, mtran_gait_table, physical, quadruped, reconfiguration,
+               scalability, two_wheeler)
 from .runner import run_trials
 from .trial import ACTION_NAMES, RewardSupervisor, TrialSpec, run_trial
 
 EXPERIMENTS = {m.NAME: m for m in (two_wheeler, quadruped, morphology, physical, gait_table, mtran_gait_table,
-                                          module_loss, scalability)}
+                                          reconfiguration, module_loss, scalability)}
 
 __all__ = ["ACTION_NAMES", "EXPERIMENTS", "RewardSupervisor", "TrialSpec", "run_trial", "run_trials"]

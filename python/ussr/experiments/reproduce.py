@@ -28,7 +28,7 @@ SECTIONS = (
     ("6.3", "physical", "simulated column of Table 3 (two-wheeler, quadruped)"),
     ("6.4", "gait-table", "gait tables on joint-limited ATRON robots"),
     ("6.5", "mtran-gait-table", "gait tables on M-TRAN robots"),
-    ("6.6", None, "self-reconfiguration during learning"),
+    ("6.6", "reconfiguration", "self-reconfiguration and module fault during learning"),
     ("6.7", "module-loss", "module loss"),
     ("6.8", "scalability", "scalability: millipedes of 4 to 36 legs"),
 )

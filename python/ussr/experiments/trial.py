@@ -50,6 +50,7 @@ class TrialSpec:
     lose_at: float = 0.0             # Sect. 6.7: at this time [s] the modules labelled lose_label detach (0: never)
     lose_label: str = "lost"
     robot_params: tuple = ()         # ((name, value), ...) of a generated robot, e.g. (("legs", 12),)
+    events: tuple = ()               # ((time [s], kind, target), ...): Sect. 6.6's EVENTS to the learners
     tags: tuple = field(default_factory=tuple)  # experiment-specific (key, value) pairs
 
     @property
@@ -80,6 +81,25 @@ def learner_args(spec: TrialSpec, labels, name: str) -> str:
     if spec.extra:
         args.append(spec.extra)
     return " ".join(args)
+
+
+# what the supervisor tells the learners at an event (learner.c): kind -> (message, to whom)
+EVENTS = {"reconfigure": b"C",  # every module: learning stops, the robot does its reconf script, learning goes on
+          "fault": b"F",        # the target modules stop off home and learn no more...
+          "reactivate": b"A"}   # ...until this
+
+
+def event_targets(model, kind: str, target: str) -> list[int]:
+    """The modules an event goes to: every module for a reconfiguration, else those named or labelled
+    `target`."""
+    if kind not in EVENTS:
+        raise ValueError(f"unknown trial event '{kind}' (known: {', '.join(EVENTS)})")
+    if kind == "reconfigure":
+        return list(range(len(model.modules)))
+    hit = [i for i, m in enumerate(model.modules) if m.name == target or target in m.labels]
+    if not hit:
+        raise ValueError(f"trial event '{kind}': no module is named or labelled '{target}'")
+    return hit
 
 
 def rotation(q) -> np.ndarray:
@@ -163,6 +183,20 @@ class RewardSupervisor:
             sim.broadcast(b"R" + struct.pack("<Hf", k & 0xFFFF, reward))
 
 
+def trial_events(spec: TrialSpec, model, sup: RewardSupervisor) -> list:
+    """[(time, action)] of the spec's events and module loss, in time order."""
+    out = []
+    if spec.lose_at > 0:
+        lost = [i for i, m in enumerate(model.modules) if spec.lose_label in m.labels]
+        if not lost:
+            raise ValueError(f"trial {spec.key}: no module of {spec.robot} has the label '{spec.lose_label}'")
+        out.append((spec.lose_at, lambda: sup.lose(lost)))
+    for at, kind, target in spec.events:
+        to = event_targets(model, kind, target)
+        out.append((float(at), lambda to=to, msg=EVENTS[kind]: [sup.sim.send_to(m, msg) for m in to]))
+    return sorted(out, key=lambda e: e[0])
+
+
 def build_model(spec: TrialSpec, firmware: bool = False):
     """The trial's robot with the learner in every module; `firmware` runs each learner as
     ATmega128 firmware in the loop (docs/firmware.md) instead of a host process."""
@@ -205,18 +239,18 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
         sup = RewardSupervisor(sim, spec.period, spec.reward)
         sim.every(spec.period, sup)
         end = spec.minutes * 60.0
-        if 0 < spec.lose_at < end:
-            lost = [i for i, m in enumerate(model.modules) if spec.lose_label in m.labels]
-            if not lost:
-                raise ValueError(f"trial {spec.key}: no module of {spec.robot} has the label '{spec.lose_label}'")
-            # run() calls the supervisor at lose_at before it returns: the iteration that ends there is
-            # rewarded for the whole robot, the next ones for the rest
-            sim.run(spec.lose_at)
-            sup.lose(lost)
+        for at, deliver in trial_events(spec, model, sup):
+            if at < end:
+                # run() calls the supervisor at `at` before it returns: the iteration that ends there is
+                # rewarded as it was, the next ones after the event
+                sim.run(at - sim.time)
+                deliver()
         sim.run(end - sim.time)
         names = [m.name for m in sim.modules]
         labels = [" ".join(m.labels) for m in model.modules]
         logs = [(e.module, e.text) for e in sim.logs]
+        # the learners' own reports ("learner: reconfigured", "learner: fault", ...), with their times
+        notes = [(round(e.time, 3), e.module, e.text) for e in sim.logs if e.text.startswith("learner: ")]
         faults = [e.text for e in sim.faults]
     if faults:
         raise RuntimeError(f"trial {spec.key}: controller faults: {faults[:3]}")
@@ -261,6 +295,7 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
     table = with_setting_columns(table, spec)
     meta = {k: json.dumps(v) for k, v in asdict(spec).items()}
     meta["provenance"] = json.dumps(provenance(model))
+    meta["notes"] = json.dumps(notes)
     return table.replace_schema_metadata({("ussr." + k).encode(): v.encode() for k, v in meta.items()})
 
 
