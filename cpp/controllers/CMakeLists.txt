@@ -20,7 +20,7 @@ function(ussr_c99 target)
 endfunction()
 
 # the bundled controllers that are firmware too (the others exist to test the host's fault handling)
-set(USSR_FIRMWARE_CONTROLLERS car walker snake idle learner)
+set(USSR_FIRMWARE_CONTROLLERS car walker snake idle learner eight2car)
 
 # under an MCU toolchain file (cmake/toolchains/), the firmware build instead
 if(CMAKE_CROSSCOMPILING)
@@ -54,7 +54,7 @@ configure_file(protocol/protocol.h ${CMAKE_CURRENT_BINARY_DIR}/sdk/include/proto
 set(USSR_SDK_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/sdk CACHE INTERNAL "staged controller SDK")
 
 # the bundled controllers
-set(USSR_BUNDLED_CONTROLLERS car walker snake idle learner gait crash hang garbage)
+set(USSR_BUNDLED_CONTROLLERS car walker snake idle learner gait eight2car crash hang garbage)
 set(USSR_CONTROLLER_BIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/bin CACHE INTERNAL "bundled controllers")
 foreach(name ${USSR_BUNDLED_CONTROLLERS})
   add_executable(ussr_ctl_${name} bundled/${name}.c)

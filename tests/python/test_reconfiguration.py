@@ -2,6 +2,8 @@
 """Self-reconfiguration by the modules' own controllers (reconfig.h through the learner), module faults,
 trial events (Sect. 6.6), and the shape comparison that checks a reconfiguration's result."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -118,3 +120,40 @@ def test_comparing_with_another_robot_is_an_error():
     with Simulation("crawler", controllers=False) as sim:
         with pytest.raises(ValueError, match="are not the target's"):
             shape.compare(sim, "snake-7")
+
+
+def test_the_eight_reconfigures_into_the_car_and_drives_away():
+    """USSR's eight-to-car, with gravity, by the modules' own eight2car controllers (eight.xml)."""
+    with Simulation("eight", seed=1) as sim:
+        assert not shape.compare(sim, "eight-car").matches()
+        sim.run(170.0)
+        assert len(notes(sim, "eight2car: car")) == 7
+        diff = shape.compare(sim, "eight-car")
+        assert diff.matches(tolerance=0.005), str(diff)
+        start = np.asarray(sim.center_of_mass)[:2].copy()
+        sim.run(20.0)
+        assert np.linalg.norm(np.asarray(sim.center_of_mass)[:2] - start) > 0.2  # the wheels drive: > 1 cm/s
+        assert sim.faults == []
+
+
+def test_the_car_descriptions_latches_are_those_the_script_predicts():
+    """The eight's latches, minus those the script opens, plus those it closes."""
+    import re
+
+    def latches(name):
+        with Simulation(name, controllers=False) as sim:
+            names = [m.name for m in sim.modules]
+            return {frozenset(((names[c.module_a], c.connector_a), (names[c.module_b], c.connector_b)))
+                    for c in sim.world.connections()}
+
+    eight = latches("eight")
+    source = (Path(__file__).parents[2] / "cpp/controllers/bundled/eight2car.c").read_text()
+    script = re.search(r'"((?:\d[ocr]-?\d,?)+)"', source)[1]
+    opened = {(f"m{m}", int(c)) for m, op, c in re.findall(r"(\d)([ocr])(-?\d)", script) if op == "o"}
+    closed = [(f"m{m}", int(c)) for m, op, c in re.findall(r"(\d)([ocr])(-?\d)", script) if op == "c"]
+    car = latches("eight-car")
+    kept = {pair for pair in eight if not pair & opened}
+    assert kept <= car
+    # every latch the car has beyond those is closed by the script, by its male side, and not opened after
+    assert {next(iter(pair & set(closed))) for pair in car - kept} == set(closed) - {("m4", 6)}
+    assert len(car) == 6

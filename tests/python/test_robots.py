@@ -37,6 +37,9 @@ PAPER_MODULES = {
     "mtran-mini-walker": 4,
     "mtran-caterpillar": 6,
     "mtran-walker": 8,
+    # not the paper's: USSR's eight-to-car self-reconfiguration (7 modules), before and after
+    "eight": 7,
+    "eight-car": 7,
 }
 
 # For each action-based robot, one combination of continuous rotations (fraction of the top speed) that

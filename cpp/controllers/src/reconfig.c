@@ -29,8 +29,9 @@ int8_t ussr_reconf_load(UssrReconf* r, const char* script) {
     char op;
     if (fresh.n == USSR_RECONF_MAX_STEPS || !parse_int(&s, &module) || module < 0 || module > 255) return USSR_E_ARG;
     op = *s++;
-    if ((op != 'o' && op != 'c' && op != 't') || !parse_int(&s, &arg)) return USSR_E_ARG;
-    if (op != 't' && (arg < 0 || arg >= ATRON_CONNECTORS || arg % 2)) return USSR_E_ARG;  /* a male connector */
+    if ((op != 'o' && op != 'c' && op != 't' && op != 'r') || !parse_int(&s, &arg)) return USSR_E_ARG;
+    if (op == 'r' && arg != 1 && arg != -1) return USSR_E_ARG;
+    if ((op == 'o' || op == 'c') && (arg < 0 || arg >= ATRON_CONNECTORS || arg % 2)) return USSR_E_ARG;  /* a male connector */
     if (op == 't' && (arg <= -360 || arg >= 360)) return USSR_E_ARG;
     fresh.steps[fresh.n].module = (uint8_t)module, fresh.steps[fresh.n].op = op;
     fresh.steps[fresh.n].arg = (int16_t)arg, ++fresh.n;
@@ -91,6 +92,7 @@ uint8_t ussr_reconf_poll(UssrReconf* r, uint32_t* wake) {
     if (r->step == 0 && now - r->since < USSR_RECONF_SETTLE_MS) return USSR_RECONF_RUNNING;
     if (s->op == 'o') atron_disconnect((uint8_t)s->arg);
     else if (s->op == 'c') atron_connect((uint8_t)s->arg);
+    else if (s->op == 'r') atron_rotate((int8_t)s->arg);
     else atron_rotate_to_deg(s->arg);
     r->acting = 1, r->since = now;
     return USSR_RECONF_RUNNING;

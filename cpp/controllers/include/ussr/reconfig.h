@@ -6,8 +6,9 @@
  * token-passing EightToCar controller, as a reusable helper). ATRON only.
  *
  * Script: steps separated by commas, each MODULE OP ARG with MODULE the module index
- * (ussr_module_id), OP 'o' (open the latch of male connector ARG), 'c' (close it) or 't' (turn the
- * centre joint to ARG degrees, the shortest way). Example, the crawler into the quadruped:
+ * (ussr_module_id), OP 'o' (open the latch of male connector ARG), 'c' (close it), 't' (turn the
+ * centre joint to ARG degrees, the shortest way) or 'r' (turn it on by a quarter, ARG 1 positive or
+ * -1 negative, as USSR's rotate(dir)). Example, the crawler into the quadruped:
  * "0o4,7o4,7o6,1t-90". The message handler passes messages to ussr_reconf_handle; the main loop calls
  * ussr_reconf_poll until it returns USSR_RECONF_DONE or USSR_RECONF_FAILED. */
 #ifndef USSR_RECONFIG_H
@@ -31,7 +32,7 @@ enum { USSR_RECONF_IDLE = 0, USSR_RECONF_RUNNING = 1, USSR_RECONF_DONE = 2, USSR
 
 typedef struct {
   uint8_t module;  /* who does it (ussr_module_id) */
-  char op;         /* 'o' open latch, 'c' close latch, 't' turn to */
+  char op;         /* 'o' open latch, 'c' close latch, 't' turn to, 'r' a quarter turn */
   int16_t arg;     /* connector, or the angle [degrees] */
 } UssrReconfStep;
 
