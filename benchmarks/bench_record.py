@@ -23,7 +23,7 @@ import time
 
 import ussr
 from quadruped_models import quadruped
-from ussr.experiments.trial import RewardSupervisor, TrialSpec, build_model
+from ussr.learning.trial import RewardSupervisor, TrialSpec, build_model
 
 WORKLOADS = ("quadruped, built-in spin", "two-wheeler learning trial")
 

@@ -15,7 +15,7 @@ import platform
 import statistics
 
 from ussr import _core
-from ussr.experiments.trial import RewardSupervisor, TrialSpec, build_model
+from ussr.learning.trial import RewardSupervisor, TrialSpec, build_model
 from ussr.sim import PROFILE_STAGES, Simulation
 
 # world settings (and "family.key" module parameters) to compare: {} is the calibrated default

@@ -23,7 +23,7 @@ import tempfile
 import time
 
 import ussr
-from ussr.experiments.trial import RewardSupervisor, TrialSpec, build_model
+from ussr.learning.trial import RewardSupervisor, TrialSpec, build_model
 from ussr.firmware import read_stats
 
 LOG = re.compile(r"it=(\d+) R=\S+(?: row=\d+)?(?: joint=\d+)? a=(\d+) q=(\S+)")

@@ -14,7 +14,8 @@ import sys
 from pathlib import Path
 
 from ussr import _core
-from ussr.experiments import quadruped, report, run_trials
+from ussr.experiments import quadruped, run_trials
+from ussr.learning import report
 
 
 def main() -> int:

@@ -260,7 +260,7 @@ def _cmd_robots(args: argparse.Namespace) -> int:
 
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
-    from .experiments.report import json_safe  # heavy imports (pyarrow, matplotlib) only here
+    from .learning.report import json_safe  # heavy imports (pyarrow, matplotlib) only here
     from .experiments.reproduce import run_experiment
 
     out = Path(args.out or f"results/{args.name}{'-quick' if args.quick else ''}")

@@ -34,7 +34,6 @@ import io
 import json
 import math
 import os
-import re
 import shutil
 import struct
 import tempfile
@@ -50,6 +49,8 @@ import numpy as np
 
 from . import _core
 from .errors import Error
+from .learning import log as learner_log
+from .learning.log import ACTION_NAMES  # noqa: F401  (the replay pages name the actions)
 
 if TYPE_CHECKING:
     from .sim import Simulation
@@ -58,12 +59,6 @@ FORMAT, VERSION = "ussr-recording", 1
 DEFAULT_FPS = 25.0  # USSR renders 25 frames per simulated second
 QUAT_SCALE = 32767.0
 
-#: The learner controller's per-iteration log line (cpp/controllers/bundled/learner.c):
-#: iteration, reward received, table row (gait-table mode only), action now chosen, Q values.
-LEARNER_LOG = re.compile(r"it=(?P<it>\d+) R=(?P<reward>\S+)(?: row=(?P<row>\d+))?(?: joint=(?P<joint>\d+))? "
-                         r"a=(?P<action>\d+) q=(?P<q>\S+)")
-#: Names of the learner's actions in action mode (Sect. 5.2 of the paper).
-ACTION_NAMES = ("HomeStop", "RightRotate", "LeftRotate")
 
 # frame arrays: name -> dtype; shapes are [frames] + per-frame shape
 _ARRAYS = {"part_pos": "<f4", "part_quat": "<i2", "joint_angle": "<f4", "messages": "<i4"}
@@ -218,10 +213,9 @@ class Recorder:
                 continue
             if e.kind == _core.HostEventKind.log:
                 logs.append([e.time, e.module, e.text])
-                m = LEARNER_LOG.match(e.text)
-                if m:
-                    learning.append([e.time, e.module, int(m["it"]), int(m["row"] or 0),
-                                     int(m["action"]), float(m["reward"])])
+                line = learner_log.parse(e.text)
+                if line:
+                    learning.append([e.time, e.module, line.iteration, line.row, line.action, line.reward])
             elif e.fault or e.kind == _core.HostEventKind.refused:
                 faults.append([e.time, e.module, e.kind.name, e.text])
         return {"logs": logs, "faults": faults, "learning": learning}

@@ -22,8 +22,8 @@ from typing import Union
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from .experiments.trial import TrialSpec, with_setting_columns
-from .sweeps.store import ResultsError, ResultsWarning, read_manifest, verify_trial_file
+from .learning.trial import TrialSpec, with_setting_columns
+from .learning.store import ResultsError, ResultsWarning, read_manifest, verify_trial_file
 
 __all__ = ["ResultsError", "ResultsWarning", "load", "load_pandas"]
 

@@ -13,8 +13,9 @@ import pyarrow.parquet as pq
 import pytest
 
 from conftest import run_cli
-from ussr.experiments import TrialSpec, report
-from ussr.experiments.trial import RewardSupervisor, learner_args
+from ussr.experiments import TrialSpec
+from ussr.learning import report
+from ussr.learning.trial import RewardSupervisor, learner_args
 from ussr.sim import Simulation
 
 
@@ -208,7 +209,7 @@ def test_mtran_modules_learn_one_gait_table_per_actuator():
 
 
 def test_mtran_gait_table_moves_both_joints_to_their_set_points():
-    from ussr.experiments.trial import build_model
+    from ussr.learning.trial import build_model
 
     spec = TrialSpec("t", "mtran-mini-walker", strategy="normal", seed=3, minutes=1.0, period=1.5,
                      mode="table", q0=(0.0, 0.0, 1.0), alpha=0.0, epsilon=0.0)  # greedy on +30 degrees
@@ -250,7 +251,7 @@ def test_analysis_of_committed_trials(tmp_path, name, minutes, pattern):
 def test_a_trial_records_its_provenance_and_a_world_preset_changes_the_parameters_hash():
     import ussr
     from ussr.experiments import run_trial
-    from ussr.experiments.trial import build_model
+    from ussr.learning.trial import build_model
 
     spec = TrialSpec("t", "two-wheeler", strategy="accelerated", seed=2, minutes=0.25)
     prov = json.loads(run_trial(spec).schema.metadata[b"ussr.provenance"])
@@ -265,7 +266,7 @@ def test_a_trial_records_its_provenance_and_a_world_preset_changes_the_parameter
 
 def test_gait_table_specs_follow_table_1_and_the_paper_s_gait_tables():
     from ussr.experiments import EXPERIMENTS, gait_table
-    from ussr.experiments.trial import build_model
+    from ussr.learning.trial import build_model
 
     assert EXPERIMENTS["gait-table"] is gait_table
     specs = gait_table.specs(**gait_table.FULL, seed=1)
@@ -317,7 +318,7 @@ def test_gait_table_trials_learn_tables_on_every_robot_and_are_analysed(tmp_path
 
 def test_a_lost_module_detaches_itself_and_leaves_the_reward(tmp_path):
     from ussr.experiments import module_loss
-    from ussr.experiments.trial import build_model
+    from ussr.learning.trial import build_model
 
     spec = module_loss.specs(1, 1.0, seed=3)[0]
     assert spec.lose_at == 28.0 and spec.mode == "table"
@@ -398,7 +399,7 @@ def test_mtran_trials_record_the_tilt_and_are_analysed(tmp_path):
 
 def test_scalability_counts_hips_that_drive_the_robot_its_way():
     from ussr.experiments import EXPERIMENTS, scalability as sc
-    from ussr.experiments.trial import HOME_STOP, LEFT_ROTATE as L, RIGHT_ROTATE as R
+    from ussr.learning.trial import HOME_STOP, LEFT_ROTATE as L, RIGHT_ROTATE as R
 
     assert EXPERIMENTS["scalability"] is sc
     full = sc.specs(**sc.FULL, seed=1)

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 import ussr
 from conftest import DATA, robot_xml, run_cli
-from ussr.experiments.trial import RewardSupervisor, TrialSpec, build_model
+from ussr.learning.trial import RewardSupervisor, TrialSpec, build_model
 from ussr.firmware import BRIDGE, build_firmware, find_source, read_stats, targets
 
 PROBE = DATA / "controllers" / "fil_probe.c"

@@ -9,7 +9,7 @@ import pytest
 
 from ussr import shape
 from ussr.experiments import TrialSpec, reconfiguration
-from ussr.experiments.trial import event_targets
+from ussr.learning.trial import event_targets
 from ussr.robots import load
 from ussr.sim import Simulation
 

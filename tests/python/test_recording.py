@@ -10,7 +10,7 @@ import pytest
 
 import ussr
 from conftest import run_cli
-from ussr.experiments.trial import TrialSpec, run_trial
+from ussr.learning.trial import TrialSpec, run_trial
 from ussr.recording import RecordingError, load_recording
 
 

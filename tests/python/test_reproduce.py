@@ -45,7 +45,7 @@ def test_summaries_print_as_valid_json_with_null_for_nan():
 
     import numpy as np
 
-    from ussr.experiments.report import json_safe
+    from ussr.learning.report import json_safe
 
     x = {"p": float("nan"), "v": [1.0, math.inf, np.float64("nan"), np.float64(2.5)], "n": ("a", None, 3)}
     text = json.dumps(json_safe(x), allow_nan=False)

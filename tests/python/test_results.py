@@ -9,7 +9,7 @@ import pyarrow.parquet as pq
 import pytest
 
 import ussr.results
-from ussr.experiments.trial import TrialSpec, run_trial
+from ussr.learning.trial import TrialSpec, run_trial
 
 
 def _trials(tmp_path):
@@ -47,7 +47,7 @@ def test_load_reads_old_files_whose_settings_are_only_metadata(tmp_path):
     assert set(means.index) == {"accelerated", "random"} and (means > 0).all()
 
 
-@pytest.mark.filterwarnings("ignore::ussr.sweeps.store.ResultsWarning")  # no manifest here
+@pytest.mark.filterwarnings("ignore::ussr.learning.store.ResultsWarning")  # no manifest here
 def test_load_names_the_bad_file(tmp_path):
     with pytest.raises(FileNotFoundError, match="no trial files"):
         ussr.results.load(tmp_path)
@@ -76,7 +76,7 @@ def _silently_corrupt(path):
 
 def test_a_trial_file_that_does_not_match_its_checksum_is_an_error_naming_it(tmp_path):
     from ussr import sweeps
-    from ussr.experiments import report
+    from ussr.learning import report
 
     specs = [TrialSpec("sum", "two-wheeler", seed=s, minutes=0.1, period=1.5) for s in (1, 2)]
     paths, failed = sweeps.run(specs, tmp_path, workers=1, progress=False)

@@ -15,6 +15,7 @@ import pytest
 
 from conftest import run_cli, sigint_default
 from ussr import sweeps
+from ussr.learning.store import sha256_file
 from ussr.experiments import TrialSpec
 
 SPEC = """
@@ -226,7 +227,7 @@ def test_a_damaged_or_unchecked_trial_file_is_moved_aside_and_run_again(tmp_path
     for p in paths:  # rerun: the same tables as the first time (a trial depends only on its spec)
         assert pq.read_table(p).equals(good[p.name]), p.name
     sums = json.loads((tmp_path / "manifest.json").read_text())["checksums"]
-    assert sums == {f"trials/{p.name}": sweeps.store.sha256_file(p) for p in paths}
+    assert sums == {f"trials/{p.name}": sha256_file(p) for p in paths}
 
 
 def test_a_directory_from_before_checksums_is_adopted_with_a_warning(tmp_path, capsys):
@@ -240,7 +241,7 @@ def test_a_directory_from_before_checksums_is_adopted_with_a_warning(tmp_path, c
     assert sweeps.run(specs, tmp_path, workers=1, progress=False)[0] == paths  # done: nothing runs
     assert "1 trial files in" in capsys.readouterr().err and paths[0].stat().st_mtime_ns == mtime
     assert json.loads((tmp_path / "manifest.json").read_text())["checksums"] == {
-        f"trials/{paths[0].name}": sweeps.store.sha256_file(paths[0])}
+        f"trials/{paths[0].name}": sha256_file(paths[0])}
 
 
 GRID = """

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import hashlib
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -28,12 +27,9 @@ from pathlib import Path
 from typing import Optional
 
 from .._core import ControllerError
+from ..toolchain import HOST_CFLAGS, SDK_DIR, host_compiler
 
-PACKAGE_DIR = Path(__file__).resolve().parent
-BIN_DIR = PACKAGE_DIR / "bin"
-SDK_DIR = PACKAGE_DIR.parent / "sdk"
-
-HOST_CFLAGS = ("-std=c99", "-O2", "-Wall", "-Wextra")
+BIN_DIR = Path(__file__).resolve().parent / "bin"
 
 __all__ = ["BIN_DIR", "SDK_DIR", "bundled_controllers", "compile_controller", "controller_command",
            "python_controller", "resolve_controller"]
@@ -51,13 +47,6 @@ def _cache_dir() -> Path:
     return Path(base) / "ussr" / "controllers"
 
 
-def _compiler() -> str:
-    cc = os.environ.get("CC", "cc")
-    if shutil.which(cc) is None:
-        raise ControllerError(f"no C compiler '{cc}' on PATH to build controllers (set CC or install gcc)")
-    return cc
-
-
 def compile_controller(source: Path, cache: Optional[Path] = None) -> Path:
     """Compile a controller source against the SDK (once per source, SDK and compiler); return the executable."""
     source = Path(source)
@@ -67,7 +56,7 @@ def compile_controller(source: Path, cache: Optional[Path] = None) -> Path:
     include = SDK_DIR / "include"
     if not lib.is_file():
         raise ControllerError(f"the controller SDK is not installed ({lib} is missing); reinstall ussr")
-    cc = _compiler()
+    cc = host_compiler()
     flags = list(HOST_CFLAGS)
     key = hashlib.sha256()
     key.update(source.read_bytes())

@@ -11,7 +11,7 @@ from __future__ import annotations
 from . import (gait_table, module_loss, morphology, mtran_gait_table, physical, quadruped, reconfiguration,
                scalability, two_wheeler)
 from .runner import run_trials
-from .trial import ACTION_NAMES, RewardSupervisor, TrialSpec, run_trial
+from ..learning.trial import ACTION_NAMES, RewardSupervisor, TrialSpec, run_trial
 
 EXPERIMENTS = {m.NAME: m for m in (two_wheeler, quadruped, morphology, physical, gait_table, mtran_gait_table,
                                           reconfiguration, module_loss, scalability)}

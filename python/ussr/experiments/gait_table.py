@@ -35,8 +35,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import report
-from .trial import TrialSpec
+from ..learning import report
+from ..learning.trial import TrialSpec
 
 NAME = "gait-table"
 TITLE = "Sect. 6.4: gait-table learning with joint-limited ATRON modules (Fig. 11)"

@@ -18,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import report
+from ..learning import report
 from .gait_table import PERIOD, SETPOINTS, TABLE
-from .trial import TrialSpec
+from ..learning.trial import TrialSpec
 
 NAME = "module-loss"
 TITLE = "Sect. 6.7: gait-table learning with module loss (Figs. 17, 18)"

@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import report
-from .trial import TrialSpec
+from ..learning import report
+from ..learning.trial import TrialSpec
 
 NAME = "morphology"
 TITLE = "Sect. 6.2: morphology independence (the seven robots of Fig. 7)"

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import report
-from .trial import TrialSpec
+from ..learning import report
+from ..learning.trial import TrialSpec
 
 NAME = "mtran-gait-table"
 TITLE = "Sect. 6.5: gait-table learning on M-TRAN robots (Fig. 13, fall rates)"

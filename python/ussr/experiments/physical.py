@@ -22,9 +22,9 @@ from typing import Optional
 
 import numpy as np
 
-from . import report
+from ..learning import report
 from .morphology import LEVEL, SMOOTH  # the best-known-gait criterion of Sect. 6.2
-from .trial import TrialSpec
+from ..learning.trial import TrialSpec
 
 WHEELER = ("driver", "wheel_left", "wheel_right")
 SEARCH = {"trials": 3, "iterations": 3}

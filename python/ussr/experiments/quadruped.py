@@ -18,8 +18,8 @@ from typing import Optional
 
 import numpy as np
 
-from . import report
-from .trial import ACTION_NAMES, TrialSpec
+from ..learning import report
+from ..learning.trial import ACTION_NAMES, TrialSpec
 
 NAME = "quadruped"
 TITLE = "Sect. 6.1: a typical ATRON robot (quadruped, four active legs)"

@@ -22,8 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from ..robots import load
-from . import report
-from .trial import TrialSpec
+from ..learning import report
+from ..learning.trial import TrialSpec
 
 NAME = "reconfiguration"
 TITLE = "Sect. 6.6: self-reconfiguration and module fault during learning (Figs. 14, 15)"

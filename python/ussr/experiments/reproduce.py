@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Optional
 
 from .. import _core
-from .report import json_safe
+from ..learning.report import json_safe
 
 # the paper's Sect. 6, in order: (section, experiment name or None, title)
 SECTIONS = (
@@ -57,7 +57,7 @@ def run_experiment(name: str, out: Path, *, quick: bool = False, trials: Optiona
         specs = [dataclasses.replace(s, world_preset=world_preset) for s in specs]
     t0 = time.perf_counter()
     if analyse_only:
-        from ..sweeps.store import ResultStore
+        from ..learning.store import ResultStore
 
         store = ResultStore(out)
         store.check_stale(specs)

@@ -8,7 +8,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable, Iterable, Optional
 
-from .trial import TrialSpec
+from ..learning.trial import TrialSpec
 
 
 def run_trials(specs: Iterable[TrialSpec], out: Path, workers: Optional[int] = None, progress: bool = True,

@@ -21,8 +21,8 @@ from typing import Optional
 
 import numpy as np
 
-from . import report
-from .trial import LEFT_ROTATE, RIGHT_ROTATE, TrialSpec
+from ..learning import report
+from ..learning.trial import LEFT_ROTATE, RIGHT_ROTATE, TrialSpec
 from ..generators import MILLIPEDE_LEGS, MODULES_PER_PAIR
 
 NAME = "scalability"

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import report
-from .trial import TrialSpec
+from ..learning import report
+from ..learning.trial import TrialSpec
 
 NAME = "two-wheeler"
 TITLE = "Two-wheeler: accelerated learning against random actions"

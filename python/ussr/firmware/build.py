@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
 
-from ..controllers import HOST_CFLAGS, SDK_DIR, _compiler
+from ..toolchain import HOST_CFLAGS, SDK_DIR, host_compiler
 from ..errors import ControllerError
 
 CONTROLLER_SOURCES = SDK_DIR.parent / "controllers" / "src"
@@ -288,7 +288,7 @@ def _build_host(source: Path, out: Path) -> Firmware:
     lib = SDK_DIR / "lib" / "libussr_controller_host.a"
     if not lib.is_file():
         raise ControllerError(f"the controller SDK is not installed ({lib} is missing); reinstall ussr")
-    cc = _compiler()
+    cc = host_compiler()
     proc = _run([cc, *HOST_CFLAGS, source, f"-I{SDK_DIR / 'include'}", f"-L{lib.parent}",
                  "-lussr_controller_host", "-o", out])
     if proc.returncode != 0:

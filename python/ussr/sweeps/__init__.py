@@ -13,10 +13,10 @@ import sys
 from pathlib import Path
 from typing import Callable, Iterable, Optional
 
-from ..experiments.trial import TrialSpec
+from ..learning.trial import TrialSpec
 from .backend import RETRIES, Backend, run_specs
 from .spec import Sweep, load_sweep, parse_sweep
-from .store import ResultsError, ResultStore
+from ..learning.store import ResultsError, ResultStore
 
 __all__ = ["RETRIES", "Backend", "ResultsError", "ResultStore", "Sweep", "load_sweep", "parse_sweep", "run", "summarise"]
 
@@ -62,7 +62,7 @@ def summarise(sweep: Sweep, paths: list[Path], failed: dict[str, str], command: 
     of the velocity over the last sixth of each trial."""
     import numpy as np
 
-    from ..experiments import report
+    from ..learning import report
 
     names = list(sweep.grid)
     groups: dict[tuple, list[float]] = {}

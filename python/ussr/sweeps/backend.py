@@ -20,8 +20,8 @@ import sys
 import time
 from typing import Callable, Optional
 
-from ..experiments.trial import TrialSpec, run_trial
-from .store import ResultStore
+from ..learning.trial import TrialSpec, run_trial
+from ..learning.store import ResultStore
 
 RETRIES = 2  # resubmissions after a worker died during the trial
 

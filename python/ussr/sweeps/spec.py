@@ -22,7 +22,7 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..experiments.trial import TrialSpec
+from ..learning.trial import TrialSpec
 
 if sys.version_info >= (3, 11):
     import tomllib

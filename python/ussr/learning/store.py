@@ -25,7 +25,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from ..errors import Error
-from ..experiments.trial import TrialSpec
+from .trial import TrialSpec
 
 
 class ResultsError(Error, ValueError):

@@ -17,7 +17,7 @@ import pyarrow.parquet as pq
 def load_trial(path: Path):
     """A trial's table as a dict of numpy columns, plus its spec (from the Parquet metadata); a
     ResultsError if the file does not match the checksum its store's manifest has for it."""
-    from ..sweeps.store import trial_checksums, verify_trial_file
+    from .store import trial_checksums, verify_trial_file
 
     verify_trial_file(path, *trial_checksums(path))
     table = pq.read_table(path)

@@ -19,7 +19,8 @@ import numpy as np
 import pyarrow as pa
 
 from .. import _core
-from ..recording import ACTION_NAMES, LEARNER_LOG as _LOG  # noqa: F401  (ACTION_NAMES: re-exported)
+from . import log as learner_log
+from .log import ACTION_NAMES, REPORT  # noqa: F401  (ACTION_NAMES: re-exported)
 from ..sim import Simulation
 from ..robots import load
 
@@ -250,7 +251,7 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
         labels = [" ".join(m.labels) for m in model.modules]
         logs = [(e.module, e.text) for e in sim.logs]
         # the learners' own reports ("learner: reconfigured", "learner: fault", ...), with their times
-        notes = [(round(e.time, 3), e.module, e.text) for e in sim.logs if e.text.startswith("learner: ")]
+        notes = [(round(e.time, 3), e.module, e.text) for e in sim.logs if e.text.startswith(REPORT)]
         faults = [e.text for e in sim.faults]
     if faults:
         raise RuntimeError(f"trial {spec.key}: controller faults: {faults[:3]}")
@@ -259,10 +260,10 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
     cols = {c: [] for c in ("iteration", "time", "reward", "module", "name", "labels", "row", "joint", "action",
                             "q", "tilt")}
     for module, text in logs:
-        m = _LOG.match(text)
-        if not m:
+        line = learner_log.parse(text)
+        if line is None:
             continue
-        k = int(m["it"])
+        k = line.iteration
         t, r = rewards.get(k, (0.0, 0.0))
         cols["iteration"].append(k)
         cols["time"].append(t)
@@ -270,10 +271,10 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
         cols["module"].append(module)
         cols["name"].append(names[module])
         cols["labels"].append(labels[module])
-        cols["row"].append(int(m["row"] or 0))
-        cols["joint"].append(int(m["joint"] or 0))
-        cols["action"].append(int(m["action"]))
-        cols["q"].append([float(x) for x in m["q"].split(",")])
+        cols["row"].append(line.row)
+        cols["joint"].append(line.joint)
+        cols["action"].append(line.action)
+        cols["q"].append(line.q)
         cols["tilt"].append(None)  # null, not NaN: tables with NaN never compare equal
     # the reward trace itself, one row per iteration with module -1, so disabled-only robots keep it
     for k, (t, r) in rewards.items():
