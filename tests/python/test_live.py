@@ -335,3 +335,27 @@ def test_the_command_line_checks_its_live_options(tmp_path):
         assert r.returncode == 2 and "none.rec" in r.stderr and "AZ,EL" not in r.stderr, r.stderr
         r = run_cli("render", str(tmp_path / "none.rec"), flag, "north", "--png", str(tmp_path / "a.png"))
         assert r.returncode == 2 and "expected AZ,EL or AZ,EL,ZOOM" in r.stderr
+
+
+def test_a_notebook_shows_the_live_view_inline():
+    """A real Jupyter kernel (ipykernel, run by nbclient): sim.view() as a cell's value is the live page
+    in an iframe, served while the notebook holds the simulation."""
+    import nbclient
+    import nbformat
+
+    cells = [
+        "import re, urllib.request\nimport ussr\nsim = ussr.Simulation('two-wheeler', controllers=False)\n"
+        "view = sim.view(open_browser=False, realtime=None)\nsim.run(0.5)",
+        "view",
+        "page = urllib.request.urlopen(view.url, timeout=30).read().decode()\nprint('served', len(page))",
+        "sim.close()\nprint('closed', view.closed)",
+    ]
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3").execute()
+    shown = nb.cells[1].outputs[0]["data"]
+    assert shown["text/html"].startswith("<iframe ") and "token=" in shown["text/html"]
+    assert shown["text/plain"].startswith("LiveView(http://127.0.0.1:")
+    served = int(nb.cells[2].outputs[0]["text"].split()[1])
+    assert served > 1000  # the live page itself
+    assert nb.cells[3].outputs[0]["text"].strip() == "closed True"
