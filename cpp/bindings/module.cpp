@@ -321,6 +321,8 @@ PYBIND11_MODULE(_core, m) {
       .def("joint_angle", &World::joint_angle, py::arg("m"), py::arg("j") = 0)
       .def("joint_speed", &World::joint_speed, py::arg("m"), py::arg("j") = 0)
       .def("joint_mode", &World::joint_mode, py::arg("m"), py::arg("j") = 0)
+      .def("joint_range", &World::joint_range, py::arg("m"), py::arg("j") = 0,
+           "(lo, hi) [rad] of a limited joint (hi - lo < 2 pi, may reach past pi), None for an unlimited one.")
       .def("is_rotating", &World::is_rotating, py::arg("m"), py::arg("j") = 0)
       .def("rotate_to", &World::rotate_to, py::arg("m"), py::arg("angle"), py::arg("dir") = Direction::shortest,
            py::arg("j") = 0)

@@ -764,6 +764,10 @@ class World:
         ...
     def joint_mode(self, m: typing.SupportsInt | typing.SupportsIndex, j: typing.SupportsInt | typing.SupportsIndex = 0) -> JointMode:
         ...
+    def joint_range(self, m: typing.SupportsInt | typing.SupportsIndex, j: typing.SupportsInt | typing.SupportsIndex = 0) -> tuple[float, float] | None:
+        """
+        (lo, hi) [rad] of a limited joint (hi - lo < 2 pi, may reach past pi), None for an unlimited one.
+        """
     def joint_speed(self, m: typing.SupportsInt | typing.SupportsIndex, j: typing.SupportsInt | typing.SupportsIndex = 0) -> float:
         ...
     def keep_frames(self, interval: typing.SupportsInt | typing.SupportsIndex) -> None:

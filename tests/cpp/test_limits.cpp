@@ -95,6 +95,10 @@ TEST_CASE("the stop of a limited ATRON holds a load its motor cannot (gentle, 1 
 TEST_CASE("a limited ATRON's range follows its initial angle: joint_deg 90 gives [0, 180]") {
   World w(robot("<module type=\"ATRON limited\" cell=\"0 0 0\" joint_deg=\"90\"/>", "gravity=\"0\""));
   CHECK(w.joint_angle(0) == doctest::Approx(M_PI / 2));
+  const auto range = w.joint_range(0);
+  REQUIRE(range.has_value());
+  CHECK(range->first == doctest::Approx(0.0));
+  CHECK(range->second == doctest::Approx(M_PI));
   w.rotate_to(0, -45 * kDeg);  // below the range: clamped to 0
   w.step(static_cast<int>(3.0 / w.dt()));
   CHECK(std::abs(w.joint_angle(0)) < 0.5 * kDeg);
@@ -107,4 +111,20 @@ TEST_CASE("a limited ATRON's range follows its initial angle: joint_deg 90 gives
   MESSAGE("continuous -1 from 180: offsets in [" << r.first << ", " << r.second << "] deg");
   CHECK(r.first >= -90.1);
   CHECK(std::abs(w.joint_angle(0)) < 0.5 * kDeg);
+}
+
+TEST_CASE("joint_range: none for a plain ATRON, +-90 degrees about straight for an M-TRAN joint") {
+  World w(robot("<module cell=\"0 0 0\"/><module type=\"ATRON limited\" cell=\"2 0 0\" joint_deg=\"-30\"/>"
+                "<module type=\"MTRAN\" position=\"0 1 0\" joint_deg=\"20 -10\"/>",
+                "gravity=\"0\""));
+  CHECK_FALSE(w.joint_range(0).has_value());
+  REQUIRE(w.joint_range(1).has_value());
+  CHECK(w.joint_range(1)->first == doctest::Approx(-120 * kDeg));
+  CHECK(w.joint_range(1)->second == doctest::Approx(60 * kDeg));
+  for (int j = 0; j < 2; ++j) {
+    REQUIRE(w.joint_range(2, j).has_value());
+    CHECK(w.joint_range(2, j)->first == doctest::Approx(-90 * kDeg));
+    CHECK(w.joint_range(2, j)->second == doctest::Approx(90 * kDeg));
+  }
+  CHECK_THROWS(w.joint_range(0, 1));
 }

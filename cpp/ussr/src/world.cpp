@@ -144,6 +144,13 @@ double World::joint_speed(int m, int j) const {
   return impl_->joint_speed(m, j);
 }
 
+std::optional<std::pair<double, double>> World::joint_range(int m, int j) const {
+  USSR_CHECK_INDEX(j, num_joints(m), "joint");
+  const JointSpec& js = impl_->modules[m].spec.joints[j];
+  if (!js.limited) return std::nullopt;
+  return std::make_pair(js.lo, js.hi);
+}
+
 JointMode World::joint_mode(int m, int j) const {
   USSR_CHECK_INDEX(j, num_joints(m), "joint");
   return impl_->modules[m].joints[j].mode;

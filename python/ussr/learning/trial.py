@@ -10,17 +10,15 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
-import struct
 from dataclasses import asdict, dataclass, field
 from typing import Optional
 
-import numpy as np
 import pyarrow as pa
 
 from .. import _core
 from . import log as learner_log
 from .log import ACTION_NAMES, REPORT  # noqa: F401  (ACTION_NAMES: re-exported)
+from ..reward import RewardSupervisor, planar_velocity, rotation  # noqa: F401  (re-exported)
 from ..sim import Simulation
 from ..robots import load
 
@@ -101,87 +99,6 @@ def event_targets(model, kind: str, target: str) -> list[int]:
     if not hit:
         raise ValueError(f"trial event '{kind}': no module is named or labelled '{target}'")
     return hit
-
-
-def rotation(q) -> np.ndarray:
-    """The rotation matrix of a unit quaternion (w, x, y, z)."""
-    w, x, y, z = (float(v) for v in q)
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-
-
-class RewardSupervisor:
-    """Every period: the velocity of the centre of mass in the horizontal plane, sent to every
-    module by radio (or, in ``ir`` mode, into one module to spread over IR)."""
-
-    def __init__(self, sim: Simulation, period: float, mode: str = "radio", entry: int = 0):
-        self.sim, self.period, self.mode, self.entry = sim, period, mode, entry
-        self.robot: Optional[list[int]] = None  # the modules that make the robot (None: all)
-        self.last = self.center()
-        # each module's up direction at the start, in its own frame: the robot's tilt is how far the
-        # modules have turned away from it (a fall-over detector, Sect. 6.5)
-        world = getattr(sim, "world", None)  # tests pass stand-ins without a world
-        self.ups = None if world is None else [rotation(world.module_pose(m).rot).T @ (0.0, 0.0, 1.0)
-                                                for m in range(world.num_modules())]
-        self.tilts: list[float] = []  # per iteration: the median over modules of that angle [deg]
-        self.records: list[tuple[int, float, float]] = []  # (iteration, time, reward)
-        self.paused = False
-
-    def center(self) -> np.ndarray:
-        """The robot's centre of mass in the horizontal plane [m]."""
-        if self.robot is None:
-            return np.asarray(self.sim.center_of_mass)[:2].copy()
-        return np.asarray(self.sim.world.center_of_mass(self.robot))[:2].copy()
-
-    def tilt(self) -> float:
-        """The median over the robot's modules of the angle between each one's starting up
-        direction and the vertical now [deg]: about 0 for a robot that only moves its joints, 90 on
-        its side, 180 upside down."""
-        w = self.sim.world
-        modules = range(w.num_modules()) if self.robot is None else self.robot
-        cos = [float(np.clip((rotation(w.module_pose(m).rot) @ self.ups[m])[2], -1.0, 1.0)) for m in modules]
-        return float(np.degrees(np.arccos(np.median(cos))))
-
-    def lose(self, modules: list[int]) -> None:
-        """The robot loses these modules: each is told to detach itself (learner 'D'), and the reward
-        follows the centre of mass of the rest from now on."""
-        for m in modules:
-            self.sim.send_to(m, b"D")
-        self.robot = [m for m in range(self.sim.world.num_modules()) if m not in modules]
-        self.last = self.center()
-
-    def pause(self) -> None:
-        """Stop learning: modules go home and hold, no rewards are sent (the robot may be moved)."""
-        self.paused = True
-        self.sim.broadcast(b"P")
-
-    def resume(self) -> None:
-        """Go on learning: each module restarts its iteration; the reward window starts now."""
-        self.paused = False
-        self.last = self.center()
-        self.sim.broadcast(b"L")
-
-    def __call__(self, sim: Simulation) -> None:
-        if self.paused:
-            return
-        now = self.center()
-        # on Python floats, not np.linalg.norm: numpy's norm rounds differently where it uses FMA, and
-        # the reward must be bit-identical on every machine (the learners' choices depend on it)
-        dx, dy = float(now[0] - self.last[0]), float(now[1] - self.last[1])
-        reward = math.sqrt(dx * dx + dy * dy) / self.period
-        self.last = now
-        k = len(self.records) + 1
-        self.records.append((k, sim.time, reward))
-        if self.ups is not None:
-            self.tilts.append(self.tilt())
-        recorder = getattr(sim, "recorder", None)  # a Simulation that records (tests pass stand-ins)
-        if recorder is not None:
-            recorder.reward(reward, k)
-        if self.mode == "ir":
-            sim.send_to(self.entry, b"S" + struct.pack("<BHf", 1, k & 0xFFFF, reward))
-        else:
-            sim.broadcast(b"R" + struct.pack("<Hf", k & 0xFFFF, reward))
 
 
 def trial_events(spec: TrialSpec, model, sup: RewardSupervisor) -> list:

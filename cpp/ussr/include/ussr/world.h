@@ -3,7 +3,9 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ussr/model.h"
@@ -145,6 +147,9 @@ class World {
   double joint_angle(int m, int j = 0) const;
   /// Joint speed [rad/s].
   double joint_speed(int m, int j = 0) const;
+  /// Range (lo, hi) [rad] of a limited joint, hi - lo < 2 pi (may reach past pi: compare offsets from the
+  /// centre); nullopt for an unlimited joint (an ATRON's, which turns all the way round).
+  std::optional<std::pair<double, double>> joint_range(int m, int j = 0) const;
   /// Current control mode of a joint.
   JointMode joint_mode(int m, int j = 0) const;
   /// True while a position or velocity command is being carried out.
