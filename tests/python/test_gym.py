@@ -124,13 +124,19 @@ def test_action_modes_per_module_kind():
     assert {m for _, _, m, _ in UssrEnv("two-wheeler", action_mode="position")._joints} == {"position"}
 
 
+def progress_x(env):
+    """Speed along +x over the step [m/s]: a reward function in place of Eq. 5."""
+    return float(env.supervisor.last[0] - env.step_start[0]) / env.control_period
+
+
 def test_max_tilt_terminates_and_a_reward_function_replaces_eq5():
     # the wheels of a driving two-wheeler turn over: two of its three modules tilt
-    env = UssrEnv("two-wheeler", max_tilt=30, reward=lambda e: -1.0)
-    env.reset(seed=1)
+    env = UssrEnv("two-wheeler", max_tilt=30, reward=progress_x)
+    _, info = env.reset(seed=1)
     for k in range(200):
+        x = info["center_of_mass"][0]
         _, r, term, trunc, info = env.step(DRIVE)
-        assert r == -1.0
+        assert r == pytest.approx((info["center_of_mass"][0] - x) / env.control_period, abs=1e-12)
         if term:
             break
     assert term and not trunc and info["tilt"] > 30 and k < 150
@@ -209,3 +215,18 @@ def test_example_trains_in_quick_mode():
     lines = out.stdout.splitlines()
     assert lines[1].startswith("gen") and lines[2].split()[0] == "1" and lines[3].split()[0] == "2"
     assert "final policy" in lines[-1] and "car drive" in lines[-1]
+
+
+def test_the_documented_snippets_run():
+    root = Path(__file__).resolve().parents[2]
+    blocks = []
+    for doc in (root / "README.md", root / "docs" / "gym.md"):
+        parts = doc.read_text().split("```python\n")[1:]
+        blocks += [p.split("```")[0] for p in parts if "ussr.gym" in p.split("```")[0]]
+    assert len(blocks) >= 3
+    for code in blocks:
+        namespace = {}
+        exec(compile(code, "<doc>", "exec"), namespace)
+        for value in namespace.values():
+            if isinstance(value, (gymnasium.Env, gymnasium.vector.VectorEnv)):
+                value.close()

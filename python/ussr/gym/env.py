@@ -45,7 +45,8 @@ class UssrEnv(gymnasium.Env):
             across its range, the whole turn for an unlimited ATRON joint).
         reward: ``"eq5"`` (the paper's Eq. 5: the speed of the centre of mass in the horizontal plane over
             the step [m/s]) or a function of the environment that returns the step's reward (it may read
-            ``env.sim`` and ``env.supervisor``).
+            ``env.sim``, ``env.step_start`` and ``env.supervisor.last``: the centre of mass (x, y) at the
+            start and the end of the step).
         max_tilt: end the episode (terminated) when the robot's tilt, the median over its modules of how
             far each has turned from its starting up direction [deg], passes this; None: never.
         render_mode: only None (record a run with ``env.sim.record(...)``, watch it with ``env.sim.view()``).
@@ -98,6 +99,7 @@ class UssrEnv(gymnasium.Env):
         self.robot = getattr(model, "name", "") or str(robot)
         self.sim = Simulation(model, controllers=False)
         self.supervisor: Optional[RewardSupervisor] = None
+        self.step_start: Optional[np.ndarray] = None
         self.control_period = self.frame_skip * self.sim.dt
 
         world = self.sim.world
@@ -144,6 +146,7 @@ class UssrEnv(gymnasium.Env):
         # the robot's tilt costs as much as the rest of the observation: only measured for max_tilt
         self.supervisor = RewardSupervisor(self.sim, self.control_period, mode="none",
                                            track_tilt=self.max_tilt is not None)
+        self.step_start = self.supervisor.last
         self._steps = 0
         self._needs_reset = False
         return self._observation(), self._info(velocity=0.0)
@@ -155,6 +158,7 @@ class UssrEnv(gymnasium.Env):
         self._command(self._check_action(action))
         self.sim.step(self.frame_skip)
         self._steps += 1
+        self.step_start = self.supervisor.last  # the centre of mass (x, y) where the step began
         velocity = self.supervisor(self.sim)
         reward = velocity if self._reward_fn is None else float(self._reward_fn(self))
         if not math.isfinite(reward):
