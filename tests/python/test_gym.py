@@ -230,3 +230,15 @@ def test_the_documented_snippets_run():
         for value in namespace.values():
             if isinstance(value, (gymnasium.Env, gymnasium.vector.VectorEnv)):
                 value.close()
+
+
+def test_built_in_behaviours_are_off_and_the_model_is_left_as_it_was():
+    model = ussr.load("snake")  # its modules sweep by built-in behaviour
+    env = UssrEnv(model)
+    for _ in range(2):
+        env.reset(seed=1)
+        for _ in range(10):
+            env.step(np.zeros(env.action_space.shape, np.float32))  # every joint at speed 0
+        assert np.abs(env.sim.joint_angles).max() < 1e-3
+    assert model.modules[0].behaviour == "sweep 90 4"
+    env.close()

@@ -91,13 +91,11 @@ class UssrEnv(gymnasium.Env):
             model = robot
         else:
             model = load(robot, **(robot_params or {}))
-        # the agent drives every joint: no built-in behaviours, no controller processes
-        modules = list(model.modules)
-        for m in modules:
-            m.behaviour = ""
-        model.modules = modules
-        self.robot = getattr(model, "name", "") or str(robot)
+        self.robot = model.source if isinstance(robot, _core.Model) else str(robot)
+        # the agent drives every joint: no controller processes, and reset() switches off the modules'
+        # built-in behaviours (in the world: the Model stays as it was given)
         self.sim = Simulation(model, controllers=False)
+        self._behaving = [i for i, m in enumerate(model.modules) if m.behaviour]
         self.supervisor: Optional[RewardSupervisor] = None
         self.step_start: Optional[np.ndarray] = None
         self.control_period = self.frame_skip * self.sim.dt
@@ -143,6 +141,8 @@ class UssrEnv(gymnasium.Env):
         super().reset(seed=None if seed is None else int(seed))
         world_seed = int(seed) if seed is not None else int(self.np_random.integers(0, 2**63 - 1))
         self.sim.reset(world_seed)
+        for m in self._behaving:
+            self.sim.world.set_behaviour(m, "")
         # the robot's tilt costs as much as the rest of the observation: only measured for max_tilt
         self.supervisor = RewardSupervisor(self.sim, self.control_period, mode="none",
                                            track_tilt=self.max_tilt is not None)
