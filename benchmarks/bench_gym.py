@@ -4,14 +4,17 @@ physics stepped without the environment (its overhead), and a vector of worker p
 
 Usage: python benchmarks/bench_gym.py [--robot NAME] [--steps N] [--repeats R] [--workers W]
 
-Every configuration is measured R times, interleaved, and the median printed. Each step is one
-control period (frame_skip 10: 0.1 s of simulated time) with random actions in [-1, 1].
+Every configuration is measured R times, interleaved, and the median printed: wall time, and CPU
+time of every process involved (this one and, for the vector, its workers, counted once they are
+reaped), which other load on the machine disturbs less. Each step is one control period
+(frame_skip 10: 0.1 s of simulated time) with random actions in [-1, 1].
 """
 
 from __future__ import annotations
 
 import argparse
 import platform
+import resource
 import statistics
 import time
 
@@ -20,35 +23,43 @@ import numpy as np
 import ussr.gym
 
 
-def bare(robot: str, steps: int) -> float:
+def cpu() -> float:
+    """CPU seconds used so far by this process and its reaped children."""
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+
+
+def bare(robot: str, steps: int) -> tuple:
     """Wall seconds per step of the joint commands and the physics alone: no checks, observation or reward."""
     env = ussr.gym.UssrEnv(robot, episode_steps=steps)
     env.reset(seed=1)
     sim = env.sim
     actions = np.random.default_rng(0).uniform(-1, 1, (steps, env.action_space.shape[0]))
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), cpu()
     for a in actions:
         env._command(a.tolist())
         sim.step(env.frame_skip)
-    dt = (time.perf_counter() - t0) / steps
+    out = ((time.perf_counter() - t0) / steps, (cpu() - c0) / steps)
     env.close()
-    return dt
+    return out
 
 
-def single(robot: str, steps: int) -> float:
+def single(robot: str, steps: int) -> tuple:
     env = ussr.gym.UssrEnv(robot, episode_steps=steps)
     env.reset(seed=1)
     actions = np.random.default_rng(0).uniform(-1, 1, (steps, env.action_space.shape[0])).astype(np.float32)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), cpu()
     for a in actions:
         env.step(a)
-    dt = (time.perf_counter() - t0) / steps
+    out = ((time.perf_counter() - t0) / steps, (cpu() - c0) / steps)
     env.close()
-    return dt
+    return out
 
 
-def vector(robot: str, steps: int, workers: int) -> float:
-    """Wall seconds per environment step (all workers together: steps / wall time / workers)."""
+def vector(robot: str, steps: int, workers: int) -> tuple:
+    """Wall seconds per environment step of all workers together (wall time / (steps x workers)), and
+    CPU seconds per environment step of this process and the workers (their start-up included)."""
+    c0 = cpu()
     envs = ussr.gym.make_vec(robot, workers, episode_steps=steps)
     envs.reset(seed=1)
     n = envs.single_action_space.shape[0]
@@ -56,9 +67,9 @@ def vector(robot: str, steps: int, workers: int) -> float:
     t0 = time.perf_counter()
     for a in actions:
         envs.step(a)
-    dt = (time.perf_counter() - t0) / (steps * workers)
-    envs.close()
-    return dt
+    wall = (time.perf_counter() - t0) / (steps * workers)
+    envs.close()  # joins the workers: their CPU time is counted from here
+    return wall, (cpu() - c0) / (steps * workers)
 
 
 def main() -> None:
@@ -80,11 +91,11 @@ def main() -> None:
             times[k].append(fn())
     print(f"# {args.robot}, {args.steps} steps x {args.repeats} repeats (median), {platform.machine()}, "
           f"Python {platform.python_version()}, ussr {ussr.__version__}")
-    print("| configuration | us per env step | env steps per second |")
-    print("|---|---|---|")
+    print("| configuration | wall us per env step | env steps per second | CPU us per env step |")
+    print("|---|---|---|---|")
     for k, v in times.items():
-        med = statistics.median(v)
-        print(f"| {k} | {med * 1e6:.0f} | {1 / med:,.0f} |")
+        wall, cpu_s = statistics.median(w for w, _ in v), statistics.median(c for _, c in v)
+        print(f"| {k} | {wall * 1e6:.0f} | {1 / wall:,.0f} | {cpu_s * 1e6:.0f} |")
 
 
 if __name__ == "__main__":
