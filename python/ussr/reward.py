@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 """The paper's reward, Eq. 5: the velocity of the robot's centre of mass in the horizontal plane over
 one period, R = |p(t+T) - p(t)| / T; and the supervisor that measures it every period (for the
-learning trials of ussr.experiments and the Gymnasium environment ussr.gym alike).
+learning trials of ussr.learning, which the experiments run, and the Gymnasium environment ussr.gym
+alike).
 """
 
 from __future__ import annotations

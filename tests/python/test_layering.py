@@ -94,7 +94,10 @@ def test_the_layers_import_downwards():
     # the learner's trials and their store, below the sweeps (Dask), below the paper's experiments
     for low, high in (("ussr.learning", "ussr.sweeps"), ("ussr.learning", "ussr.experiments"),
                       ("ussr.sweeps", "ussr.experiments"), ("ussr.toolchain", "ussr.controllers"),
-                      ("ussr.toolchain", "ussr.firmware"), ("ussr.firmware", "ussr.controllers")):
+                      ("ussr.toolchain", "ussr.firmware"), ("ussr.firmware", "ussr.controllers"),
+                      # Eq. 5 below both the trials and the Gymnasium environment, which runs no trial
+                      ("ussr.reward", "ussr.learning.trial"), ("ussr.reward", "ussr.gym"),
+                      ("ussr.learning", "ussr.gym"), ("ussr.gym", "ussr.learning.trial")):
         for m in [m for m in graph if m == low or m.startswith(low + ".")]:
             assert reaches(graph, m, high) == [], f"{m} imports {high}"
 
