@@ -187,6 +187,8 @@ def test_bad_arguments_give_clear_errors():
         UssrEnv("two-wheeler", render_mode="human")
     with pytest.raises(ValueError, match="num_envs"):
         ussr.gym.make_vec("two-wheeler", 0)
+    with pytest.raises(ussr.DescriptionError, match="no bundled robot"):  # in this process, not a worker
+        ussr.gym.make_vec("unicycle", 2)
     env = UssrEnv("two-wheeler")
     with pytest.raises(RuntimeError, match="call reset"):
         env.step(DRIVE)
