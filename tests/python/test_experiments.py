@@ -228,6 +228,10 @@ RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
     ("quadruped", 60.0, "quadruped-*-s1*.parquet"),
     ("physical", 30.0, "*-s[12]*.parquet"),
     ("morphology", 60.0, "*-s1.parquet"),
+    ("gait-table", 60.0, "*-s[12].parquet"),
+    ("mtran-gait-table", 120.0, "*-s[12].parquet"),
+    ("module-loss", 233.33333333333334, "*-s[12].parquet"),
+    ("reconfiguration", 116.66666666666667, "*-s[12].parquet"),
 ])
 def test_analysis_of_committed_trials(tmp_path, name, minutes, pattern):
     """Each experiment's analysis remakes its report and figures from stored trial tables."""
@@ -236,7 +240,7 @@ def test_analysis_of_committed_trials(tmp_path, name, minutes, pattern):
     paths = sorted((RESULTS / name / "trials").glob(pattern))
     if not paths:
         pytest.skip(f"no committed trials under docs/results/{name}")
-    module = importlib.import_module(f"ussr.experiments.{name}")
+    module = importlib.import_module(f"ussr.experiments.{name.replace('-', '_')}")
     summary = module.analyse(tmp_path, paths, minutes, "test")
     text = (tmp_path / "report.md").read_text()
     assert "Made by `test`" in text and "| --- |" not in text

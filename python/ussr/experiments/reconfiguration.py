@@ -89,16 +89,18 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
 
     rows, summary = [], {}
     for s in STRATEGIES:
-        cells = {"first": [mean_over(r, ks[0] - window, ks[0]) for r, _ in data[s]]}
+        cells = {}
         for label, k in zip(EVENT_LABELS, ks):
+            cells[f"before {label}"] = [mean_over(r, k - window, k) for r, _ in data[s]]
             cells[f"after {label}"] = [mean_over(r, k, k + window) for r, _ in data[s]]
         cells["end"] = [mean_over(r, k_end - window, k_end) for r, _ in data[s]]
         took = [reconfiguration_time(m, times[0], modules) for _, m in data[s]]
         summary[s] = {**cells, "reconfiguration_s": took}
         ok = [x for x in took if np.isfinite(x)]
         rows.append([s, len(data[s])] + [report.mean_std(v, 2, 100.0) for v in cells.values()] + [f"{len(ok)} of {len(took)}, {report.mean_std(ok, 0)} s" if ok else f"0 of {len(took)}"])
-    heads = ["strategy", "trials", "crawler, before [cm/s]", "after the reconfiguration [cm/s]",
-             "after the fault [cm/s]", "after the reactivation [cm/s]", "end [cm/s]", "reconfigured"]
+    heads = ["strategy", "trials", "crawler, before the reconfiguration [cm/s]", "after it [cm/s]",
+             "before the fault [cm/s]", "after it [cm/s]", "before the reactivation [cm/s]", "after it [cm/s]",
+             "end [cm/s]", "reconfigured"]
 
     # Fig. 15: the mean velocity over trials, in bins of 10 iterations
     figs = out / "figures"
@@ -131,8 +133,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     text += (f"The crawler learns for {ks[0]} iterations of {PERIOD:g} s, reconfigures itself into the "
              f"quadrupedal by its modules' own steps and learns on; at iteration {ks[1]} module {FAULTY} stops a "
              f"quarter turn off home and learns no more, at iteration {ks[2]} it is reactivated; the trial ends "
-             f"at iteration {k_end}. Velocity: mean reward over the {window} iterations before the first event, "
-             f"the {window} after each event and the last {window}, mean +- sample std over trials. Reconfigured: "
+             f"at iteration {k_end}. Velocity: mean reward over the {window} iterations before and after each "
+             f"event and the last {window}, mean +- sample std over trials. Reconfigured: "
              "the trials in which every module reported the reconfiguration done, and the time from its start "
              "until the last one did.\n\n")
     text += report.markdown_table(rows, heads)
