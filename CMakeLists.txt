@@ -27,11 +27,13 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 enable_language(CXX)
 
-# dependencies of the core: ODE (double precision, Debian libode-dev), Eigen, pugixml
+# dependencies of the core: ODE (double precision, Debian libode-dev), Eigen, pugixml, libpng (height
+# fields from grayscale images)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(pugixml REQUIRED)
+find_package(PNG REQUIRED)
 
 add_subdirectory(cpp/controllers)
 add_subdirectory(cpp/ussr)

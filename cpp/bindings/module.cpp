@@ -15,6 +15,7 @@
 #include "ussr/host.h"
 #include "ussr/module_types.h"
 #include "ussr/parameters.h"
+#include "ussr/terrain.h"
 #include "ussr/world.h"
 
 namespace py = pybind11;
@@ -208,6 +209,37 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("b", &ConnectionDef::b)
       .def_readwrite("cb", &ConnectionDef::cb);
 
+  py::enum_<TerrainShape>(m, "TerrainShape")
+      .value("box", TerrainShape::box)
+      .value("wedge", TerrainShape::wedge)
+      .value("heightfield", TerrainShape::heightfield);
+  // a piece made in Python starts as a 1 m box of the default ground material
+  py::class_<TerrainPiece>(m, "TerrainPiece")
+      .def(py::init([] {
+        TerrainPiece t;
+        t.material = default_parameters().world.ground;
+        return t;
+      }))
+      .def_readwrite("shape", &TerrainPiece::shape)
+      .def_readwrite("element", &TerrainPiece::element)
+      .def_readwrite("name", &TerrainPiece::name)
+      .def_readwrite("pose", &TerrainPiece::pose)
+      .def_readwrite("size", &TerrainPiece::size)
+      .def_readwrite("rows", &TerrainPiece::rows)
+      .def_readwrite("cols", &TerrainPiece::cols)
+      .def_readwrite("heights", &TerrainPiece::heights)
+      .def_readwrite("material", &TerrainPiece::material)
+      .def_readonly("where", &TerrainPiece::where)
+      .def("__repr__", [](const TerrainPiece& t) {
+        return cat("TerrainPiece(", t.element.empty() ? "terrain" : t.element, t.name.empty() ? "" : " '" + t.name + "'",
+                   ", size=[", t.size.x(), ", ", t.size.y(), ", ", t.size.z(), "])");
+      });
+  m.def("terrain_height", py::overload_cast<const std::vector<TerrainPiece>&, double, double>(&terrain_height),
+        py::arg("terrain"), py::arg("x"), py::arg("y"),
+        "Height of the highest terrain top above (x, y) [m], or -inf where there is none.");
+  m.attr("MAX_HEIGHTFIELD_SIDE") = kMaxHeightfieldSide;
+  m.attr("MAX_HEIGHTFIELD_SAMPLES") = kMaxHeightfieldSamples;
+
   py::class_<Model>(m, "Model")
       .def(py::init<>())
       .def_readwrite("params", &Model::params)
@@ -215,6 +247,7 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("comm", &Model::comm)
       .def_readwrite("modules", &Model::modules)
       .def_readwrite("connections", &Model::connections)
+      .def_readwrite("terrain", &Model::terrain)
       .def_readwrite("infer_connections", &Model::infer_connections)
       .def_readwrite("duration", &Model::duration)
       .def_readwrite("seed", &Model::seed)

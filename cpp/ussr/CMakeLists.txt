@@ -24,6 +24,9 @@ add_library(ussr_core STATIC
   src/model.cpp
   src/xml_util.cpp
   src/description.cpp
+  src/description_terrain.cpp
+  src/heightfield_io.cpp
+  src/terrain.cpp
   src/legacy.cpp
   src/world.cpp
   src/world_build.cpp
@@ -31,6 +34,7 @@ add_library(ussr_core STATIC
   src/world_motors.cpp
   src/world_latches.cpp
   src/collision.cpp
+  src/world_terrain.cpp
   src/world_queries.cpp
   src/solver.cpp
   src/servo.cpp
@@ -50,6 +54,6 @@ add_library(ussr::core ALIAS ussr_core)
 target_include_directories(ussr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/server
                                              ${PROJECT_SOURCE_DIR}/cpp/controllers/protocol)
-target_link_libraries(ussr_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ODE pugixml::pugixml)
+target_link_libraries(ussr_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ODE pugixml::pugixml PNG::PNG)
 target_include_directories(ussr_core SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR})
 ussr_set_warnings(ussr_core)

@@ -12,11 +12,15 @@ void near_callback(void* data, dGeomID g1, dGeomID g2) {
   const auto* nd = static_cast<const NearData*>(data);
   World::Impl* self = nd->impl;
   dBodyID b1 = dGeomGetBody(g1), b2 = dGeomGetBody(g2);
-  if (b1 && b1 == b2) return;
+  if (b1 == b2) return;  // one body, or two static geoms (ground and terrain)
   intptr_t i1 = reinterpret_cast<intptr_t>(dGeomGetData(g1)) - 1;
   intptr_t i2 = reinterpret_cast<intptr_t>(dGeomGetData(g2)) - 1;
   const WorldConfig& wc = self->model.world;
+  const int c1 = b1 ? self->parts[i1].cluster : -1, c2 = b2 ? self->parts[i2].cluster : -1;
   double mu;
+  dContact contact[16];
+  const int maxc = std::min(16, std::max(1, wc.max_contacts));
+  int n = -1;  // -1: ODE's collider decides
   if (i1 >= 0 && i2 >= 0) {
     // no contacts inside a module or between latched neighbours (or, joint_filter_only: between
     // bodies a joint connects)
@@ -26,19 +30,27 @@ void near_callback(void* data, dGeomID g1, dGeomID g2) {
       return;
     mu = wc.module_friction;
   } else {
-    const PartRt& p = self->parts[i1 >= 0 ? i1 : i2];
-    mu = wc.ground.friction * self->modules[p.module].spec.parts[p.index].friction_scale;
+    // a part against the ground or a terrain piece, of that surface's material
+    const bool first = i1 >= 0;
+    const PartRt& p = self->parts[first ? i1 : i2];
+    const int k = terrain_of(dGeomGetData(first ? g2 : g1));
+    mu = (k >= 0 ? self->model.terrain[k].material.friction : wc.ground.friction) *
+         self->modules[p.module].spec.parts[p.index].friction_scale;
+    if (k >= 0) {
+      // boxes and wedges: the part's vertices inside, as against the ground; ODE's collider for what they miss
+      n = self->terrain_contacts(k, p, contact, maxc);
+      if (n > 0 && !first) std::swap(b1, b2);  // those contacts push the part (g1) out of the piece
+      if (n == 0) n = -1;
+    }
   }
-  dContact contact[16];
-  const int maxc = std::min(16, std::max(1, wc.max_contacts));
-  int n = dCollide(g1, g2, maxc, &contact[0].geom, sizeof(dContact));
+  if (n < 0) n = dCollide(g1, g2, maxc, &contact[0].geom, sizeof(dContact));
   for (int i = 0; i < n; ++i) {
     contact[i].surface.mode = dContactApprox1;
     contact[i].surface.mu = mu;
     dJointID c = dJointCreateContact(self->world, self->contacts, &contact[i]);
     dJointAttach(c, b1, b2);
   }
-  if (n > 0) self->contact_edges.push_back(ContactEdge{b1 ? self->parts[i1].cluster : -1, b2 ? self->parts[i2].cluster : -1, n});
+  if (n > 0) self->contact_edges.push_back(ContactEdge{c1, c2, n});
   self->stats.contacts += n;
 }
 

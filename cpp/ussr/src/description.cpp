@@ -8,40 +8,17 @@
 #include <set>
 #include <sstream>
 
+#include "description_terrain.h"
 #include "legacy.h"
 #include "module_spec.h"
 #include "ussr/lattice.h"
 #include "ussr/module_types.h"
+#include "ussr/terrain.h"
 #include "xml_util.h"
 
 namespace ussr {
 
 namespace {
-
-// the attributes each element accepts; anything else is an error
-void check_attributes(const XmlSource& src, const pugi::xml_node& n, std::initializer_list<const char*> allowed) {
-  for (auto a : n.attributes())
-    for (auto b = a.next_attribute(); b; b = b.next_attribute())
-      if (std::string(a.name()) == b.name()) src.fail(n, cat("<", n.name(), ">: attribute '", a.name(), "' given twice"));
-  if (std::string(n.name()) != "robot" && std::string(n.name()) != "ussr")
-    for (auto c : n.children())
-      if (c.type() == pugi::node_element)
-        src.fail(c, cat("<", c.name(), "> inside <", n.name(), ">: <", n.name(), "> has no child elements"));
-  for (auto a : n.attributes()) {
-    bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* s) { return std::string(s) == a.name(); });
-    if (!ok) {
-      std::string list;
-      for (const char* s : allowed) list += (list.empty() ? "" : ", ") + std::string(s);
-      src.fail(n, cat("<", n.name(), ">: unknown attribute '", a.name(), "' (allowed: ", list, ")"));
-    }
-  }
-}
-
-bool has_attr(const pugi::xml_node& n, const char* name) { return !n.attribute(name).empty(); }
-std::string attr(const pugi::xml_node& n, const char* name) { return n.attribute(name).value(); }
-double num_attr(const XmlSource& src, const pugi::xml_node& n, const char* name) {
-  return parse_number(src, n, cat("<", n.name(), "> ", name), attr(n, name));
-}
 
 void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w, const Parameters& params) {
   check_attributes(src, n, {"preset", "dt", "gravity", "erp", "cfm", "solver", "solver_iterations", "iterations_per_row",
@@ -140,7 +117,12 @@ std::pair<int, int> parse_endpoint(const XmlSource& src, const pugi::xml_node& n
   return {m, static_cast<int>(c)};
 }
 
-void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
+// a robot resting on the ground: its modules [first, last), lowered once the terrain is known
+struct Resting {
+  size_t first, last;
+};
+
+void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model, std::vector<Resting>& resting) {
   check_attributes(src, rn, {"name", "offset", "rest", "infer_connections", "controller"});
   const std::string robot_controller = attr(rn, "controller");
   std::string robot = has_attr(rn, "name") ? attr(rn, "name") : cat("robot", src.line(rn));
@@ -262,24 +244,35 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model) {
     }
   }
   if (model.modules.size() == first) src.fail(rn, cat("robot '", robot, "' has no modules"));
-  // rest on the ground: the lowest module 1 mm above z = 0 (an ATRON by its centre, one radius
-  // up; an M-TRAN by its lowest corner)
   std::string rest = has_attr(rn, "rest") ? attr(rn, "rest") : (all_cells ? "ground" : "none");
   if (rest != "ground" && rest != "none") src.fail(rn, cat("<robot> rest: expected ground or none, got '", rest, "'"));
-  if (rest == "ground") {
-    double lift = 1e9;
-    for (size_t i = first; i < model.modules.size(); ++i) {
-      const ModuleDef& m = model.modules[i];
-      double r = 0;
-      try {
-        r = rest_depth(build_module_spec(parse_module_type(m.type, m.legacy_type, model.params)), m);
-      } catch (const std::invalid_argument&) {
-        // reported with its line by validate
-      }
-      lift = std::min(lift, m.pose.pos.z() - r);
+  if (rest == "ground") resting.push_back({first, model.modules.size()});
+}
+
+// rest on the ground: modules [first, last) move along z together until the lowest is 1 mm above
+// z = 0 (an ATRON by its centre, one radius up; an M-TRAN by its lowest corner) or 1 mm above the
+// terrain under it (by the vertices of its parts' shapes), whichever comes first
+void rest_robot(Model& model, size_t first, size_t last) {
+  double lift = 1e9;
+  for (size_t i = first; i < last; ++i) {
+    const ModuleDef& m = model.modules[i];
+    ModuleSpec spec;
+    try {
+      spec = build_module_spec(parse_module_type(m.type, m.legacy_type, model.params));
+    } catch (const std::invalid_argument&) {
+      continue;  // reported with its line by validate
     }
-    for (size_t i = first; i < model.modules.size(); ++i) model.modules[i].pose.pos.z() += 0.001 - lift;
+    lift = std::min(lift, m.pose.pos.z() - rest_depth(spec, m));
+    if (model.terrain.empty()) continue;
+    const std::vector<Pose> frames = initial_part_frames(spec, m);
+    for (size_t p = 0; p < spec.parts.size(); ++p)
+      for (const Eigen::Vector3d& v : spec.parts[p].shape.points) {
+        const Eigen::Vector3d w = m.pose.pos + m.pose.rot * (frames[p].pos + frames[p].rot * v);
+        const double h = terrain_height(model.terrain, w.x(), w.y());
+        if (h > -1e300) lift = std::min(lift, w.z() - h);
+      }
   }
+  for (size_t i = first; i < last; ++i) model.modules[i].pose.pos.z() += 0.001 - lift;
 }
 
 Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
@@ -289,6 +282,9 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
   if (has_attr(root, "version") && attr(root, "version") != "1")
     src.fail(root, cat("unsupported description version '", attr(root, "version"), "' (this ussr reads version 1)"));
   bool have_world = false, have_run = false, have_comm = false, have_robot = false, have_params = false;
+  bool have_terrain = false;
+  std::vector<Resting> resting;
+  std::vector<TerrainMaterial> ground_pieces;
   for (auto n : root.children()) {
     if (n.type() != pugi::node_element) continue;
     std::string tag = n.name();
@@ -296,7 +292,8 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
       // a parameter file overlaid on the calibrated ones; first, since the world, comm and module
       // types are built from it
       if (have_params) src.fail(n, "more than one <parameters>");
-      if (have_world || have_comm || have_robot) src.fail(n, "<parameters> must come before <world>, <comm> and <robot>");
+      if (have_world || have_comm || have_robot || have_terrain)
+        src.fail(n, "<parameters> must come before <world>, <comm>, <terrain> and <robot>");
       have_params = true;
       check_attributes(src, n, {"file"});
       std::string file = attr(n, "file");
@@ -324,16 +321,22 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
       }
     } else if (tag == "robot") {
       have_robot = true;
-      read_robot(src, n, model);
+      read_robot(src, n, model, resting);
+    } else if (tag == "terrain") {
+      have_terrain = true;
+      read_terrain(src, n, model, ground_pieces);
     } else if (tag == "comm") {
       if (have_comm) src.fail(n, "more than one <comm>");
       have_comm = true;
       read_comm(src, n, model.comm);
     } else {
-      src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <parameters>, <world>, <comm>, <run> or <robot>)"));
+      src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <parameters>, <world>, <comm>, <run>, <terrain> or <robot>)"));
     }
   }
   if (model.modules.empty()) src.fail(root, "the description has no <robot> with modules");
+  // the whole file is read: pieces of the ground's material get it, robots rest on ground and terrain
+  resolve_terrain_materials(model, ground_pieces);
+  for (const Resting& r : resting) rest_robot(model, r.first, r.last);
   return model;
 }
 

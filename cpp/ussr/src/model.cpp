@@ -10,6 +10,7 @@
 #include "near_pairs.h"
 #include "module_spec.h"
 #include "ussr/error.h"
+#include "ussr/terrain.h"
 
 namespace ussr {
 
@@ -98,6 +99,7 @@ void check_world(const Model& model) {
 
 void validate(const Model& model) {
   check_world(model);
+  validate_terrain(model);
   if (model.modules.empty()) fail(model, SourceRef{model.source, 0}, "the model has no modules");
   // one spec per module type (a large robot has thousands of modules of a few types)
   std::map<std::pair<std::string, bool>, ModuleSpec> by_type;

@@ -28,6 +28,7 @@ void World::Impl::destroy() {
   // a step that failed inside collision leaves the space locked, and ODE refuses to destroy a locked
   // space: its geoms are then left (a leak of one failed world) rather than the process aborted
   if (space && !broken) dSpaceDestroy(space);  // destroys the geoms it holds
+  destroy_terrain();
   for (auto& [key, s] : shapes)
     if (s->mesh) dGeomTriMeshDataDestroy(s->mesh);
   shapes.clear();
@@ -60,6 +61,7 @@ void World::Impl::build(std::uint64_t s) {
   contacts = dJointGroupCreate(0);
   ground = dCreatePlane(space, 0, 0, 1, 0);
   dGeomSetData(ground, nullptr);
+  build_terrain();
 
   // modules and their parts at their initial poses
   const int nm = static_cast<int>(model.modules.size());
@@ -147,6 +149,7 @@ void World::Impl::make_geom(PartRt& part) {
     }
   }
   ShapeData& d = *data;
+  part.shape = &d;
   if (convex)
     part.geom = dCreateConvex(space, d.planes.data(), static_cast<unsigned>(sh.faces.size()), d.points.data(),
                               static_cast<unsigned>(sh.points.size()), d.polygons.data());

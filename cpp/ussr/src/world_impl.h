@@ -14,12 +14,15 @@
 #include "module_spec.h"
 #include "ode_guard.h"
 #include "servo.h"
+#include "ussr/terrain.h"
 #include "ussr/world.h"
 
 namespace ussr {
 
 inline Eigen::Vector3d v3(const dReal* p) { return Eigen::Vector3d(p[0], p[1], p[2]); }
 inline Eigen::Quaterniond q4(const dReal* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
+
+struct ShapeData;
 
 /// One rigid part at run time.
 struct PartRt {
@@ -29,6 +32,7 @@ struct PartRt {
   Pose world;                 // part frame in the world, refreshed after each step
   Eigen::Vector3d vel = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();  // captured before reclustering
   dGeomID geom = nullptr;
+  const ShapeData* shape = nullptr;  // its vertices, for contacts with terrain (world_terrain.cpp)
 };
 
 /// Collision geometry of one part shape, shared by every part of that shape: ODE keeps pointers to
@@ -38,6 +42,15 @@ struct ShapeData {
   std::vector<unsigned> polygons;
   std::vector<int> triangles;
   dTriMeshDataID mesh = nullptr;
+};
+
+/// One static terrain piece at run time (world_terrain.cpp).
+struct TerrainRt {
+  dGeomID geom = nullptr;
+  dHeightfieldDataID heightfield = nullptr;
+  std::vector<Plane> planes;         // box or wedge: its half-spaces in the world frame, for vertex contacts
+  std::vector<double> points, convex_planes;  // wedge: ODE's convex keeps pointers to these
+  std::vector<unsigned> polygons;
 };
 
 /// Parts rigidly joined into one ODE body.
@@ -105,6 +118,7 @@ struct World::Impl {
   dSpaceID space = nullptr;
   dJointGroupID contacts = nullptr;
   dGeomID ground = nullptr;
+  std::vector<TerrainRt> terrain;  // one per model.terrain piece
 
   std::vector<ModuleRt> modules;
   std::vector<PartRt> parts;
@@ -132,6 +146,9 @@ struct World::Impl {
   void build(std::uint64_t seed);
   void destroy();
   void make_geom(PartRt& part);
+  void build_terrain();
+  void destroy_terrain();
+  int terrain_contacts(int piece, const PartRt& part, dContact* out, int max) const;
   void add_link(int a, int ca, int b, int cb);
   void remove_link(int m, int c);
   void infer_links();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "collision.h"
 #include "ussr/error.h"
 #include "world_impl.h"
 
@@ -159,6 +160,15 @@ double World::proximity(int m, int c, double range) const {
     dGeomID other = dGeomGetClass(a) == dRayClass ? b : a;
     intptr_t i = reinterpret_cast<intptr_t>(dGeomGetData(other)) - 1;
     if (i >= 0 && query->impl->parts[i].module == query->module) return;
+    // boxes and wedges exactly (ODE's ray test misses turned convex geoms); height fields by ODE
+    const int piece = terrain_of(dGeomGetData(other));
+    if (piece >= 0 && query->impl->model.terrain[piece].shape != TerrainShape::heightfield) {
+      dVector3 from, dir;
+      dGeomRayGet(a == other ? b : a, from, dir);
+      const double d = terrain_ray(query->impl->model.terrain[piece], v3(from), v3(dir), dGeomRayGetLength(a == other ? b : a));
+      if (d >= 0 && (query->best < 0 || d < query->best)) query->best = d;
+      return;
+    }
     dContactGeom hit[4];
     int k = dCollide(a, b, 4, hit, sizeof(dContactGeom));
     for (int h = 0; h < k; ++h)

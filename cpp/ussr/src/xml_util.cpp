@@ -51,6 +51,30 @@ bool parse_bool(const XmlSource& src, const pugi::xml_node& n, const std::string
   src.fail(n, cat(what, ": expected true or false, got '", text, "'"));
 }
 
+// the attributes each element accepts; anything else is an error
+void check_attributes(const XmlSource& src, const pugi::xml_node& n, const std::vector<const char*>& allowed) {
+  for (auto a : n.attributes())
+    for (auto b = a.next_attribute(); b; b = b.next_attribute())
+      if (std::string(a.name()) == b.name()) src.fail(n, cat("<", n.name(), ">: attribute '", a.name(), "' given twice"));
+  const std::string tag = n.name();
+  if (tag != "robot" && tag != "ussr" && tag != "terrain")
+    for (auto c : n.children())
+      if (c.type() == pugi::node_element)
+        src.fail(c, cat("<", c.name(), "> inside <", n.name(), ">: <", n.name(), "> has no child elements"));
+  for (auto a : n.attributes()) {
+    bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* s) { return std::string(s) == a.name(); });
+    if (!ok) {
+      std::string list;
+      for (const char* s : allowed) list += (list.empty() ? "" : ", ") + std::string(s);
+      src.fail(n, cat("<", n.name(), ">: unknown attribute '", a.name(), "' (allowed: ", list, ")"));
+    }
+  }
+}
+
+double num_attr(const XmlSource& src, const pugi::xml_node& n, const char* name) {
+  return parse_number(src, n, cat("<", n.name(), "> ", name), attr(n, name));
+}
+
 bool is_regular_file(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);

@@ -33,6 +33,19 @@ std::vector<double> parse_numbers(const XmlSource& src, const pugi::xml_node& n,
 /// Parse true/false.
 bool parse_bool(const XmlSource& src, const pugi::xml_node& n, const std::string& what, const std::string& text);
 
+/// Fail unless every attribute of n is in allowed and none is given twice; elements other than
+/// <ussr>, <robot> and <terrain> must have no child elements.
+void check_attributes(const XmlSource& src, const pugi::xml_node& n, const std::vector<const char*>& allowed);
+
+/// True if n has the attribute.
+inline bool has_attr(const pugi::xml_node& n, const char* name) { return !n.attribute(name).empty(); }
+
+/// The attribute's text ("" if absent).
+inline std::string attr(const pugi::xml_node& n, const char* name) { return n.attribute(name).value(); }
+
+/// The attribute parsed as one finite number, or fail naming "<element> name".
+double num_attr(const XmlSource& src, const pugi::xml_node& n, const char* name);
+
 /// The largest description or parameter file read [bytes].
 constexpr long long kMaxFileBytes = 16LL << 20;
 

@@ -48,6 +48,28 @@ struct ConnectionDef {
   SourceRef where;
 };
 
+/// Shape of a static terrain piece (docs/description-format.md, "<terrain>").
+enum class TerrainShape {
+  box,          ///< A cuboid of extents size, centred on its pose.
+  wedge,        ///< A ramp inside the box of extents size: its top face rises from the bottom edge at local -x to
+                ///< the top edge at local +x, its face at +x is vertical.
+  heightfield,  ///< A grid of heights over size.x() by size.y() centred on its pose; columns run along local +x,
+                ///< row 0 is the local +y edge; solid down to size.z() below its lowest height.
+};
+
+/// One static piece of terrain: it collides with module parts but never moves.
+struct TerrainPiece {
+  TerrainShape shape = TerrainShape::box;
+  std::string element;           ///< Element that made it: box, slope, steps or heightfield ("" if built in code).
+  std::string name;              ///< Name given in the description ("" if none).
+  Pose pose;                     ///< Centre of the box or wedge; a height field's footprint centre at height 0 [m].
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();  ///< Extents along the local axes [m] (height field: x, y, thickness).
+  int rows = 0, cols = 0;        ///< Height field samples along local -y and +x.
+  std::vector<double> heights;   ///< Height field [rows x cols], row-major, above the pose's z [m].
+  Material material;             ///< Surface against module parts (friction).
+  SourceRef where;
+};
+
 /// Everything needed to build a world; plain data, cheap to copy.
 struct Model {
   Parameters params = default_parameters();  ///< Module and material parameters its types are built with.
@@ -55,6 +77,7 @@ struct Model {
   CommConfig comm = params.comm;
   std::vector<ModuleDef> modules;
   std::vector<ConnectionDef> connections;  ///< Explicit connections (made at start).
+  std::vector<TerrainPiece> terrain;       ///< Static terrain on the ground (none: the plane only).
   bool infer_connections = true;           ///< Also connect coincident male/female connectors.
   double duration = 10.0;                  ///< Default run length [s].
   std::uint64_t seed = 0;                  ///< Default seed.
