@@ -239,6 +239,8 @@ PYBIND11_MODULE(_core, m) {
         "Height of the highest terrain top above (x, y) [m], or -inf where there is none.");
   m.attr("MAX_HEIGHTFIELD_SIDE") = kMaxHeightfieldSide;
   m.attr("MAX_HEIGHTFIELD_SAMPLES") = kMaxHeightfieldSamples;
+  m.attr("MAX_TERRAIN_SAMPLES") = kMaxTerrainSamples;
+  m.attr("MAX_TERRAIN_PIECES") = kMaxTerrainPieces;
 
   py::class_<Model>(m, "Model")
       .def(py::init<>())

@@ -33,6 +33,8 @@ from ._core import (  # noqa: E402
     Parameters,
     Pose,
     RigidMode,
+    TerrainPiece,
+    TerrainShape,
     World,
     WorldConfig,
     WorldStats,
@@ -51,6 +53,7 @@ from ._core import (  # noqa: E402
     mtran_orientation_names,
     parse_description,
     parse_parameters,
+    terrain_height,
     validate,
 )
 from .errors import ControllerError, DescriptionError, Error, PhysicsError
@@ -62,7 +65,7 @@ __all__ = [
     "ConnectorState", "ControllerError", "DescriptionError", "Direction", "Error", "HostEvent", "HostEventKind", "JointMode", "Material", "Model", "ModuleDef", "ModuleHandle", "PhysicsError",
     "ModuleKind", "MTRAN_CELL", "Parameters", "default_parameters", "embedded_parameter_files", "load_parameters",
     "parse_parameters",
-    "Pose", "RigidMode", "Simulation", "ControllerOverrideWarning", "World", "WorldConfig", "WorldStats", "__version__",
+    "Pose", "RigidMode", "Simulation", "TerrainPiece", "TerrainShape", "terrain_height", "ControllerOverrideWarning", "World", "WorldConfig", "WorldStats", "__version__",
     "atron_cell_orientation", "atron_cell_position", "atron_orientation", "atron_orientation_names",
     "bundled_robots", "find_description", "known_module_types", "load", "material_names", "millipede", "millipede_xml",
     "mtran_cell_position", "mtran_orientation", "mtran_orientation_names",

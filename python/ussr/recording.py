@@ -8,7 +8,7 @@ The file (format ``ussr-recording`` version 1, docs/recording.md) is a ZIP archi
 =================  =============  ===========================================================
 ``header.json``    JSON           format, version, fps, dt, seed, the description (source and
                                   text), every module (name, type, kind, labels, controller,
-                                  parts with their shapes, connectors), the shapes
+                                  parts with their shapes, connectors), the shapes, the terrain
 ``time.npy``       float64 [F]    simulated time of each frame [s]
 ``part_pos.npy``   float32 [F,P,3]  part frame positions [m], parts in module order
 ``part_quat.npy``  int16 [F,P,4]  part orientations (w, x, y, z) times 32767
@@ -100,6 +100,21 @@ def _module_table(world: _core.World) -> tuple[list[dict], list[dict]]:
     return modules, shapes
 
 
+def terrain_table(model: _core.Model) -> list[dict]:
+    """The model's terrain pieces for a header or a page (docs/recording.md): shape, pose, size,
+    material, and a height field's samples."""
+    out = []
+    for t in model.terrain:
+        d = {"shape": t.shape.name, "element": t.element, "name": t.name,
+             "pos": [round(float(v), 7) for v in t.pose.pos], "rot": [round(float(v), 7) for v in t.pose.rot],
+             "size": [round(float(v), 7) for v in t.size], "material": t.material.name,
+             "friction": float(t.material.friction)}
+        if t.shape == _core.TerrainShape.heightfield:
+            d.update(rows=t.rows, cols=t.cols, heights=np.round(np.asarray(t.heights), 7).tolist())
+        out.append(d)
+    return out
+
+
 def _description(model: _core.Model) -> dict:
     """Where the model came from and, if that is a readable file, its text."""
     text = None
@@ -148,7 +163,7 @@ class Recorder:
                         "start_time": self._start, "ussr_version": _core.__version__,
                         "description": _description(sim.model),
                         "world": {"gravity": sim.model.world.gravity, "ground": sim.model.world.ground.name},
-                        "modules": modules, "shapes": shapes}
+                        "modules": modules, "shapes": shapes, "terrain": terrain_table(sim.model)}
         n = self._world.num_modules()
         self._controlled = [m for m in range(n) if self._host is not None and self._host.has_controller(m)]
         self._counts0 = self._counts()
@@ -293,6 +308,11 @@ class Recording:
     @property
     def frames(self) -> int:
         return len(self.time)
+
+    @property
+    def terrain(self) -> list[dict]:
+        """The terrain pieces (none in a recording made before terrain existed)."""
+        return self.header.get("terrain", [])
 
     @property
     def duration(self) -> float:
@@ -482,6 +502,7 @@ def _check_header(path: Path, h: dict) -> None:
         if not (isinstance(faces, list) and all(isinstance(f, list) and all(_is_int(k) and 0 <= k < n for k in f)
                                                 for f in faces)):
             _fail(path, f"{w}: shapes[{i}]", f"'faces' must be lists of indices of its {n} points")
+    _check_terrain(path, h.get("terrain", []))
     if not isinstance(modules, list):
         _fail(path, w, "missing list 'modules'")
     part = joint = 0
@@ -512,6 +533,40 @@ def _check_header(path: Path, h: dict) -> None:
         if not (_is_int(m.get("joints")) and m["joints"] >= 0):
             _fail(path, where, f"'joints' must be an integer >= 0, got {m.get('joints')!r}")
         part, joint = part + len(parts), joint + m["joints"]
+
+
+def _check_terrain(path: Path, terrain) -> None:
+    """The terrain pieces the replay page draws: known shapes, finite poses, positive sizes, and a
+    height field's samples within the core's bounds."""
+    w = "header.json"
+    if not isinstance(terrain, list) or len(terrain) > _core.MAX_TERRAIN_PIECES:
+        _fail(path, w, f"'terrain' must be a list of at most {_core.MAX_TERRAIN_PIECES} pieces")
+    shapes = {s.name for s in _core.TerrainShape.__members__.values()}
+    samples = 0
+    for i, t in enumerate(terrain):
+        where = f"{w}: terrain[{i}]"
+        if not (isinstance(t, dict) and t.get("shape") in shapes):
+            _fail(path, where, f"needs a 'shape' of {', '.join(sorted(shapes))}")
+        for key, n in (("pos", 3), ("rot", 4), ("size", 3)):
+            v = t.get(key)
+            if not (isinstance(v, list) and len(v) == n and all(_is_time(x) for x in v)):
+                _fail(path, where, f"'{key}' must be {n} finite numbers")
+        if not all(x > 0 for x in t["size"]):
+            _fail(path, where, "'size' must be positive")
+        if not isinstance(t.get("material", ""), str):
+            _fail(path, where, "'material' must be a string")
+        if t["shape"] != "heightfield":
+            continue
+        rows, cols, heights = t.get("rows"), t.get("cols"), t.get("heights")
+        if not (_is_int(rows) and _is_int(cols) and 2 <= rows <= _core.MAX_HEIGHTFIELD_SIDE
+                and 2 <= cols <= _core.MAX_HEIGHTFIELD_SIDE and rows * cols <= _core.MAX_HEIGHTFIELD_SAMPLES):
+            _fail(path, where, f"'rows' and 'cols' must be integers from 2 to {_core.MAX_HEIGHTFIELD_SIDE}, "
+                  f"at most {_core.MAX_HEIGHTFIELD_SAMPLES} samples")
+        samples += rows * cols
+        if samples > _core.MAX_TERRAIN_SAMPLES:
+            _fail(path, where, f"the height fields have more than {_core.MAX_TERRAIN_SAMPLES} samples together")
+        if not (isinstance(heights, list) and len(heights) == rows * cols and all(_is_time(x) for x in heights)):
+            _fail(path, where, f"'heights' must be {rows} x {cols} finite numbers")
 
 
 # the events' rows: t a finite time, i an integer, m a module index, s a string, n any number,

@@ -197,7 +197,7 @@ TEST_CASE("bad terrain is one DescriptionError naming the element and attribute"
   // a heightfield too large for the bounds, before it is stored
   std::string row, rows;
   for (int c = 0; c < 1025; ++c) row += "0 ";
-  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"" + row + ";" + row + "\"/>").find("more than a height field may have") != std::string::npos);
+  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"" + row + ";" + row + "\"/>").find("row 1: 1 rows of 1025 values so far, more than a height field may have") != std::string::npos);
 }
 
 TEST_CASE("a model built in code is checked too") {

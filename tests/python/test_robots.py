@@ -40,6 +40,9 @@ PAPER_MODULES = {
     # not the paper's: USSR's eight-to-car self-reconfiguration (7 modules), before and after
     "eight": 7,
     "eight-car": 7,
+    # terrain demonstrations (issue 22), not robots of the paper: the quadruped and the snake
+    "quadruped-slope": 8,
+    "snake-steps": 4,
 }
 
 # For each action-based robot, one combination of continuous rotations (fraction of the top speed) that
@@ -73,7 +76,7 @@ def idle(sim: ussr.Simulation) -> ussr.Simulation:
 
 def check_stands(sim: ussr.Simulation, seconds: float) -> None:
     """Idle for `seconds`: no part tilts by more than 20 degrees, the centre of mass stays within 3 cm,
-    no two modules move by more than 2 cm relative to each other, and no module sinks into the ground."""
+    no two modules move by more than 2 cm relative to each other, and no module sinks into the ground or the terrain."""
     idle(sim)
     sim.run(0.2)  # settle onto the ground
     tilt0, com0 = elevations(sim), sim.center_of_mass.copy()
@@ -82,7 +85,9 @@ def check_stands(sim: ussr.Simulation, seconds: float) -> None:
     lowest = np.inf
     for _ in range(int(round(seconds / 0.5))):
         sim.run(0.5)
-        lowest = min(lowest, sim.module_positions[atron, 2].min() if atron.any() else np.inf)
+        # an ATRON centre's height above the ground or the terrain under it
+        under = [max(0.0, ussr.terrain_height(sim.model.terrain, x, y)) for x, y, _ in sim.module_positions[atron]]
+        lowest = min(lowest, (sim.module_positions[atron, 2] - under).min() if atron.any() else np.inf)
         assert (sim.part_positions[:, 2] > 0).all(), "a part is below the ground"
     pos1 = sim.module_positions
     tilt = np.abs(elevations(sim) - tilt0).max()

@@ -164,6 +164,10 @@ void read_terrain(const XmlSource& src, const pugi::xml_node& tn, Model& model, 
       } catch (const std::invalid_argument& e) {
         r.fail(has_attr(n, "file") ? cat("file '", file, "': ", e.what()) : cat("heights: ", e.what()));
       }
+      long long samples = static_cast<long long>(g.rows) * g.cols;
+      for (const TerrainPiece& other : model.terrain) samples += static_cast<long long>(other.rows) * other.cols;
+      if (samples > kMaxTerrainSamples)
+        r.fail(cat("makes the height fields more than ", kMaxTerrainSamples, " samples together"));
       double scale = 1;
       if (has_attr(n, "height_scale")) {
         scale = r.number("height_scale");

@@ -89,7 +89,7 @@ bool decode_png(PngInput* in, std::vector<unsigned char>* pixels, std::vector<pn
   *width = static_cast<int>(png_get_image_width(png, info));
   *height = static_cast<int>(png_get_image_height(png, info));
   if (static_cast<long long>(*width) * *height > kMaxHeightfieldSamples || *width < 2 || *height < 2)
-    png_error(png, "image size out of range");  // reported with its size by the caller
+    png_error(png, "an image of a size out of range");  // read_png checked the size already
   *depth = png_get_bit_depth(png, info);
   if (*depth < 8) png_set_expand_gray_1_2_4_to_8(png);
   if (type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_strip_alpha(png);
@@ -108,17 +108,23 @@ bool decode_png(PngInput* in, std::vector<unsigned char>* pixels, std::vector<pn
 HeightGrid read_png(const std::string& bytes) {
   if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
     bad("not a PNG image (the file does not start with the PNG signature)");
-  PngInput in{reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), 0, {0}};
+  // the size from the header chunk (IHDR, first after the signature), checked before libpng allocates
+  const auto* u = reinterpret_cast<const unsigned char*>(bytes.data());
+  if (bytes.size() >= 24 && bytes.compare(12, 4, "IHDR") == 0) {
+    auto be32 = [&](size_t at) {
+      return (static_cast<long long>(u[at]) << 24) | (u[at + 1] << 16) | (u[at + 2] << 8) | u[at + 3];
+    };
+    const long long width = be32(16), height = be32(20);
+    if (width > kMaxHeightfieldSide || height > kMaxHeightfieldSide)
+      bad(cat("a ", width, " x ", height, " image, larger than a height field may be (at most ", kMaxHeightfieldSide,
+              " pixels along a side and ", kMaxHeightfieldSamples, " in all)"));
+    check_grid(height, width);
+  }
+  PngInput in{u, bytes.size(), 0, {0}};
   std::vector<unsigned char> pixels;
   std::vector<png_bytep> rows;
   int w = 0, h = 0, depth = 0;
-  if (!decode_png(&in, &pixels, &rows, &w, &h, &depth)) {
-    if (std::string(in.message) == "image size out of range") check_grid(h, w);
-    if (std::strstr(in.message, "exceeds user limit") || std::strstr(in.message, "too large"))
-      bad(cat("an image larger than a height field may be (at most ", kMaxHeightfieldSide, " pixels along a side and ",
-              kMaxHeightfieldSamples, " in all)"));
-    bad(cat("not a readable PNG image (libpng: ", in.message, ")"));
-  }
+  if (!decode_png(&in, &pixels, &rows, &w, &h, &depth)) bad(cat("not a readable PNG image (libpng: ", in.message, ")"));
   HeightGrid g;
   g.rows = h, g.cols = w;
   g.full_scale = depth == 16 ? 65535 : 255;
@@ -259,13 +265,15 @@ HeightGrid parse_height_rows(const std::string& text, bool csv) {
       }
       if (g.rows == 0) {
         g.cols = n, first = csv ? line : row;
-        if (n > kMaxHeightfieldSide) check_grid(2, n);
       } else if (n != g.cols) {
         bad(cat(where, " has ", n, " values, ", csv ? "line " : "row ", first, " has ", g.cols));
       }
       ++g.rows;
-      if (g.rows > kMaxHeightfieldSide || static_cast<long long>(g.rows) * g.cols > kMaxHeightfieldSamples)
-        check_grid(g.rows, g.cols);
+      // stop reading as soon as the grid is too large
+      if (g.cols > kMaxHeightfieldSide || g.rows > kMaxHeightfieldSide ||
+          static_cast<long long>(g.rows) * g.cols > kMaxHeightfieldSamples)
+        bad(cat(where, ": ", g.rows, " rows of ", g.cols, " values so far, more than a height field may have (at most ",
+                kMaxHeightfieldSide, " along a side and ", kMaxHeightfieldSamples, " in all)"));
     }
   }
   check_grid(g.rows, g.cols);

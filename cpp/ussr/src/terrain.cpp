@@ -108,6 +108,7 @@ void validate_terrain(const Model& model) {
   const std::string source = model.source.empty() ? "<model>" : model.source;
   if (n > kMaxTerrainPieces)
     throw DescriptionError(source, 0, cat("the terrain has ", n, " pieces, at most ", kMaxTerrainPieces, " are allowed"));
+  long long samples = 0;
   for (int k = 0; k < n; ++k) {
     const TerrainPiece& t = model.terrain[k];
     std::string what = t.element.empty() ? cat("terrain piece ", k) : cat("<", t.element, ">");
@@ -130,6 +131,9 @@ void validate_terrain(const Model& model) {
          cat("a height field needs 2 to ", kMaxHeightfieldSide, " rows and columns, got ", t.rows, " x ", t.cols));
     need(static_cast<long long>(t.rows) * t.cols <= kMaxHeightfieldSamples,
          cat("a height field has at most ", kMaxHeightfieldSamples, " samples, got ", t.rows, " x ", t.cols));
+    samples += static_cast<long long>(t.rows) * t.cols;
+    need(samples <= kMaxTerrainSamples,
+         cat("the height fields have more than ", kMaxTerrainSamples, " samples together"));
     need(t.heights.size() == static_cast<size_t>(t.rows) * t.cols,
          cat(t.heights.size(), " heights for ", t.rows, " x ", t.cols, " samples"));
     for (double h : t.heights)

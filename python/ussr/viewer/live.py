@@ -31,7 +31,7 @@ from urllib.parse import parse_qs, urlsplit
 
 import numpy as np
 
-from ..recording import ACTION_NAMES, QUAT_SCALE, _module_table
+from ..recording import ACTION_NAMES, QUAT_SCALE, _module_table, terrain_table
 from ..steering import ACTIONS, MAX_PUSH_DURATION, MAX_PUSH_FORCE, SteeringError, apply_action, check_action
 from .page import ViewerError, page_html
 
@@ -125,7 +125,7 @@ class LiveView:
             "title": f"{Path(sim.model.source or 'model').name}, seed {sim.seed}",
             "fps": round(1.0 / max(sim.dt, 0.02), 6), "t0": 0.0, "frames": 1, "parts": w.num_parts_total(),
             "modules": [{k: m[k] for k in ("name", "kind", "type", "parts", "connectors")} for m in modules],
-            "shapes": shapes,
+            "shapes": shapes, "terrain": terrain_table(sim.model),
             "time": _b64([0.0], "<f8"), "pos": _b64(w.part_positions, "<f4"),
             "quat": _b64(np.rint(w.part_quaternions * QUAT_SCALE), "<i2"), "quat_scale": QUAT_SCALE,
             "message_time": _b64([0.0], "<f8"), "messages": _b64([0, 0, 0], "<i4"),

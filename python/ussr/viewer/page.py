@@ -80,6 +80,7 @@ def page_data(rec: Recording, start: Optional[float] = None, end: Optional[float
         "frames": last - first + 1, "parts": int(rec.part_pos.shape[1]),
         "modules": [{k: m[k] for k in ("name", "kind", "type", "parts", "connectors")} for m in rec.modules],
         "shapes": h["shapes"],
+        "terrain": rec.terrain,
         "time": _b64(t[sl] - t0, "<f8"),
         "pos": _b64(rec.part_pos[sl], "<f4"),
         "quat": _b64(np.rint(rec.part_quat[sl] * QUAT_SCALE), "<i2"),

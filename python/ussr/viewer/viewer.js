@@ -151,6 +151,71 @@
   });
   if (partMeshes.length !== P) console.error('ussr viewer: the data has ' + P + ' parts, the modules ' + partMeshes.length);
 
+  // ---- terrain: static boxes, wedges (slopes) and height fields, coloured by material ---------------
+  const TERRAIN_COLOURS = { concrete: 0xa9aba4, rubber: 0x4a4a4a, wood: 0xb58a5a, ice: 0xd6eef7, glass: 0xa9d6d9,
+    iron: 0x8c8f94, granite: 0x9d918a, default: 0xa9aba4 };
+  function terrainGeometry(t) {
+    const hx = t.size[0] / 2, hy = t.size[1] / 2, hz = t.size[2] / 2;
+    if (t.shape === 'box') {
+      return shapeGeometry({ points: [-hx, -hy, -hz, hx, -hy, -hz, hx, hy, -hz, -hx, hy, -hz, -hx, -hy, hz, hx, -hy, hz,
+        hx, hy, hz, -hx, hy, hz], faces: [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [2, 3, 7, 6], [1, 2, 6, 5], [0, 4, 7, 3]] });
+    }
+    if (t.shape === 'wedge') {  // the ramp rises from the bottom edge at -x to the top edge at +x
+      return shapeGeometry({ points: [-hx, -hy, -hz, hx, -hy, -hz, hx, hy, -hz, -hx, hy, -hz, hx, -hy, hz, hx, hy, hz],
+        faces: [[0, 3, 2, 1], [1, 2, 5, 4], [0, 1, 4], [3, 5, 2], [0, 4, 5, 3]] });
+    }
+    // height field: columns along +x, row 0 at +y; each cell split as ODE splits it, from its (+x, +y)
+    // corner to its (-x, -y) corner; walls down to the bottom of its solid (thickness below the lowest)
+    const R = t.rows, C = t.cols, H = t.heights, dx = t.size[0] / (C - 1), dy = t.size[1] / (R - 1);
+    const v = new Float32Array(3 * R * C), index = [];
+    let low = Infinity;
+    for (let r = 0; r < R; ++r) {
+      for (let c = 0; c < C; ++c) {
+        const k = r * C + c;
+        v[3 * k] = -hx + c * dx; v[3 * k + 1] = hy - r * dy; v[3 * k + 2] = H[k];
+        low = Math.min(low, H[k]);
+      }
+    }
+    for (let r = 0; r + 1 < R; ++r) {
+      for (let c = 0; c + 1 < C; ++c) {
+        const tl = r * C + c, tr = tl + 1, bl = tl + C, br = bl + 1;
+        index.push(tl, bl, tr, br, tr, bl);
+      }
+    }
+    const base = low - t.size[2], wall = [];
+    const edge = function (k0, k1) {  // a quad from the surface edge k0-k1 down to the base, facing out
+      const a = [v[3 * k0], v[3 * k0 + 1]], b = [v[3 * k1], v[3 * k1 + 1]];
+      wall.push(a[0], a[1], H[k0], a[0], a[1], base, b[0], b[1], base, a[0], a[1], H[k0], b[0], b[1], base, b[0], b[1], H[k1]);
+    };
+    for (let c = 0; c + 1 < C; ++c) { edge(c + 1, c); edge((R - 1) * C + c, (R - 1) * C + c + 1); }
+    for (let r = 0; r + 1 < R; ++r) { edge(r * C, (r + 1) * C); edge((r + 1) * C + C - 1, r * C + C - 1); }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(v, 3));
+    g.setIndex(index);
+    g.computeVertexNormals();
+    const w = new THREE.BufferGeometry();
+    w.setAttribute('position', new THREE.Float32BufferAttribute(wall, 3));
+    w.computeVertexNormals();
+    return [g, w];
+  }
+  const terrainMeshes = (D.terrain || []).map(function (t) {
+    const colour = TERRAIN_COLOURS[String(t.material).toLowerCase()] || TERRAIN_COLOURS.default;
+    const group = new THREE.Group();
+    const geoms = [].concat(terrainGeometry(t));
+    geoms.forEach(function (g, i) {
+      // a height field's walls a shade darker than its surface
+      group.add(new THREE.Mesh(g, material(i ? new THREE.Color(colour).multiplyScalar(0.8).getHex() : colour)));
+    });
+    if (t.shape !== 'heightfield') {
+      group.add(new THREE.LineSegments(new THREE.EdgesGeometry(geoms[0]), new THREE.LineBasicMaterial({ color: 0x55574f })));
+    }
+    group.position.fromArray(t.pos);
+    group.quaternion.set(t.rot[1], t.rot[2], t.rot[3], t.rot[0]);
+    group.name = t.name || t.element || t.shape;
+    scene.add(group);
+    return group;
+  });
+
   // connections: a line between the two module centres through the shared connector point
   // (live: any connector may latch, so room for half of them)
   const maxBonds = Math.max(D.connections.initial.length + D.connections.changes.length,
@@ -440,7 +505,7 @@
     });
     return {
       time: D.t0 + state.t, frame: state.frame, frames: F, duration: DURATION, modules: drawn,
-      modulesInView: inView, parts: partMeshes.length, connections: state.connections,
+      modulesInView: inView, parts: partMeshes.length, connections: state.connections, terrain: terrainMeshes.length,
       triangles: renderer.info.render.triangles, calls: renderer.info.render.calls,
     };
   }

@@ -12,6 +12,8 @@ namespace ussr {
 constexpr int kMaxHeightfieldSide = 1024;
 /// Most samples of one height field (512 x 512).
 constexpr int kMaxHeightfieldSamples = 512 * 512;
+/// Most height field samples of one model, all its height fields together.
+constexpr int kMaxTerrainSamples = 4 * kMaxHeightfieldSamples;
 /// Most terrain pieces of one model (a `<steps>` element makes one per step).
 constexpr int kMaxTerrainPieces = 10000;
 /// Largest extent of a piece and largest height of a height field [m].
