@@ -227,7 +227,10 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("size", &TerrainPiece::size)
       .def_readwrite("rows", &TerrainPiece::rows)
       .def_readwrite("cols", &TerrainPiece::cols)
-      .def_readwrite("heights", &TerrainPiece::heights)
+      // a copy as a numpy array (a large field as a list of floats would be slow to make)
+      .def_property(
+          "heights", [](const TerrainPiece& t) { return py::array_t<double>(t.heights.size(), t.heights.data()); },
+          [](TerrainPiece& t, const std::vector<double>& h) { t.heights = h; })
       .def_readwrite("material", &TerrainPiece::material)
       .def_readonly("where", &TerrainPiece::where)
       .def("__repr__", [](const TerrainPiece& t) {

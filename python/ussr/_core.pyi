@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ATRON_UNIT', 'CollisionShape', 'Comm', 'CommConfig', 'CommCounters', 'Connection', 'ConnectionDef', 'ConnectorGeometry', 'ConnectorState', 'ControllerError', 'DIRECT_ALWAYS', 'ControllerHost', 'DescriptionError', 'Direction', 'Error', 'HostConfig', 'HostEvent', 'HostEventKind', 'HostTimings', 'JointMode', 'MTRAN_CELL', 'Material', 'Model', 'ModuleDef', 'ModuleKind', 'Packet', 'Parameters', 'PartShape', 'PhysicsError', 'Pose', 'RADIO_CHANNEL', 'RigidMode', 'SourceRef', 'StepTimings', 'World', 'WorldConfig', 'WorldStats', 'apply_world_preset', 'atron_cell_orientation', 'atron_cell_position', 'atron_orientation', 'atron_orientation_names', 'build_id', 'default_parameters', 'embedded_parameter_files', 'known_module_types', 'load_description', 'load_parameters', 'material_by_name', 'material_names', 'mtran_cell_position', 'mtran_orientation', 'mtran_orientation_names', 'parse_description', 'parse_parameters', 'validate']
+__all__: list[str] = ['ATRON_UNIT', 'CollisionShape', 'Comm', 'CommConfig', 'CommCounters', 'Connection', 'ConnectionDef', 'ConnectorGeometry', 'ConnectorState', 'ControllerError', 'DIRECT_ALWAYS', 'ControllerHost', 'DescriptionError', 'Direction', 'Error', 'HostConfig', 'HostEvent', 'HostEventKind', 'HostTimings', 'JointMode', 'MTRAN_CELL', 'Material', 'Model', 'ModuleDef', 'ModuleKind', 'Packet', 'Parameters', 'PartShape', 'PhysicsError', 'Pose', 'RADIO_CHANNEL', 'RigidMode', 'SourceRef', 'StepTimings', 'MAX_HEIGHTFIELD_SAMPLES', 'MAX_HEIGHTFIELD_SIDE', 'MAX_TERRAIN_PIECES', 'MAX_TERRAIN_SAMPLES', 'TerrainPiece', 'TerrainShape', 'World', 'WorldConfig', 'WorldStats', 'apply_world_preset', 'atron_cell_orientation', 'atron_cell_position', 'atron_orientation', 'atron_orientation_names', 'build_id', 'default_parameters', 'embedded_parameter_files', 'known_module_types', 'load_description', 'load_parameters', 'material_by_name', 'material_names', 'mtran_cell_position', 'mtran_orientation', 'mtran_orientation_names', 'parse_description', 'parse_parameters', 'terrain_height', 'validate']
 class Error(Exception):
     pass
 class DescriptionError(Error):
@@ -601,6 +601,81 @@ class ConnectionDef:
     @cb.setter
     def cb(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+class TerrainShape:
+    """
+    Members:
+    
+      box
+    
+      wedge
+    
+      heightfield
+    """
+    __members__: typing.ClassVar[dict[str, TerrainShape]]
+    box: typing.ClassVar[TerrainShape]
+    heightfield: typing.ClassVar[TerrainShape]
+    wedge: typing.ClassVar[TerrainShape]
+    @typing.overload
+    def __eq__(self, other: TerrainShape) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: TerrainShape) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class TerrainPiece:
+    cols: int
+    element: str
+    material: Material
+    name: str
+    pose: Pose
+    rows: int
+    shape: TerrainShape
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def heights(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @heights.setter
+    def heights(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def size(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @size.setter
+    def size(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def where(self) -> SourceRef:
+        ...
 class Model:
     comm: CommConfig
     infer_connections: bool
@@ -634,6 +709,12 @@ class Model:
         ...
     @seed.setter
     def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def terrain(self) -> list[TerrainPiece]:
+        ...
+    @terrain.setter
+    def terrain(self, arg0: collections.abc.Sequence[TerrainPiece]) -> None:
         ...
 class StepTimings:
     """Wall time spent in World.step since reset [s], by stage."""
@@ -1075,10 +1156,18 @@ def parse_description(text: str, name: str = '<string>', base_dir: str = '.') ->
     ...
 def parse_parameters(text: str, name: str = '<string>', base: Parameters = ...) -> Parameters:
     ...
+def terrain_height(terrain: collections.abc.Sequence[TerrainPiece], x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    Height of the highest terrain top above (x, y) [m], or -inf where there is none.
+    """
 def validate(model: Model) -> None:
     ...
 ATRON_UNIT: float = 0.08
 DIRECT_ALWAYS: int = 100000
+MAX_HEIGHTFIELD_SAMPLES: int = 262144
+MAX_HEIGHTFIELD_SIDE: int = 1024
+MAX_TERRAIN_PIECES: int = 10000
+MAX_TERRAIN_SAMPLES: int = 1048576
 build_id: str
 MTRAN_CELL: float = 0.065
 RADIO_CHANNEL: int = 255

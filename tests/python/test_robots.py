@@ -76,7 +76,8 @@ def idle(sim: ussr.Simulation) -> ussr.Simulation:
 
 def check_stands(sim: ussr.Simulation, seconds: float) -> None:
     """Idle for `seconds`: no part tilts by more than 20 degrees, the centre of mass stays within 3 cm,
-    no two modules move by more than 2 cm relative to each other, and no module sinks into the ground or the terrain."""
+    no two modules move by more than 2 cm relative to each other, and no module sinks into the ground
+    or the terrain."""
     idle(sim)
     sim.run(0.2)  # settle onto the ground
     tilt0, com0 = elevations(sim), sim.center_of_mass.copy()
@@ -86,7 +87,8 @@ def check_stands(sim: ussr.Simulation, seconds: float) -> None:
     for _ in range(int(round(seconds / 0.5))):
         sim.run(0.5)
         # an ATRON centre's height above the ground or the terrain under it
-        under = [max(0.0, ussr.terrain_height(sim.model.terrain, x, y)) for x, y, _ in sim.module_positions[atron]]
+        under = [max(0.0, ussr.terrain_height(sim.model.terrain, x, y))
+                 for x, y, _ in sim.module_positions[atron]]
         lowest = min(lowest, (sim.module_positions[atron, 2] - under).min() if atron.any() else np.inf)
         assert (sim.part_positions[:, 2] > 0).all(), "a part is below the ground"
     pos1 = sim.module_positions

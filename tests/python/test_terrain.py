@@ -253,3 +253,26 @@ def test_the_quadruped_walks_up_its_slope_with_its_controllers():
     # less what the robot's own tilt takes back)
     assert moved[1] > 0.15
     assert moved[2] == pytest.approx(moved[1] * math.tan(math.radians(10)), abs=0.015)
+
+
+def test_the_replay_page_draws_every_kind_of_piece(tmp_path):
+    from test_viewer import pixels
+    from ussr.viewer import Browser, write_page
+
+    scene = describe(tmp_path, '''
+      <box position="0.2 0.25 0.02" size="0.2 0.2 0.04" rotation="0.9238795 0 0 0.3826834" material="wood"/>
+      <slope position="-0.2 0 0" yaw_deg="180" length="0.3" width="0.3" angle_deg="15" material="wood"/>
+      <steps position="0 -0.2 0" yaw_deg="-90" count="3" rise="0.01" run="0.08" width="0.3" material="wood"/>
+      <heightfield position="0.3 -0.2 0" size="0.3 0.3" heights="0 0.02 0; 0.02 0.04 0.02; 0 0.02 0" material="wood"/>''')
+    with ussr.Simulation(scene, controllers=False, record=tmp_path / "s.rec"):
+        pass
+    page = write_page(load_recording(tmp_path / "s.rec"), tmp_path / "s.html")
+    with Browser(480, 320) as b:
+        b.open_viewer(page, fragment="ui=0&el=60&zoom=0.35")
+        stats = b.evaluate("ussrViewer.seek(0)")
+        assert stats["terrain"] == 6 and stats["modules"] == 1  # the steps are three boxes
+        img = pixels(b.screenshot())
+        assert b.errors == []
+    r, g, bl = img[..., 0], img[..., 1], img[..., 2]
+    wood = (r > g + 15) & (g > bl + 15) & (r > 90)  # brown, in light or shade
+    assert wood.mean() > 0.02, wood.mean()

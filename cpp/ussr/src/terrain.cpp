@@ -19,16 +19,14 @@ constexpr double kMaxCoordinate = 10000;  // [m], as for module positions (model
 
 // half-spaces in the piece's own frame
 std::vector<Plane> local_planes(const TerrainPiece& t) {
+  // the top first: a point above the piece, the common case in the contact test, is out after one plane
   const Vector3d h = t.size / 2;
-  std::vector<Plane> out = {{Vector3d::UnitY(), h.y()}, {-Vector3d::UnitY(), h.y()}, {Vector3d::UnitX(), h.x()},
-                            {-Vector3d::UnitZ(), h.z()}};
-  if (t.shape == TerrainShape::box) {
-    out.push_back({-Vector3d::UnitX(), h.x()});
-    out.push_back({Vector3d::UnitZ(), h.z()});
-  } else {
-    // the ramp through the bottom edge at -x and the top edge at +x, facing up and back
-    out.push_back({Vector3d(-h.z(), 0, h.x()).normalized(), 0});
-  }
+  std::vector<Plane> out;
+  if (t.shape == TerrainShape::box) out.push_back({Vector3d::UnitZ(), h.z()});
+  else out.push_back({Vector3d(-h.z(), 0, h.x()).normalized(), 0});  // the ramp: bottom edge at -x, top edge at +x
+  out.insert(out.end(), {{Vector3d::UnitY(), h.y()}, {-Vector3d::UnitY(), h.y()}, {Vector3d::UnitX(), h.x()},
+                         {-Vector3d::UnitZ(), h.z()}});
+  if (t.shape == TerrainShape::box) out.push_back({-Vector3d::UnitX(), h.x()});
   return out;
 }
 

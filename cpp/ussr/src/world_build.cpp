@@ -131,6 +131,7 @@ void World::Impl::make_geom(PartRt& part) {
     for (const auto& pt : sh.points) {
       const Vector3d q = pt - sh.origin;
       d.points.insert(d.points.end(), {q.x(), q.y(), q.z()});
+      d.radius = std::max(d.radius, q.norm());
     }
     if (convex) {
       for (const auto& f : sh.faces) {

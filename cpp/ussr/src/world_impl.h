@@ -39,6 +39,7 @@ struct PartRt {
 /// it, and one copy per shape instead of per part keeps a large robot's collision data in cache.
 struct ShapeData {
   std::vector<double> points, planes;
+  double radius = 0;  // of the points about the geom's origin [m]
   std::vector<unsigned> polygons;
   std::vector<int> triangles;
   dTriMeshDataID mesh = nullptr;

@@ -81,6 +81,9 @@ int World::Impl::terrain_contacts(int piece, const PartRt& part, dContact* out, 
   if (rt.planes.empty() || !part.shape) return 0;
   const dReal* p = dGeomGetPosition(part.geom);
   const dReal* r = dGeomGetRotation(part.geom);  // 3 x 4, row-major
+  // a part whose bounding sphere lies outside a face has no vertex inside
+  for (const Plane& pl : rt.planes)
+    if (pl.n.dot(v3(p)) - pl.d > part.shape->radius) return 0;
   const std::vector<double>& pts = part.shape->points;
   int n = 0;
   for (size_t i = 0; i + 2 < pts.size(); i += 3) {

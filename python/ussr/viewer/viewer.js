@@ -152,8 +152,9 @@
   if (partMeshes.length !== P) console.error('ussr viewer: the data has ' + P + ' parts, the modules ' + partMeshes.length);
 
   // ---- terrain: static boxes, wedges (slopes) and height fields, coloured by material ---------------
-  const TERRAIN_COLOURS = { concrete: 0xa9aba4, rubber: 0x4a4a4a, wood: 0xb58a5a, ice: 0xd6eef7, glass: 0xa9d6d9,
-    iron: 0x8c8f94, granite: 0x9d918a, default: 0xa9aba4 };
+  // (concrete darker than the ground plane's colour, so that a concrete step stands out from the ground)
+  const TERRAIN_COLOURS = { concrete: 0x8e918b, rubber: 0x4a4a4a, wood: 0xb58a5a, ice: 0xd6eef7, glass: 0xa9d6d9,
+    iron: 0x7d8086, granite: 0x9d8a80, default: 0x8e918b };
   function terrainGeometry(t) {
     const hx = t.size[0] / 2, hy = t.size[1] / 2, hz = t.size[2] / 2;
     if (t.shape === 'box') {
