@@ -134,9 +134,10 @@ void validate_terrain(const Model& model) {
          cat("the height fields have more than ", kMaxTerrainSamples, " samples together"));
     need(t.heights.size() == static_cast<size_t>(t.rows) * t.cols,
          cat(t.heights.size(), " heights for ", t.rows, " x ", t.cols, " samples"));
+    // (the message is made only for a bad height: a field has up to 262144)
     for (double h : t.heights)
-      need(std::isfinite(h) && std::abs(h) <= kMaxTerrainExtent,
-           cat("heights must be finite and within ", kMaxTerrainExtent, " m, got ", h));
+      if (!(std::isfinite(h) && std::abs(h) <= kMaxTerrainExtent))
+        need(false, cat("heights must be finite and within ", kMaxTerrainExtent, " m, got ", h));
     // the height query and the drawing take a height field as level: it may only turn about z
     need((t.pose.rot * Vector3d::UnitZ()).z() > 1 - 1e-9, "a height field may only be turned about z (yaw)");
   }
