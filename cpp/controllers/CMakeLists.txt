@@ -7,7 +7,7 @@
 option(USSR_INSTALL_CONTROLLERS "Install the controllers and SDK as in the wheel, without SKBUILD" OFF)
 
 set(USSR_SDK_HEADERS include/ussr/ussr.h include/ussr/atron.h include/ussr/learning.h include/ussr/mtran.h)
-set(USSR_SDK_SOURCES protocol/protocol.c src/session.c src/args.c src/text.c src/random.c src/contacts.c src/atron.c src/learning.c
+set(USSR_SDK_SOURCES protocol/protocol.c src/session.c src/args.c src/text.c src/random.c src/sensors.c src/motion.c src/atron.c src/learning.c
     src/mtran.c)
 set(USSR_C_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion -Wstrict-prototypes
     -Wmissing-prototypes -ffp-contract=off $<$<BOOL:${USSR_WARNINGS_AS_ERRORS}>:-Werror>)

@@ -137,20 +137,18 @@ void fake_send_raw(FakeSim* s, const uint8_t* data, uint16_t n) {
   if (send(s->fd, data, n, MSG_NOSIGNAL) != (ssize_t)n) fprintf(stderr, "fake_sim: send failed\n");
 }
 
-/* build one frame with cursors and send it */
+/* encode one frame with the protocol's codec and send it */
 static uint8_t frame[USSR_MAX_FRAME + 2];
-static UssrCursor out;
-static uint16_t out_start;
 
-static UssrCursor* begin(UssrOpcode op) {
-  out = ussr_cursor(frame, sizeof frame);
-  out_start = ussr_frame_begin(&out, op);
-  return &out;
+static UssrCursor* out(void) {
+  static UssrCursor c;
+  c = ussr_cursor(frame, sizeof frame);
+  return &c;
 }
 
-static void end(FakeSim* s) {
-  if (ussr_frame_end(&out, out_start) != USSR_OK) fprintf(stderr, "fake_sim: frame too big\n"), exit(99);
-  fake_send_raw(s, frame, out.pos);
+static void sent(FakeSim* s, const UssrCursor* c, int8_t status) {
+  if (status != USSR_OK) fprintf(stderr, "fake_sim: cannot encode: %s\n", ussr_status_text(status)), exit(99);
+  fake_send_raw(s, frame, c->pos);
 }
 
 void fake_welcome(FakeSim* s, uint16_t version, uint16_t module, uint16_t count, uint32_t seed, uint32_t time,
@@ -160,71 +158,70 @@ void fake_welcome(FakeSim* s, uint16_t version, uint16_t module, uint16_t count,
 
 void fake_welcome_joints(FakeSim* s, uint16_t version, uint16_t module, uint16_t count, uint32_t seed, uint32_t time,
                          uint8_t family, uint8_t connectors, uint8_t joints, const char* name, const char* args) {
-  UssrCursor* c = begin(USSR_OP_WELCOME);
-  ussr_put_u16(c, version);
-  ussr_put_u16(c, module);
-  ussr_put_u16(c, count);
-  ussr_put_u32(c, seed);
-  ussr_put_u32(c, time);
-  ussr_put_u8(c, family);
-  ussr_put_u8(c, connectors);
-  ussr_put_u8(c, joints);
-  ussr_put_u8(c, (uint8_t)strlen(name));
-  ussr_put_bytes(c, (const uint8_t*)name, (uint16_t)strlen(name));
-  ussr_put_u8(c, (uint8_t)strlen(args));
-  ussr_put_bytes(c, (const uint8_t*)args, (uint16_t)strlen(args));
-  end(s);
+  UssrWelcome m;
+  UssrCursor* c = out();
+  m.version = version, m.module = module, m.module_count = count, m.seed = seed, m.time = time;
+  m.family = family, m.connectors = connectors, m.joints = joints;
+  m.name_size = (uint8_t)strlen(name), m.name = (const uint8_t*)name;
+  m.args_size = (uint8_t)strlen(args), m.args = (const uint8_t*)args;
+  sent(s, c, ussr_encode_welcome(c, &m));
+}
+
+/* a TICK around a sensor block encoded into block */
+static void tick(FakeSim* s, uint32_t time, uint8_t packets, const uint8_t* block, const UssrCursor* b) {
+  UssrTick m;
+  UssrCursor* c = out();
+  if (b->status != USSR_OK) fprintf(stderr, "fake_sim: cannot encode the sensors\n"), exit(99);
+  m.time = time, m.packets = packets, m.sensor_size = (uint8_t)b->pos, m.sensors = block;
+  sent(s, c, ussr_encode_tick(c, &m));
+}
+
+/* the connector part from the test's fields */
+static void connectors(UssrConnectorSensors* k, uint8_t connected, uint8_t latch, uint8_t nearby, const int8_t* tilt,
+                       uint8_t count, const uint8_t* proximity) {
+  memset(k, 0, sizeof *k);
+  k->connected = connected, k->latch = latch, k->nearby = nearby;
+  memcpy(k->tilt, tilt, 3);
+  k->proximity_count = count;
+  if (count) memcpy(k->proximity, proximity, count);
 }
 
 void fake_tick(FakeSim* s, uint32_t time, uint8_t packets, const FakeAtron* a) {
   FakeAtron zero;
-  UssrCursor* c = begin(USSR_OP_TICK);
-  int i;
+  UssrAtronSensors m;
+  uint8_t block[USSR_MAX_SENSOR_BYTES];
+  UssrCursor b = ussr_cursor(block, sizeof block);
   if (!a) memset(&zero, 0, sizeof zero), a = &zero;
-  ussr_put_u32(c, time);
-  ussr_put_u8(c, packets);
-  ussr_put_u8(c, (uint8_t)(USSR_ATRON_SENSOR_BYTES + (a->with_proximity ? 8 : 0)));
-  ussr_put_f32(c, a->angle);
-  ussr_put_f32(c, a->speed);
-  ussr_put_u8(c, a->flags);
-  ussr_put_u8(c, a->connected);
-  ussr_put_u8(c, a->latch);
-  ussr_put_u8(c, a->nearby);
-  for (i = 0; i < 3; ++i) ussr_put_i8(c, a->tilt[i]);
-  if (a->with_proximity) ussr_put_bytes(c, a->proximity, 8);
-  end(s);
+  m.angle = a->angle, m.speed = a->speed, m.flags = a->flags;
+  connectors(&m.connectors, a->connected, a->latch, a->nearby, a->tilt, a->with_proximity ? 8 : 0, a->proximity);
+  ussr_encode_atron_sensors(&b, &m);
+  tick(s, time, packets, block, &b);
 }
 
 void fake_tick_mtran(FakeSim* s, uint32_t time, uint8_t packets, const FakeMtran* a) {
   FakeMtran zero;
-  UssrCursor* c = begin(USSR_OP_TICK);
+  UssrMtranSensors m;
+  uint8_t block[USSR_MAX_SENSOR_BYTES];
+  UssrCursor b = ussr_cursor(block, sizeof block);
   int i;
   if (!a) memset(&zero, 0, sizeof zero), a = &zero;
-  ussr_put_u32(c, time);
-  ussr_put_u8(c, packets);
-  ussr_put_u8(c, (uint8_t)(USSR_MTRAN_SENSOR_BYTES + (a->with_proximity ? 6 : 0)));
-  for (i = 0; i < 2; ++i) ussr_put_f32(c, a->angle[i]);
-  for (i = 0; i < 2; ++i) ussr_put_f32(c, a->speed[i]);
-  ussr_put_u8(c, a->flags);
-  ussr_put_u8(c, a->connected);
-  ussr_put_u8(c, a->latch);
-  ussr_put_u8(c, a->nearby);
-  for (i = 0; i < 3; ++i) ussr_put_i8(c, a->tilt[i]);
-  if (a->with_proximity) ussr_put_bytes(c, a->proximity, 6);
-  end(s);
+  for (i = 0; i < 2; ++i) m.angle[i] = a->angle[i], m.speed[i] = a->speed[i];
+  m.flags = a->flags;
+  connectors(&m.connectors, a->connected, a->latch, a->nearby, a->tilt, a->with_proximity ? 6 : 0, a->proximity);
+  ussr_encode_mtran_sensors(&b, &m);
+  tick(s, time, packets, block, &b);
 }
 
 void fake_packet(FakeSim* s, uint8_t channel, const void* data, uint8_t size) {
-  UssrCursor* c = begin(USSR_OP_PACKET);
-  ussr_put_u8(c, channel);
-  ussr_put_u8(c, size);
-  ussr_put_bytes(c, (const uint8_t*)data, size);
-  end(s);
+  UssrPacket m;
+  UssrCursor* c = out();
+  m.channel = channel, m.size = size, m.data = (const uint8_t*)data;
+  sent(s, c, ussr_encode_packet(c, &m));
 }
 
-void fake_op(FakeSim* s, uint8_t op) {
-  begin((UssrOpcode)op);
-  end(s);
+void fake_bye(FakeSim* s) {
+  UssrCursor* c = out();
+  sent(s, c, ussr_encode_bye(c));
 }
 
 /* print a frame for a failure report */
@@ -252,78 +249,75 @@ int fake_expect(FakeSim* s, uint8_t op, const uint8_t* payload, uint16_t size, c
   return 0;
 }
 
+/* receive the next frame; 0 if it has opcode op and decodes (status from decode, which fills m) */
+static int expect_frame(FakeSim* s, FakeFrame* f, uint8_t op, const char* what) {
+  if (fake_recv(s, f, 3000) != 0) {
+    fprintf(stderr, "fake_sim: expected %s, got nothing\n", what);
+    ++fake_failures;
+    return -1;
+  }
+  if (f->op != op) {
+    fprintf(stderr, "fake_sim: expected %s\n", what);
+    dump("received", f->op, f->data, f->size);
+    ++fake_failures;
+    return -1;
+  }
+  return 0;
+}
+
+/* a frame that came but does not decode or does not have the expected fields */
+static int mismatch(const FakeFrame* f, int8_t status, const char* what) {
+  fprintf(stderr, "fake_sim: expected %s (decoder: %s)\n", what, ussr_status_text(status));
+  dump("received", f->op, f->data, f->size);
+  ++fake_failures;
+  return -1;
+}
+
 int fake_expect_hello(FakeSim* s, uint16_t module) {
-  uint8_t p[5];
-  UssrCursor c = ussr_cursor(p, sizeof p);
-  ussr_put_u16(&c, USSR_PROTOCOL_VERSION);
-  ussr_put_u16(&c, module);
-  ussr_put_u8(&c, 0); /* no USSR_TOKEN in the tests' environment */
-  return fake_expect(s, USSR_OP_HELLO, p, 5, "HELLO");
+  FakeFrame f;
+  UssrHello m;
+  int8_t st;
+  if (expect_frame(s, &f, USSR_OP_HELLO, "HELLO") != 0) return -1;
+  st = ussr_decode_hello(f.data, f.size, &m);
+  /* no USSR_TOKEN in the tests' environment */
+  return st == USSR_OK && m.module == module && m.token_size == 0 ? 0 : mismatch(&f, st, "HELLO");
 }
 
 int fake_expect_sleep(FakeSim* s, uint32_t wake, uint8_t flags) {
-  uint8_t p[5];
+  FakeFrame f;
+  UssrSleep m;
   char what[64];
-  UssrCursor c = ussr_cursor(p, sizeof p);
-  ussr_put_u32(&c, wake);
-  ussr_put_u8(&c, flags);
+  int8_t st;
   snprintf(what, sizeof what, "SLEEP(%lu, %u)", (unsigned long)wake, (unsigned)flags);
-  return fake_expect(s, USSR_OP_SLEEP, p, 5, what);
+  if (expect_frame(s, &f, USSR_OP_SLEEP, what) != 0) return -1;
+  st = ussr_decode_sleep(f.data, f.size, &m);
+  return st == USSR_OK && m.wake == wake && m.flags == flags ? 0 : mismatch(&f, st, what);
 }
 
 int fake_expect_log(FakeSim* s, const char* text) {
-  uint8_t p[USSR_MAX_FRAME];
+  FakeFrame f;
+  UssrString m;
   char what[200];
-  UssrCursor c = ussr_cursor(p, sizeof p);
-  ussr_put_u8(&c, (uint8_t)strlen(text));
-  ussr_put_bytes(&c, (const uint8_t*)text, (uint16_t)strlen(text));
+  int8_t st;
   snprintf(what, sizeof what, "LOG \"%s\"", text);
-  return fake_expect(s, USSR_OP_LOG, p, c.pos, what);
+  if (expect_frame(s, &f, USSR_OP_LOG, what) != 0) return -1;
+  st = ussr_decode_log(f.data, f.size, &m);
+  return st == USSR_OK && m.size == strlen(text) && memcmp(m.text, text, m.size) == 0 ? 0 : mismatch(&f, st, what);
 }
 
-int fake_expect_rotate_to(FakeSim* s, float angle, int8_t dir) {
-  FakeFrame f;
-  UssrCursor c;
-  float got;
-  if (fake_recv(s, &f, 3000) != 0 || f.op != USSR_OP_ROTATE_TO || f.size != 6) {
-    fprintf(stderr, "fake_sim: expected ROTATE_TO(%g, %d)\n", (double)angle, dir);
-    ++fake_failures;
-    return -1;
-  }
-  c = ussr_cursor(f.data, f.size);
-  if (ussr_get_u8(&c) != 0) ++fake_failures, fprintf(stderr, "fake_sim: ROTATE_TO joint is not 0\n");
-  got = ussr_get_f32(&c);
-  if (fabsf(got - angle) > 1e-5f || ussr_get_i8(&c) != dir) {
-    fprintf(stderr, "fake_sim: expected ROTATE_TO(%g, %d), got angle %g dir %d\n", (double)angle, dir,
-            (double)got, (int8_t)f.data[5]);
-    ++fake_failures;
-    return -1;
-  }
-  return 0;
-}
+int fake_expect_rotate_to(FakeSim* s, float angle, int8_t dir) { return fake_expect_rotate_joint(s, 0, angle, dir); }
 
 int fake_expect_rotate_joint(FakeSim* s, uint8_t joint, float angle, int8_t dir) {
   FakeFrame f;
-  UssrCursor c;
-  uint8_t j;
-  float got;
-  int8_t d;
-  if (fake_recv(s, &f, 3000) != 0 || f.op != USSR_OP_ROTATE_TO || f.size != 6) {
-    fprintf(stderr, "fake_sim: expected ROTATE_TO(%u, %g, %d)\n", (unsigned)joint, (double)angle, dir);
-    ++fake_failures;
-    return -1;
-  }
-  c = ussr_cursor(f.data, f.size);
-  j = ussr_get_u8(&c);
-  got = ussr_get_f32(&c);
-  d = ussr_get_i8(&c);
-  if (j != joint || fabsf(got - angle) > 1e-5f || d != dir) {
-    fprintf(stderr, "fake_sim: expected ROTATE_TO(%u, %g, %d), got (%u, %g, %d)\n", (unsigned)joint, (double)angle,
-            dir, (unsigned)j, (double)got, d);
-    ++fake_failures;
-    return -1;
-  }
-  return 0;
+  UssrRotateTo m;
+  char what[80];
+  int8_t st;
+  snprintf(what, sizeof what, "ROTATE_TO(%u, %g, %d)", (unsigned)joint, (double)angle, dir);
+  if (expect_frame(s, &f, USSR_OP_ROTATE_TO, what) != 0) return -1;
+  st = ussr_decode_rotate_to(f.data, f.size, &m);
+  if (st == USSR_OK && m.joint == joint && fabsf(m.angle - angle) <= 1e-5f && m.dir == dir) return 0;
+  fprintf(stderr, "fake_sim: got ROTATE_TO(%u, %g, %d)\n", (unsigned)m.joint, (double)m.angle, m.dir);
+  return mismatch(&f, st, what);
 }
 
 void fake_hangup(FakeSim* s) {

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* A scripted fake simulator for host tests of the controller SDK: it listens on a socket, starts
  * a controller (a forked function or an executable), and lets the test send simulator frames and
- * check the controller's frames byte by byte. Every wait has a timeout, so a test never hangs. */
+ * check the controller's frames, byte by byte or decoded (every frame through the protocol's codec). Every wait has a timeout, so a test never hangs. */
 #ifndef USSR_TEST_FAKE_SIM_H
 #define USSR_TEST_FAKE_SIM_H
 
@@ -78,8 +78,8 @@ int fake_expect_rotate_joint(FakeSim* s, uint8_t joint, float angle, int8_t dir)
 void fake_tick(FakeSim* s, uint32_t time, uint8_t packets, const FakeAtron* a);
 /// Send one PACKET.
 void fake_packet(FakeSim* s, uint8_t channel, const void* data, uint8_t size);
-/// Send a frame with no payload (e.g. BYE).
-void fake_op(FakeSim* s, uint8_t op);
+/// Send BYE.
+void fake_bye(FakeSim* s);
 /// Expect HELLO for this module id; returns 0 if it came.
 int fake_expect_hello(FakeSim* s, uint16_t module);
 /// Expect the next frame to have this opcode and exactly these payload bytes; returns 0 if so.

@@ -35,7 +35,7 @@ static int start(FakeSim* s, const char* name, uint16_t id, uint16_t count, cons
 /* end the run with BYE; the controller must exit with 0 */
 static void finish(FakeSim* s, const char* name) {
   int code;
-  fake_op(s, USSR_OP_BYE);
+  fake_bye(s);
   code = fake_wait(s, 3000);
   if (code != 0) fprintf(stderr, "%s: exit code %d after BYE, expected 0\n", name, code);
   CHECK(code == 0);

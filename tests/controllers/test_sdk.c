@@ -215,7 +215,7 @@ static void test_session(void) {
   fake_tick(&s, 760, 0, &a);
   fake_expect_log(&s, "failures=0");
   fake_expect_sleep(&s, 1760, USSR_SLEEP_WAKE_ON_PACKET);
-  fake_op(&s, USSR_OP_BYE);
+  fake_bye(&s);
   code = fake_wait(&s, 3000);
   if (code != 0) fprintf(stderr, "session: the controller ended with %d, expected 0\n", code);
   CHECK(code == 0);
@@ -393,7 +393,7 @@ static void test_tcp(void) {
     fake_tick(&s, 50, 0, NULL);
     fake_expect_log(&s, "over tcp");
     fake_expect_sleep(&s, 50, 0);
-    fake_op(&s, USSR_OP_BYE);
+    fake_bye(&s);
     CHECK(fake_wait(&s, 3000) == 0);
   } else {
     ++fake_failures;
@@ -422,7 +422,7 @@ static void random_run(uint32_t seed, FakeFrame* f1, FakeFrame* f2) {
     CHECK(fake_recv(&s, f1, 3000) == 0 && f1->op == USSR_OP_LOG);
     CHECK(fake_recv(&s, f2, 3000) == 0 && f2->op == USSR_OP_LOG);
     fake_expect_sleep(&s, 0, 0);
-    fake_op(&s, USSR_OP_BYE);
+    fake_bye(&s);
     CHECK(fake_wait(&s, 3000) == 0);
   } else {
     ++fake_failures;

@@ -122,7 +122,7 @@ static void test_session(void) {
   fake_tick_mtran(&s, 310, 0, &a);
   fake_expect_log(&s, "failures=0");
   fake_expect_sleep(&s, 1310, 0);
-  fake_op(&s, USSR_OP_BYE);
+  fake_bye(&s);
   code = fake_wait(&s, 3000);
   if (code != 0) fprintf(stderr, "session: the controller ended with %d, expected 0\n", code);
   CHECK(code == 0);

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
-/* The ATRON part: joint and connector commands as protocol frames, and the sensor block of each
- * TICK decoded into a small state. Portable: no malloc, no stdio, no libm, float only. */
+/* The ATRON API: a thin wrapper of the shared joint and latch commands (motion.c) with the ATRON's
+ * ranges, and its sensor block decoded by the protocol's codec. Portable: no malloc, no stdio, no
+ * libm, float only. */
 #include "ussr/atron.h"
 
 #include "sdk.h"
@@ -10,25 +11,20 @@
 #define DEG_PER_RAD 57.2957795f
 #define RAD_PER_DEG 0.0174532925f
 
-/* the last tick's sensor block (protocol.h: ATRON sensor block) */
-static struct {
-  float angle;                        /* joint angle [rad, (-pi, pi]] */
-  float speed;                        /* joint speed [rad/s] */
-  uint8_t flags;                      /* USSR_ATRON_ROTATING */
-  UssrContacts contacts;             /* connectors, tilt and proximity */
-} atron;
+/* the last tick's sensor block, decoded once per tick (all zero unless the session is an ATRON's) */
+static UssrAtronSensors atron;
 
-/* the fields of the block must add up to protocol.h's size (a C99 static assertion) */
-typedef char atron_block_size_check[4 + 4 + 1 + USSR_CONTACTS_BYTES == USSR_ATRON_SENSOR_BYTES ? 1 : -1];
-
-void ussr_atron_reset(void) { ussr_zero(&atron, (uint16_t)sizeof atron); }
-
-void ussr_atron_sensors(UssrCursor* c, uint8_t length) {
-  ussr_check_sensor_length(length, USSR_ATRON_SENSOR_BYTES, USSR_DIAG("an ATRON"));
-  atron.angle = ussr_get_f32(c);
-  atron.speed = ussr_get_f32(c);
-  atron.flags = ussr_get_u8(c);
-  ussr_contacts_decode(&atron.contacts, c, length, USSR_ATRON_SENSOR_BYTES);
+static const UssrAtronSensors* sensors(void) {
+  UssrSession* s = &ussr_session;
+  if (s->family != USSR_FAMILY_ATRON) {
+    ussr_zero(&atron, (uint16_t)sizeof atron);
+  } else if (s->fresh) {
+    /* the session has checked the block's length: this cannot fail */
+    if (ussr_decode_atron_sensors(s->sensors, s->sensor_size, s->connectors, &atron) != USSR_OK)
+      ussr_zero(&atron, (uint16_t)sizeof atron);
+    s->fresh = 0;
+  }
+  return &atron;
 }
 
 /* ---- commands ----------------------------------------------------------------------------- */
@@ -42,7 +38,6 @@ static int8_t ready(void) {
 static int8_t sign(int32_t v) { return (int8_t)(v > 0 ? 1 : v < 0 ? -1 : 0); }
 
 int8_t atron_rotate_to_rad(float rad, int8_t dir) {
-  UssrCursor* c;
   int8_t s = ready();
   int32_t turns;
   if (s != USSR_OK) return s;
@@ -52,11 +47,7 @@ int8_t atron_rotate_to_rad(float rad, int8_t dir) {
   rad -= (float)turns * TWO_PI_F;
   if (rad > PI_F) rad -= TWO_PI_F;
   if (rad <= -PI_F) rad += TWO_PI_F;
-  c = ussr_out_begin(USSR_OP_ROTATE_TO);
-  ussr_put_u8(c, 0);
-  ussr_put_f32(c, rad);
-  ussr_put_i8(c, sign(dir));
-  return ussr_out_end_motion();
+  return ussr_joint_rotate_to(0, rad, sign(dir));
 }
 
 int8_t atron_rotate_to_deg_dir(int16_t deg, int8_t dir) {
@@ -84,47 +75,37 @@ int8_t atron_rotate_degrees(int16_t deg) {
   int8_t s = ready();
   if (s != USSR_OK) return s;
   if (deg <= -360 || deg >= 360) return USSR_E_ARG;
-  return atron_rotate_to_rad(atron.angle + (float)deg * RAD_PER_DEG, sign(deg));
+  return atron_rotate_to_rad(sensors()->angle + (float)deg * RAD_PER_DEG, sign(deg));
 }
 
 int8_t atron_rotate_continuous(float speed) {
-  UssrCursor* c;
   int8_t s = ready();
-  if (s != USSR_OK) return s;
-  if (!(speed >= -1.0f && speed <= 1.0f)) return USSR_E_ARG;
-  c = ussr_out_begin(USSR_OP_ROTATE_CONTINUOUS);
-  ussr_put_u8(c, 0);
-  ussr_put_f32(c, speed);
-  return ussr_out_end_motion();
+  return s != USSR_OK ? s : ussr_joint_rotate_continuous(0, speed);
 }
 
 int8_t atron_stop(void) {
   int8_t s = ready();
-  if (s != USSR_OK) return s;
-  ussr_put_u8(ussr_out_begin(USSR_OP_STOP), 0);
-  return ussr_out_end_motion();
+  return s != USSR_OK ? s : ussr_joint_stop(0);
 }
 
-/* CONNECT or DISCONNECT of a male connector */
-static int8_t latch(UssrOpcode op, uint8_t c) {
+int8_t atron_connect(uint8_t c) {
   int8_t s = ready();
-  if (s != USSR_OK) return s;
-  if (c >= ussr_session.connectors || !atron_is_male(c)) return USSR_E_ARG;
-  ussr_put_u8(ussr_out_begin(op), c);
-  return ussr_out_end_motion();
+  return s != USSR_OK ? s : ussr_latch(USSR_OP_CONNECT, c, atron_is_male(c));
 }
 
-int8_t atron_connect(uint8_t c) { return latch(USSR_OP_CONNECT, c); }
-int8_t atron_disconnect(uint8_t c) { return latch(USSR_OP_DISCONNECT, c); }
+int8_t atron_disconnect(uint8_t c) {
+  int8_t s = ready();
+  return s != USSR_OK ? s : ussr_latch(USSR_OP_DISCONNECT, c, atron_is_male(c));
+}
 
 /* ---- state -------------------------------------------------------------------------------- */
 
-float atron_angle_rad(void) { return atron.angle; }
-float atron_speed(void) { return atron.speed; }
-uint8_t atron_is_rotating(void) { return (atron.flags & USSR_ATRON_ROTATING) ? 1 : 0; }
+float atron_angle_rad(void) { return sensors()->angle; }
+float atron_speed(void) { return sensors()->speed; }
+uint8_t atron_is_rotating(void) { return (sensors()->flags & USSR_ATRON_ROTATING) ? 1 : 0; }
 
 int16_t atron_angle_deg(void) {
-  float d = atron.angle * DEG_PER_RAD;
+  float d = sensors()->angle * DEG_PER_RAD;
   int16_t r;
   if (d < 0.0f) d += 360.0f;
   r = (int16_t)(d + 0.5f);
@@ -133,35 +114,31 @@ int16_t atron_angle_deg(void) {
 
 uint8_t atron_quadrant(void) { return (uint8_t)((atron_angle_deg() + 45) / 90 % 4); }
 
+/* the joint turns or a latch moves */
+static uint8_t busy(void) {
+  const UssrAtronSensors* a = sensors();
+  return (uint8_t)((a->flags & USSR_ATRON_ROTATING) || a->connectors.latch);
+}
+
 int8_t atron_wait_idle(uint32_t timeout) {
-  uint32_t deadline;
   int8_t s = ready();
-  if (s != USSR_OK) return s;
-  s = ussr_turn_check();
-  if (s != USSR_OK) return s;
-  deadline = timeout == USSR_FOREVER ? USSR_FOREVER : ussr_time_add(ussr_session.time, timeout);
-  /* at least one step after a motion command, then until the simulator reports idle (or the
-   * handler calls ussr_wake) */
-  ussr_session.woken = 0;
-  for (;;) {
-    if (ussr_session.woken) return ussr_take_woken();
-    if (!ussr_session.motion && !(atron.flags & USSR_ATRON_ROTATING) && !atron.contacts.latch) return USSR_OK;
-    if (deadline != USSR_FOREVER && ussr_session.time >= deadline) return USSR_E_TIMEOUT;
-    ussr_turn_end(deadline, (uint8_t)(USSR_SLEEP_WAKE_ON_IDLE | ussr_wake_flags()));
-  }
+  return s != USSR_OK ? s : ussr_wait_idle(timeout, busy);
 }
 
 /* ---- connectors and sensors --------------------------------------------------------------- */
 
 uint8_t atron_is_male(uint8_t c) { return (uint8_t)(c < ATRON_CONNECTORS && c % 2 == 0); }
-uint8_t atron_is_connected(uint8_t c) { return ussr_contacts_bit(atron.contacts.connected, c, ATRON_CONNECTORS); }
-uint8_t atron_is_latch_busy(uint8_t c) { return ussr_contacts_bit(atron.contacts.latch, c, ATRON_CONNECTORS); }
+uint8_t atron_is_connected(uint8_t c) { return ussr_sensors_bit(sensors()->connectors.connected, c, ATRON_CONNECTORS); }
+uint8_t atron_is_latch_busy(uint8_t c) { return ussr_sensors_bit(sensors()->connectors.latch, c, ATRON_CONNECTORS); }
 uint8_t atron_is_nearby(uint8_t c) {
-  return ussr_contacts_bit((uint8_t)(atron.contacts.nearby | atron.contacts.connected), c, ATRON_CONNECTORS);
+  const UssrConnectorSensors* k = &sensors()->connectors;
+  return ussr_sensors_bit((uint8_t)(k->nearby | k->connected), c, ATRON_CONNECTORS);
 }
 
-int8_t atron_tilt_x(void) { return atron.contacts.tilt[0]; }
-int8_t atron_tilt_y(void) { return atron.contacts.tilt[1]; }
-int8_t atron_tilt_z(void) { return atron.contacts.tilt[2]; }
+int8_t atron_tilt_x(void) { return sensors()->connectors.tilt[0]; }
+int8_t atron_tilt_y(void) { return sensors()->connectors.tilt[1]; }
+int8_t atron_tilt_z(void) { return sensors()->connectors.tilt[2]; }
 
-uint8_t atron_proximity(uint8_t c) { return ussr_contacts_proximity(&atron.contacts, c, ATRON_CONNECTORS, ready()); }
+uint8_t atron_proximity(uint8_t c) {
+  return ussr_sensors_proximity(&sensors()->connectors, c, ATRON_CONNECTORS, ready());
+}

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
-/* The M-TRAN part: joint and connector commands as protocol frames, and the sensor block of each
- * TICK decoded into a small state. Portable: no malloc, no stdio, no libm, float only. */
+/* The M-TRAN API: a thin wrapper of the shared joint and latch commands (motion.c) with the
+ * M-TRAN's ranges, and its sensor block decoded by the protocol's codec. Portable: no malloc, no
+ * stdio, no libm, float only. */
 #include "ussr/mtran.h"
 
 #include "sdk.h"
@@ -9,26 +10,20 @@
 #define DEG_PER_RAD 57.2957795f
 #define RAD_PER_DEG 0.0174532925f
 
-/* the last tick's sensor block (protocol.h: M-TRAN sensor block) */
-static struct {
-  float angle[MTRAN_JOINTS];           /* joint angles [rad] */
-  float speed[MTRAN_JOINTS];           /* joint speeds [rad/s] */
-  uint8_t flags;                       /* USSR_MTRAN_ROTATING_0, USSR_MTRAN_ROTATING_1 */
-  UssrContacts contacts;             /* connectors, tilt and proximity */
-} mtran;
+/* the last tick's sensor block, decoded once per tick (all zero unless the session is an M-TRAN's) */
+static UssrMtranSensors mtran;
 
-/* the fields of the block must add up to protocol.h's size (a C99 static assertion) */
-typedef char mtran_block_size_check[4 * MTRAN_JOINTS * 2 + 1 + USSR_CONTACTS_BYTES == USSR_MTRAN_SENSOR_BYTES ? 1 : -1];
-
-void ussr_mtran_reset(void) { ussr_zero(&mtran, (uint16_t)sizeof mtran); }
-
-void ussr_mtran_sensors(UssrCursor* c, uint8_t length) {
-  uint8_t i;
-  ussr_check_sensor_length(length, USSR_MTRAN_SENSOR_BYTES, USSR_DIAG("an M-TRAN"));
-  for (i = 0; i < MTRAN_JOINTS; ++i) mtran.angle[i] = ussr_get_f32(c);
-  for (i = 0; i < MTRAN_JOINTS; ++i) mtran.speed[i] = ussr_get_f32(c);
-  mtran.flags = ussr_get_u8(c);
-  ussr_contacts_decode(&mtran.contacts, c, length, USSR_MTRAN_SENSOR_BYTES);
+static const UssrMtranSensors* sensors(void) {
+  UssrSession* s = &ussr_session;
+  if (s->family != USSR_FAMILY_MTRAN) {
+    ussr_zero(&mtran, (uint16_t)sizeof mtran);
+  } else if (s->fresh) {
+    /* the session has checked the block's length: this cannot fail */
+    if (ussr_decode_mtran_sensors(s->sensors, s->sensor_size, s->connectors, &mtran) != USSR_OK)
+      ussr_zero(&mtran, (uint16_t)sizeof mtran);
+    s->fresh = 0;
+  }
+  return &mtran;
 }
 
 /* ---- commands ----------------------------------------------------------------------------- */
@@ -40,16 +35,11 @@ static int8_t ready(void) {
 }
 
 int8_t mtran_rotate_to_rad(uint8_t j, float rad) {
-  UssrCursor* c;
   int8_t s = ready();
   if (s != USSR_OK) return s;
   /* also rejects NaN; a hair of slack for a degree value converted to radians */
   if (j >= MTRAN_JOINTS || !(rad >= -HALF_PI_F * 1.000001f && rad <= HALF_PI_F * 1.000001f)) return USSR_E_ARG;
-  c = ussr_out_begin(USSR_OP_ROTATE_TO);
-  ussr_put_u8(c, j);
-  ussr_put_f32(c, rad);
-  ussr_put_i8(c, 0); /* the shortest way is the only way inside the range */
-  return ussr_out_end_motion();
+  return ussr_joint_rotate_to(j, rad, 0); /* the shortest way is the only way inside the range */
 }
 
 int8_t mtran_rotate_to_deg(uint8_t j, int16_t deg) {
@@ -64,40 +54,31 @@ int8_t mtran_rotate_to_deg(uint8_t j, int16_t deg) {
 int8_t mtran_home(uint8_t j) { return mtran_rotate_to_rad(j, 0.0f); }
 
 int8_t mtran_rotate_continuous(uint8_t j, float speed) {
-  UssrCursor* c;
   int8_t s = ready();
   if (s != USSR_OK) return s;
-  if (j >= MTRAN_JOINTS || !(speed >= -1.0f && speed <= 1.0f)) return USSR_E_ARG;
-  c = ussr_out_begin(USSR_OP_ROTATE_CONTINUOUS);
-  ussr_put_u8(c, j);
-  ussr_put_f32(c, speed);
-  return ussr_out_end_motion();
+  return j < MTRAN_JOINTS ? ussr_joint_rotate_continuous(j, speed) : USSR_E_ARG;
 }
 
 int8_t mtran_stop(uint8_t j) {
   int8_t s = ready();
   if (s != USSR_OK) return s;
-  if (j >= MTRAN_JOINTS) return USSR_E_ARG;
-  ussr_put_u8(ussr_out_begin(USSR_OP_STOP), j);
-  return ussr_out_end_motion();
+  return j < MTRAN_JOINTS ? ussr_joint_stop(j) : USSR_E_ARG;
 }
 
-/* CONNECT or DISCONNECT of a male connector */
-static int8_t latch(UssrOpcode op, uint8_t c) {
+int8_t mtran_connect(uint8_t c) {
   int8_t s = ready();
-  if (s != USSR_OK) return s;
-  if (c >= ussr_session.connectors || !mtran_is_male(c)) return USSR_E_ARG;
-  ussr_put_u8(ussr_out_begin(op), c);
-  return ussr_out_end_motion();
+  return s != USSR_OK ? s : ussr_latch(USSR_OP_CONNECT, c, mtran_is_male(c));
 }
 
-int8_t mtran_connect(uint8_t c) { return latch(USSR_OP_CONNECT, c); }
-int8_t mtran_disconnect(uint8_t c) { return latch(USSR_OP_DISCONNECT, c); }
+int8_t mtran_disconnect(uint8_t c) {
+  int8_t s = ready();
+  return s != USSR_OK ? s : ussr_latch(USSR_OP_DISCONNECT, c, mtran_is_male(c));
+}
 
 /* ---- state -------------------------------------------------------------------------------- */
 
-float mtran_angle_rad(uint8_t j) { return j < MTRAN_JOINTS ? mtran.angle[j] : 0.0f; }
-float mtran_speed(uint8_t j) { return j < MTRAN_JOINTS ? mtran.speed[j] : 0.0f; }
+float mtran_angle_rad(uint8_t j) { return j < MTRAN_JOINTS ? sensors()->angle[j] : 0.0f; }
+float mtran_speed(uint8_t j) { return j < MTRAN_JOINTS ? sensors()->speed[j] : 0.0f; }
 
 int16_t mtran_angle_deg(uint8_t j) {
   float d = mtran_angle_rad(j) * DEG_PER_RAD;
@@ -106,36 +87,34 @@ int16_t mtran_angle_deg(uint8_t j) {
 
 uint8_t mtran_is_rotating(uint8_t j) {
   if (j >= MTRAN_JOINTS) return 0;
-  return (mtran.flags & (j == 0 ? USSR_MTRAN_ROTATING_0 : USSR_MTRAN_ROTATING_1)) ? 1 : 0;
+  return (sensors()->flags & (j == 0 ? USSR_MTRAN_ROTATING_0 : USSR_MTRAN_ROTATING_1)) ? 1 : 0;
+}
+
+/* a joint turns or a latch moves */
+static uint8_t busy(void) {
+  const UssrMtranSensors* m = sensors();
+  return (uint8_t)((m->flags & (USSR_MTRAN_ROTATING_0 | USSR_MTRAN_ROTATING_1)) || m->connectors.latch);
 }
 
 int8_t mtran_wait_idle(uint32_t timeout) {
-  uint32_t deadline;
   int8_t s = ready();
-  if (s != USSR_OK) return s;
-  s = ussr_turn_check();
-  if (s != USSR_OK) return s;
-  deadline = timeout == USSR_FOREVER ? USSR_FOREVER : ussr_time_add(ussr_session.time, timeout);
-  /* at least one step after a motion command, then until the simulator reports idle */
-  for (;;) {
-    if (!ussr_session.motion && !(mtran.flags & (USSR_MTRAN_ROTATING_0 | USSR_MTRAN_ROTATING_1)) && !mtran.contacts.latch)
-      return USSR_OK;
-    if (deadline != USSR_FOREVER && ussr_session.time >= deadline) return USSR_E_TIMEOUT;
-    ussr_turn_end(deadline, (uint8_t)(USSR_SLEEP_WAKE_ON_IDLE | ussr_wake_flags()));
-  }
+  return s != USSR_OK ? s : ussr_wait_idle(timeout, busy);
 }
 
 /* ---- connectors and sensors --------------------------------------------------------------- */
 
 uint8_t mtran_is_male(uint8_t c) { return (uint8_t)(c < MTRAN_CONNECTORS / 2); }
-uint8_t mtran_is_connected(uint8_t c) { return ussr_contacts_bit(mtran.contacts.connected, c, MTRAN_CONNECTORS); }
-uint8_t mtran_is_latch_busy(uint8_t c) { return ussr_contacts_bit(mtran.contacts.latch, c, MTRAN_CONNECTORS); }
+uint8_t mtran_is_connected(uint8_t c) { return ussr_sensors_bit(sensors()->connectors.connected, c, MTRAN_CONNECTORS); }
+uint8_t mtran_is_latch_busy(uint8_t c) { return ussr_sensors_bit(sensors()->connectors.latch, c, MTRAN_CONNECTORS); }
 uint8_t mtran_is_nearby(uint8_t c) {
-  return ussr_contacts_bit((uint8_t)(mtran.contacts.nearby | mtran.contacts.connected), c, MTRAN_CONNECTORS);
+  const UssrConnectorSensors* k = &sensors()->connectors;
+  return ussr_sensors_bit((uint8_t)(k->nearby | k->connected), c, MTRAN_CONNECTORS);
 }
 
-int8_t mtran_tilt_x(void) { return mtran.contacts.tilt[0]; }
-int8_t mtran_tilt_y(void) { return mtran.contacts.tilt[1]; }
-int8_t mtran_tilt_z(void) { return mtran.contacts.tilt[2]; }
+int8_t mtran_tilt_x(void) { return sensors()->connectors.tilt[0]; }
+int8_t mtran_tilt_y(void) { return sensors()->connectors.tilt[1]; }
+int8_t mtran_tilt_z(void) { return sensors()->connectors.tilt[2]; }
 
-uint8_t mtran_proximity(uint8_t c) { return ussr_contacts_proximity(&mtran.contacts, c, MTRAN_CONNECTORS, ready()); }
+uint8_t mtran_proximity(uint8_t c) {
+  return ussr_sensors_proximity(&sensors()->connectors, c, MTRAN_CONNECTORS, ready());
+}

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
-/* Internals shared by the SDK core's files: the session state, outbound frames, turn ending,
- * and the family sensor parsers. Not installed. */
+/* Internals shared by the SDK core's files: the session state, outbound frames, turn ending and
+ * the joint and latch commands every family shares. The session knows no family: it keeps each
+ * tick's sensor block raw, and the family decodes it. Not installed. */
 #ifndef USSR_SDK_H
 #define USSR_SDK_H
 
@@ -21,7 +22,8 @@
 #define USSR_DIAG(text) ""
 #endif
 
-/** The state of the one session of this process (all of the SDK's RAM but the frame buffers). */
+/** The state of the one session of this process (all of the SDK's RAM but the frame buffers and
+ *  the family's decoded sensors). */
 typedef struct {
   uint8_t open;                  /* 1 from WELCOME on */
   uint8_t in_handler;            /* 1 while the message handler runs */
@@ -30,8 +32,11 @@ typedef struct {
   uint8_t family;                /* USSR_FAMILY_* (0 before WELCOME) */
   uint8_t connectors;            /* connector (IR channel) count */
   uint8_t joints;                /* joint count */
-  uint8_t reach_known;           /* 1 if the family's sensors say which IR channels have a receiver */
+  uint8_t reach_known;           /* 1 if the sensors have said which IR channels have a receiver */
   uint8_t reach;                 /* bit c: another connector nearby or connected on channel c */
+  uint8_t sense;                 /* USSR_SENSE_* bits asked for with SENSE */
+  uint8_t fresh;                 /* 1 from a tick until the family has decoded its sensor block */
+  uint8_t sensor_size;           /* bytes in sensors */
   uint16_t module_id;            /* this module's index */
   uint16_t module_count;         /* modules in the simulation */
   uint32_t time;                 /* time of the last tick [ms] */
@@ -39,18 +44,20 @@ typedef struct {
   UssrMessageHandler handler;    /* inbound packet handler, or NULL */
   char name[USSR_MAX_NAME + 1];  /* module name, NUL-terminated */
   char args[USSR_MAX_ARGS + 1];  /* controller arguments, NUL-terminated */
+  uint8_t sensors[USSR_MAX_SENSOR_BYTES]; /* the last tick's sensor block, raw, for the family */
 } UssrSession;
 
 extern UssrSession ussr_session;
 
 /* ---- outbound frames ---------------------------------------------------------------------- */
 
-/// Start a command frame in the shared output buffer; returns the cursor to append the payload to.
-UssrCursor* ussr_out_begin(UssrOpcode op);
-/// Close the frame and queue it for the simulator; returns USSR_OK, USSR_E_SIZE or USSR_E_CLOSED.
-int8_t ussr_out_end(void);
-/* ussr_out_end for a motion command: the sensors are stale until the next tick */
-int8_t ussr_out_end_motion(void);
+/// The shared output cursor, emptied: encode one frame into it (protocol.h), then call ussr_out_end.
+UssrCursor* ussr_out(void);
+/// Queue the frame encoded into ussr_out() for the simulator if status (the encoder's) is USSR_OK;
+/// returns USSR_OK, USSR_E_SIZE or USSR_E_CLOSED.
+int8_t ussr_out_end(int8_t status);
+/// ussr_out_end for a motion command: the sensors are stale until the next tick.
+int8_t ussr_out_end_motion(int8_t status);
 
 /* ---- turns -------------------------------------------------------------------------------- */
 
@@ -67,45 +74,35 @@ int8_t ussr_take_woken(void);
 /// t0 + dt [ms], saturated at USSR_FOREVER.
 uint32_t ussr_time_add(uint32_t t0, uint32_t dt);
 
-/* ---- families ----------------------------------------------------------------------------- */
+/* ---- errors ------------------------------------------------------------------------------- */
 
 /// Start a protocol error message ("protocol error: " already in it); finish with ussr_fail_end.
 UssrText* ussr_fail_begin(void);
 /// End the program with USSR_EXIT_PROTOCOL and the message built since ussr_fail_begin.
 USSR_NORETURN void ussr_fail_end(void);
-/// Decode an ATRON sensor block of length bytes from c (checks the length; fatal if wrong).
-void ussr_atron_sensors(UssrCursor* c, uint8_t length);
-/// Forget the ATRON state of a previous session.
-void ussr_atron_reset(void);
-/// Decode an M-TRAN sensor block of length bytes from c (checks the length; fatal if wrong).
-void ussr_mtran_sensors(UssrCursor* c, uint8_t length);
-/// Forget the M-TRAN state of a previous session.
-void ussr_mtran_reset(void);
 
-/* The connector part of a family's sensor block, after its joint part: connected, latch and
- * nearby masks, tilt x, y, z, then (once asked for with SENSE) a proximity byte per connector. */
-#define USSR_MAX_CONNECTORS 8
-#define USSR_CONTACTS_BYTES 6
-typedef struct {
-  uint8_t connected;                      /* bit c: connector c connected */
-  uint8_t latch;                          /* bit c: latch c connecting or disconnecting */
-  uint8_t nearby;                         /* bit c: another connector within reach of c */
-  int8_t tilt[3];                         /* tilt x, y, z [deg] */
-  uint8_t sense;                          /* USSR_SENSE_* bits asked for with SENSE */
-  uint8_t proximity[USSR_MAX_CONNECTORS]; /* per connector, 0 nothing .. 255 touching */
-} UssrContacts;
+/* ---- joints and latches of any family (motion.c), under each family's checks --------------- */
 
-/// Decode the connector part from c (a block of length bytes whose base size is base) and set
-/// the session's reach from it.
-void ussr_contacts_decode(UssrContacts* s, UssrCursor* c, uint8_t length, uint8_t base);
+/// Queue ROTATE_TO(joint, rad, dir) as a motion command; returns as ussr_out_end.
+int8_t ussr_joint_rotate_to(uint8_t joint, float rad, int8_t dir);
+/// Queue ROTATE_CONTINUOUS(joint, speed) (speed in -1..1, else USSR_E_ARG) as a motion command.
+int8_t ussr_joint_rotate_continuous(uint8_t joint, float speed);
+/// Queue STOP(joint) as a motion command.
+int8_t ussr_joint_stop(uint8_t joint);
+/// Queue CONNECT or DISCONNECT (op) of connector c as a motion command; USSR_E_ARG unless c is one
+/// of the module's connectors and male is 1.
+int8_t ussr_latch(UssrOpcode op, uint8_t c, uint8_t male);
+/// Sleep until busy() is 0 (at least one step after a motion command), running the message handler
+/// meanwhile; returns USSR_OK, USSR_WOKEN, USSR_E_TIMEOUT after timeout [ms] or USSR_E_BUSY.
+int8_t ussr_wait_idle(uint32_t timeout, uint8_t (*busy)(void));
+
+/* ---- the connector part of the sensors (sensors.c): masks, tilt, proximity ---------------- */
+
 /// Bit c of a connector mask; 0 for a connector the module does not have (count: the family's).
-uint8_t ussr_contacts_bit(uint8_t mask, uint8_t c, uint8_t count);
-/// Connector c's proximity reading; the first call turns the sensor on if ready is USSR_OK.
-uint8_t ussr_contacts_proximity(UssrContacts* s, uint8_t c, uint8_t count, int8_t ready);
+uint8_t ussr_sensors_bit(uint8_t mask, uint8_t c, uint8_t count);
+/// Connector c's proximity reading from s; the first call turns the sensor on if ready is USSR_OK.
+uint8_t ussr_sensors_proximity(const UssrConnectorSensors* s, uint8_t c, uint8_t count, int8_t ready);
 
-/// End the program with a protocol error unless a TICK sensor block of length bytes is base
-/// bytes, or base plus one proximity byte per connector (family names the family for the message).
-void ussr_check_sensor_length(uint8_t length, uint8_t base, const char* family);
 /// Set n bytes at p to zero (no string.h needed on an MCU).
 void ussr_zero(void* p, uint16_t n);
 

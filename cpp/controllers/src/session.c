@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: MIT */
 /* The session with the simulator: HELLO/WELCOME, reading and checking inbound frames, turns
- * (SLEEP, TICK, PACKET), time, sending and the message handler. Portable: no malloc, no stdio. */
+ * (SLEEP, TICK, PACKET), time, sending and the message handler. Every frame goes through the
+ * protocol's codec; the sensor block is kept raw for the family (the session knows none).
+ * Portable: no malloc, no stdio. */
 #include <string.h>
 
 #include "sdk.h"
 #include "transport.h"
-#include "ussr/atron.h"
-#include "ussr/mtran.h"
 
 UssrSession ussr_session;
 
@@ -15,7 +15,6 @@ UssrSession ussr_session;
 static uint8_t rx[USSR_MAX_FRAME + 1];
 static uint8_t tx[USSR_MAX_FRAME + 2];
 static UssrCursor out;
-static uint16_t out_start;
 static UssrText fail_text;
 
 /* ---- errors ------------------------------------------------------------------------------- */
@@ -28,14 +27,15 @@ UssrText* ussr_fail_begin(void) {
 
 void ussr_fail_end(void) { ussr_transport_exit(USSR_EXIT_PROTOCOL, fail_text.buf); }
 
+/* the name of an opcode the simulator sends, from the protocol's table (none without diagnostics) */
 static const char* op_name(uint8_t op) {
-  switch (op) {
-    case USSR_OP_WELCOME: return USSR_DIAG("WELCOME");
-    case USSR_OP_REFUSE: return USSR_DIAG("REFUSE");
-    case USSR_OP_TICK: return USSR_DIAG("TICK");
-    case USSR_OP_PACKET: return USSR_DIAG("PACKET");
-    default: return 0;
-  }
+#if USSR_DIAGNOSTICS
+  const UssrOpcodeInfo* e = ussr_opcode_info(op);
+  return e && (e->direction & USSR_TO_CONTROLLER) ? e->name : 0;
+#else
+  (void)op;
+  return "";
+#endif
 }
 
 /* an opcode that may not come here */
@@ -53,22 +53,22 @@ static void fail_opcode(uint8_t op, const char* expected) {
   ussr_fail_end();
 }
 
-/* the payload must have been read exactly, without running short */
-static void check_length(const UssrCursor* c, uint8_t op) {
+/* a decoder's status: anything but USSR_OK means the payload of n bytes does not match the fields */
+static void check_length(int8_t status, uint8_t op, uint16_t n) {
   UssrText* t;
-  if (c->status == USSR_OK && c->pos == c->size) return;
+  if (status == USSR_OK) return;
   t = ussr_fail_begin();
   ussr_text_str(t, op_name(op));
   ussr_text_str(t, USSR_DIAG(" frame with a payload of "));
-  ussr_text_int(t, c->size);
+  ussr_text_int(t, n);
   ussr_text_str(t, USSR_DIAG(" bytes does not match its fields"));
   ussr_fail_end();
 }
 
 /* ---- inbound frames ----------------------------------------------------------------------- */
 
-/* read one frame into rx and return its opcode, with a cursor over the payload; BYE ends here */
-static uint8_t read_frame(UssrCursor* payload) {
+/* read one frame into rx and return its opcode, with its payload's size; BYE ends here */
+static uint8_t read_frame(uint16_t* n) {
   uint8_t head[2];
   uint16_t length = 0;
   ussr_transport_read(head, 2);
@@ -81,9 +81,9 @@ static uint8_t read_frame(UssrCursor* payload) {
     ussr_fail_end();
   }
   ussr_transport_read(rx, length);
-  *payload = ussr_cursor(rx + 1, (uint16_t)(length - 1));
+  *n = (uint16_t)(length - 1);
   if (rx[0] == USSR_OP_BYE) {
-    if (length != 1) {
+    if (ussr_decode_bye(rx + 1, *n) != USSR_OK) {
       UssrText* t = ussr_fail_begin();
       ussr_text_str(t, USSR_DIAG("BYE frame with a payload"));
       ussr_fail_end();
@@ -95,63 +95,86 @@ static uint8_t read_frame(UssrCursor* payload) {
 
 /* one PACKET: hand it to the handler, whose commands join the current turn */
 static void read_packet(void) {
-  UssrCursor c;
-  uint8_t op = read_frame(&c), channel, size;
+  UssrPacket m;
+  uint16_t n;
+  uint8_t op = read_frame(&n);
+  int8_t s;
   if (op != USSR_OP_PACKET) fail_opcode(op, USSR_DIAG("PACKET"));
-  channel = ussr_get_u8(&c);
-  size = ussr_get_u8(&c);
-  if (size > USSR_MAX_PACKET) {
+  s = ussr_decode_packet(rx + 1, n, &m);
+  if (s == USSR_E_LIMIT) {
     UssrText* t = ussr_fail_begin();
     ussr_text_str(t, USSR_DIAG("PACKET of "));
-    ussr_text_int(t, size);
+    ussr_text_int(t, m.size);
     ussr_text_str(t, USSR_DIAG(" bytes is above USSR_MAX_PACKET"));
     ussr_fail_end();
   }
-  c.pos = (uint16_t)(c.pos + size);
-  check_length(&c, op);
+  check_length(s, op, n);
   if (ussr_session.handler) {
     ussr_session.in_handler = 1;
-    ussr_session.handler(channel, rx + 3, size);
+    ussr_session.handler(m.channel, m.data, m.size);
     ussr_session.in_handler = 0;
   }
 }
 
-/* wait for the next TICK: time, sensors of the family, then its packets; the turn starts here */
+/* the sensor block of a tick, kept raw for the family; its connector part tells which IR channels
+ * have a receiver */
+static void take_sensors(const UssrTick* m) {
+  UssrSession* s = &ussr_session;
+  UssrConnectorSensors con;
+  UssrText* t;
+  /* a family this SDK does not know has nothing to decode */
+  if (!ussr_sensor_bytes(s->family)) return;
+  if (ussr_decode_connector_sensors(m->sensors, m->sensor_size, s->family, s->connectors, &con) != USSR_OK) {
+    t = ussr_fail_begin();
+    ussr_text_str(t, USSR_DIAG("TICK sensor block of "));
+    ussr_text_int(t, m->sensor_size);
+    ussr_text_str(t, USSR_DIAG(" bytes, expected "));
+    ussr_text_int(t, ussr_sensor_bytes(s->family));
+    ussr_text_str(t, USSR_DIAG(" or "));
+    ussr_text_int(t, ussr_sensor_bytes(s->family) + s->connectors);
+    ussr_text_str(t, USSR_DIAG(" for an "));
+    ussr_text_str(t, USSR_DIAG(ussr_family_name(s->family)));
+    ussr_fail_end();
+  }
+  /* a connected partner counts as a receiver even if the simulator calls it not nearby */
+  s->reach = (uint8_t)(con.nearby | con.connected);
+  s->reach_known = 1;
+  s->sensor_size = m->sensor_size;
+  memcpy(s->sensors, m->sensors, m->sensor_size);
+  s->fresh = 1;
+}
+
+/* wait for the next TICK: time, sensors, then its packets; the turn starts here */
 static void await_tick(void) {
-  UssrCursor c, block;
-  uint8_t op = read_frame(&c), packets, length;
+  UssrTick m;
+  uint16_t n;
+  uint8_t op = read_frame(&n);
   if (op != USSR_OP_TICK) fail_opcode(op, USSR_DIAG("TICK"));
-  ussr_session.time = ussr_get_u32(&c);
-  packets = ussr_get_u8(&c);
-  length = ussr_get_u8(&c);
-  block = ussr_cursor(c.data + c.pos, length);
-  c.pos = (uint16_t)(c.pos + length);
-  check_length(&c, op);
-  if (ussr_session.family == USSR_FAMILY_ATRON) ussr_atron_sensors(&block, length);
-  else if (ussr_session.family == USSR_FAMILY_MTRAN) ussr_mtran_sensors(&block, length);
+  check_length(ussr_decode_tick(rx + 1, n, &m), op, n);
+  ussr_session.time = m.time;
+  take_sensors(&m);
   ussr_session.motion = 0;
-  while (packets--) read_packet();
+  while (m.packets--) read_packet();
 }
 
 /* ---- outbound frames ---------------------------------------------------------------------- */
 
-UssrCursor* ussr_out_begin(UssrOpcode op) {
+UssrCursor* ussr_out(void) {
   out = ussr_cursor(tx, (uint16_t)sizeof tx);
-  out_start = ussr_frame_begin(&out, op);
   return &out;
 }
 
 /* queue without the session check (HELLO and BYE) */
-static int8_t out_queue(void) {
-  if (ussr_frame_end(&out, out_start) != USSR_OK) return USSR_E_SIZE;
+static int8_t out_queue(int8_t status) {
+  if (status != USSR_OK) return USSR_E_SIZE;
   ussr_transport_write(tx, out.pos);
   return USSR_OK;
 }
 
-int8_t ussr_out_end(void) { return ussr_session.open ? out_queue() : USSR_E_CLOSED; }
+int8_t ussr_out_end(int8_t status) { return ussr_session.open ? out_queue(status) : USSR_E_CLOSED; }
 
-int8_t ussr_out_end_motion(void) {
-  int8_t s = ussr_out_end();
+int8_t ussr_out_end_motion(int8_t status) {
+  int8_t s = ussr_out_end(status);
   if (s == USSR_OK) ussr_session.motion = 1;
   return s;
 }
@@ -159,109 +182,108 @@ int8_t ussr_out_end_motion(void) {
 /* ---- session ------------------------------------------------------------------------------ */
 
 /* the simulator said no: report its reason */
-static int8_t refused(UssrCursor* c) {
-  uint8_t n = ussr_get_u8(c);
+static int8_t refused(uint16_t n) {
+  UssrString m;
   UssrText t;
-  c->pos = (uint16_t)(c->pos + n);
-  check_length(c, USSR_OP_REFUSE);
+  check_length(ussr_decode_refuse(rx + 1, n, &m), USSR_OP_REFUSE, n);
   /* build the note in tx, which is free until the next command */
   t = ussr_text((char*)tx, (uint8_t)sizeof tx);
   ussr_text_str(&t, USSR_DIAG("the simulator refused the session: "));
-  rx[2 + n] = 0; /* the reason starts at rx + 2; rx has room for a NUL after it */
-  ussr_text_str(&t, (const char*)rx + 2);
+  rx[2 + m.size] = 0; /* the reason starts at rx + 2; rx has room for a NUL after it */
+  ussr_text_str(&t, (const char*)m.text);
   ussr_transport_note(t.buf);
   return USSR_E_REFUSED;
 }
 
-/* a string field of WELCOME: u8 length, bytes, at most max bytes */
-static void get_string(UssrCursor* c, char* dst, uint8_t max, const char* what) {
-  uint8_t n = ussr_get_u8(c);
-  if (n > max) {
-    UssrText* t = ussr_fail_begin();
-    ussr_text_str(t, USSR_DIAG("WELCOME "));
-    ussr_text_str(t, what);
-    ussr_text_str(t, USSR_DIAG(" of "));
-    ussr_text_int(t, n);
-    ussr_text_str(t, USSR_DIAG(" bytes is too long"));
-    ussr_fail_end();
-  }
-  ussr_get_bytes(c, (uint8_t*)dst, n);
-  dst[c->status == USSR_OK ? n : 0] = 0;
+/* a string field of WELCOME, copied and NUL-terminated */
+static void copy_string(char* dst, const uint8_t* src, uint8_t n) {
+  uint8_t i;
+  for (i = 0; i < n; ++i) dst[i] = (char)src[i];
+  dst[n] = 0;
+}
+
+/* a WELCOME string field above its limit */
+static void fail_long(const char* what, uint8_t n) {
+  UssrText* t = ussr_fail_begin();
+  ussr_text_str(t, USSR_DIAG("WELCOME "));
+  ussr_text_str(t, what);
+  ussr_text_str(t, USSR_DIAG(" of "));
+  ussr_text_int(t, n);
+  ussr_text_str(t, USSR_DIAG(" bytes is too long"));
+  ussr_fail_end();
 }
 
 /* the session facts, once the version is known to match */
-static void welcome(UssrCursor* c) {
+static void welcome(const UssrWelcome* m, int8_t status, uint16_t n) {
   UssrSession* s = &ussr_session;
-  uint32_t seed;
-  s->module_id = ussr_get_u16(c);
-  s->module_count = ussr_get_u16(c);
-  seed = ussr_get_u32(c);
-  s->time = ussr_get_u32(c);
-  s->family = ussr_get_u8(c);
-  s->connectors = ussr_get_u8(c);
-  s->joints = ussr_get_u8(c);
-  get_string(c, s->name, USSR_MAX_NAME, USSR_DIAG("name"));
-  get_string(c, s->args, USSR_MAX_ARGS, USSR_DIAG("argument string"));
-  check_length(c, USSR_OP_WELCOME);
-  if ((s->family == USSR_FAMILY_ATRON && s->connectors > ATRON_CONNECTORS) ||
-      (s->family == USSR_FAMILY_MTRAN && s->connectors > MTRAN_CONNECTORS)) {
-    UssrText* t = ussr_fail_begin();
-    ussr_text_str(t, s->family == USSR_FAMILY_ATRON ? USSR_DIAG("WELCOME gives an ATRON ") : USSR_DIAG("WELCOME gives an M-TRAN "));
-    ussr_text_int(t, s->connectors);
-    ussr_text_str(t, USSR_DIAG(" connectors"));
-    ussr_fail_end();
+  if (status == USSR_E_LIMIT) {
+    if (m->name_size > USSR_MAX_NAME) fail_long(USSR_DIAG("name"), m->name_size);
+    if (m->args_size > USSR_MAX_ARGS) fail_long(USSR_DIAG("argument string"), m->args_size);
+    {
+      /* the strings fit, so the connectors are more than the family has */
+      UssrText* t = ussr_fail_begin();
+      ussr_text_str(t, USSR_DIAG("WELCOME gives an "));
+      ussr_text_str(t, USSR_DIAG(ussr_family_name(m->family)));
+      ussr_text_str(t, USSR_DIAG(" "));
+      ussr_text_int(t, m->connectors);
+      ussr_text_str(t, USSR_DIAG(" connectors"));
+      ussr_fail_end();
+    }
   }
-  ussr_random_seed(seed);
+  check_length(status, USSR_OP_WELCOME, n);
+  s->module_id = m->module;
+  s->module_count = m->module_count;
+  s->time = m->time;
+  s->family = m->family;
+  s->connectors = m->connectors;
+  s->joints = m->joints;
+  copy_string(s->name, m->name, m->name_size);
+  copy_string(s->args, m->args, m->args_size);
+  ussr_random_seed(m->seed);
 }
 
 int8_t ussr_init(void) {
-  UssrCursor* w;
-  UssrCursor c;
-  uint8_t op;
-  uint16_t want, version;
-  uint8_t token[USSR_MAX_TOKEN], token_len;
-  if (ussr_session.open) return USSR_OK;
-  ussr_session.family = 0, ussr_session.reach_known = 0;
-  ussr_atron_reset();
-  ussr_mtran_reset();
+  UssrSession* s = &ussr_session;
+  UssrHello hello;
+  UssrWelcome w;
+  uint8_t token[USSR_MAX_TOKEN], op;
+  uint16_t n;
+  int8_t st;
+  if (s->open) return USSR_OK;
+  s->family = 0, s->reach_known = 0, s->sense = 0, s->fresh = 0, s->sensor_size = 0;
   /* HELLO: our version, the module we would like and the token that proves it is ours */
-  want = ussr_transport_open();
-  token_len = ussr_transport_token(token, sizeof token);
-  w = ussr_out_begin(USSR_OP_HELLO);
-  ussr_put_u16(w, USSR_PROTOCOL_VERSION);
-  ussr_put_u16(w, want);
-  ussr_put_u8(w, token_len);
-  ussr_put_bytes(w, token, token_len);
-  out_queue();
+  hello.version = USSR_PROTOCOL_VERSION;
+  hello.module = ussr_transport_open();
+  hello.token_size = ussr_transport_token(token, sizeof token);
+  hello.token = token;
+  out_queue(ussr_encode_hello(ussr_out(), &hello));
   ussr_transport_flush();
   /* WELCOME, or REFUSE and the simulator closes */
-  op = read_frame(&c);
-  if (op == USSR_OP_REFUSE) return refused(&c);
+  op = read_frame(&n);
+  if (op == USSR_OP_REFUSE) return refused(n);
   if (op != USSR_OP_WELCOME) fail_opcode(op, USSR_DIAG("WELCOME or REFUSE"));
-  version = ussr_get_u16(&c);
-  if (version != USSR_PROTOCOL_VERSION) {
+  st = ussr_decode_welcome(rx + 1, n, &w);
+  if (st == USSR_E_OTHER_VERSION) {
     UssrText t = ussr_text((char*)rx, (uint8_t)sizeof rx);
     ussr_text_str(&t, USSR_DIAG("the simulator speaks protocol version "));
-    ussr_text_int(&t, version);
+    ussr_text_int(&t, w.version);
     ussr_text_str(&t, USSR_DIAG(", this controller "));
     ussr_text_int(&t, USSR_PROTOCOL_VERSION);
     ussr_transport_note(t.buf);
-    ussr_out_begin(USSR_OP_BYE);
-    out_queue();
+    out_queue(ussr_encode_bye(ussr_out()));
     ussr_transport_flush();
     return USSR_E_VERSION;
   }
-  welcome(&c);
+  welcome(&w, st, n);
   /* the first turn starts with the first tick */
-  ussr_session.open = 1;
+  s->open = 1;
   await_tick();
   return USSR_OK;
 }
 
 void ussr_bye(void) {
   if (ussr_session.open) {
-    ussr_out_begin(USSR_OP_BYE);
-    out_queue();
+    out_queue(ussr_encode_bye(ussr_out()));
     ussr_session.open = 0;
   }
   ussr_transport_exit(USSR_EXIT_OK, 0);
@@ -295,10 +317,9 @@ int8_t ussr_turn_check(void) {
 uint8_t ussr_wake_flags(void) { return ussr_session.handler ? USSR_SLEEP_WAKE_ON_PACKET : 0; }
 
 void ussr_turn_end(uint32_t wake, uint8_t flags) {
-  UssrCursor* c = ussr_out_begin(USSR_OP_SLEEP);
-  ussr_put_u32(c, wake);
-  ussr_put_u8(c, flags);
-  out_queue();
+  UssrSleep m;
+  m.wake = wake, m.flags = flags;
+  out_queue(ussr_encode_sleep(ussr_out(), &m));
   ussr_transport_flush();
   await_tick();
 }
@@ -336,18 +357,15 @@ int8_t ussr_yield(void) {
 
 int8_t ussr_send(uint8_t channel, const uint8_t* data, uint8_t size) {
   UssrSession* s = &ussr_session;
-  UssrCursor* c;
+  UssrPacket m;
   if (!s->open) return USSR_E_CLOSED;
   if (channel != USSR_CHANNEL_RADIO && channel >= s->connectors) return USSR_E_ARG;
   if (!data) return USSR_E_ARG;
   if (size == 0 || size > USSR_MAX_PACKET) return USSR_E_SIZE;
   if (channel != USSR_CHANNEL_RADIO && s->reach_known && channel < 8 && !((s->reach >> channel) & 1))
     return USSR_E_NO_NEIGHBOUR;
-  c = ussr_out_begin(USSR_OP_SEND);
-  ussr_put_u8(c, channel);
-  ussr_put_u8(c, size);
-  ussr_put_bytes(c, data, size);
-  return ussr_out_end();
+  m.channel = channel, m.size = size, m.data = data;
+  return ussr_out_end(ussr_encode_send(ussr_out(), &m));
 }
 
 void ussr_set_message_handler(UssrMessageHandler handler) { ussr_session.handler = handler; }
@@ -355,14 +373,12 @@ void ussr_set_message_handler(UssrMessageHandler handler) { ussr_session.handler
 /* ---- logging ------------------------------------------------------------------------------ */
 
 int8_t ussr_log(const char* text) {
-  UssrCursor* c;
+  UssrString m;
   size_t n = text ? strlen(text) : 0;
-  if (n > USSR_MAX_LOG) n = USSR_MAX_LOG;
   if (!ussr_session.open) return USSR_E_CLOSED;
-  c = ussr_out_begin(USSR_OP_LOG);
-  ussr_put_u8(c, (uint8_t)n);
-  if (n) ussr_put_bytes(c, (const uint8_t*)text, (uint16_t)n);
-  return ussr_out_end();
+  m.size = (uint8_t)(n > USSR_MAX_LOG ? USSR_MAX_LOG : n);
+  m.text = (const uint8_t*)text;
+  return ussr_out_end(ussr_encode_log(ussr_out(), &m));
 }
 
 int8_t ussr_log_int(const char* label, int32_t value) {
@@ -373,23 +389,7 @@ int8_t ussr_log_int(const char* label, int32_t value) {
   return ussr_log(buf);
 }
 
-/* ---- helpers of the family parsers -------------------------------------------------------- */
-
-void ussr_check_sensor_length(uint8_t length, uint8_t base, const char* family) {
-  uint8_t n = ussr_session.connectors;
-  UssrText* t;
-  if (length == base || length == base + n) return;
-  t = ussr_fail_begin();
-  ussr_text_str(t, USSR_DIAG("TICK sensor block of "));
-  ussr_text_int(t, length);
-  ussr_text_str(t, USSR_DIAG(" bytes, expected "));
-  ussr_text_int(t, base);
-  ussr_text_str(t, USSR_DIAG(" or "));
-  ussr_text_int(t, base + n);
-  ussr_text_str(t, USSR_DIAG(" for "));
-  ussr_text_str(t, family);
-  ussr_fail_end();
-}
+/* ---- helpers ------------------------------------------------------------------------------ */
 
 void ussr_zero(void* p, uint16_t n) {
   uint8_t* b = (uint8_t*)p;

@@ -22,11 +22,8 @@ namespace {
 
 // one decoded controller command, applied after every awake controller has answered
 struct Command {
-  std::uint8_t op = 0;
-  int index = 0;     // joint, connector or channel
-  float value = 0;   // angle [rad] or speed fraction
-  int dir = 0;
-  std::vector<std::uint8_t> bytes;  // SEND payload or LOG text
+  UssrMessage msg{};                // the decoded frame (its byte strings point into the input: use bytes)
+  std::vector<std::uint8_t> bytes;  // SEND payload or LOG text, copied out of the input buffer
 };
 
 struct Slot {
@@ -163,12 +160,9 @@ struct ControllerHost::Impl {
   void refuse(int fd, const std::string& reason) {
     std::uint8_t buf[USSR_MAX_FRAME + 2];
     UssrCursor c = ussr_cursor(buf, sizeof buf);
-    std::uint16_t start = ussr_frame_begin(&c, USSR_OP_REFUSE);
     std::string r = reason.substr(0, 150);
-    ussr_put_u8(&c, static_cast<std::uint8_t>(r.size()));
-    ussr_put_bytes(&c, reinterpret_cast<const std::uint8_t*>(r.data()), static_cast<std::uint16_t>(r.size()));
-    ussr_frame_end(&c, start);
-    write_all(fd, buf, c.pos, 0.2);
+    UssrString m{static_cast<std::uint8_t>(r.size()), reinterpret_cast<const std::uint8_t*>(r.data())};
+    if (ussr_encode_refuse(&c, &m) == USSR_OK) write_all(fd, buf, c.pos, 0.2);
     ::close(fd);
     event(-1, HostEventKind::refused, "refused a controller: " + reason);
   }
@@ -178,23 +172,24 @@ struct ControllerHost::Impl {
     std::uint16_t len = 0;
     int8_t st = ussr_frame_peek(p.in.data(), static_cast<std::uint16_t>(std::min<size_t>(p.in.size(), 65535)), &len);
     if (st == USSR_E_SHORT) return false;
-    if (st != USSR_OK || p.in[2] != USSR_OP_HELLO || len < 5) {
+    if (st != USSR_OK || p.in[2] != USSR_OP_HELLO) {
       refuse(p.fd, "expected a HELLO frame first");
       return true;
     }
-    UssrCursor c = ussr_cursor(p.in.data() + 3, static_cast<std::uint16_t>(len - 1));
-    std::uint16_t version = ussr_get_u16(&c), id = ussr_get_u16(&c);
-    // the version first: a controller of another version may lay out the rest differently
-    if (version != USSR_PROTOCOL_VERSION) {
-      refuse(p.fd, cat("protocol version ", version, " is not supported (this simulator speaks ", USSR_PROTOCOL_VERSION, ")"));
+    UssrHello hello{};
+    st = ussr_decode_hello(p.in.data() + 3, static_cast<std::uint16_t>(len - 1), &hello);
+    // the codec reads the version first: a controller of another version may lay out the rest differently
+    if (st == USSR_E_OTHER_VERSION) {
+      refuse(p.fd, cat("protocol version ", hello.version, " is not supported (this simulator speaks ", USSR_PROTOCOL_VERSION, ")"));
       return true;
     }
-    const std::uint8_t token_len = len >= 6 ? ussr_get_u8(&c) : 0;
-    if (len != 6 + token_len || token_len > USSR_MAX_TOKEN) {
+    if (st != USSR_OK) {
       refuse(p.fd, "malformed HELLO (expected version, module and a token of at most 32 bytes)");
       return true;
     }
-    const std::uint8_t* token = p.in.data() + 8;
+    const std::uint16_t id = hello.module;
+    const std::uint8_t token_len = hello.token_size;
+    const std::uint8_t* token = hello.token;
     // a wrong token gets the same answer whether or not the module exists, so it tells nothing
     const char* wrong = "no module is waiting for a controller with this token (USSR_TOKEN)";
     int m = -1;
@@ -223,23 +218,24 @@ struct ControllerHost::Impl {
     // welcome: who the module is, its seed and arguments
     std::uint8_t buf[USSR_MAX_FRAME + 2];
     UssrCursor w = ussr_cursor(buf, sizeof buf);
-    std::uint16_t start = ussr_frame_begin(&w, USSR_OP_WELCOME);
-    ussr_put_u16(&w, USSR_PROTOCOL_VERSION);
-    ussr_put_u16(&w, static_cast<std::uint16_t>(m));
-    ussr_put_u16(&w, static_cast<std::uint16_t>(slots.size()));
-    ussr_put_u32(&w, derive_seed(seed, m));
-    ussr_put_u32(&w, now_ms());
-    ussr_put_u8(&w, world.module_kind(m) == ModuleKind::mtran ? USSR_FAMILY_MTRAN : USSR_FAMILY_ATRON);
-    ussr_put_u8(&w, static_cast<std::uint8_t>(world.num_connectors(m)));
-    ussr_put_u8(&w, static_cast<std::uint8_t>(world.num_joints(m)));
-    std::string name = world.module_name(m).substr(0, USSR_MAX_NAME);
-    std::string args = s.args.substr(0, USSR_MAX_ARGS);
-    ussr_put_u8(&w, static_cast<std::uint8_t>(name.size()));
-    ussr_put_bytes(&w, reinterpret_cast<const std::uint8_t*>(name.data()), static_cast<std::uint16_t>(name.size()));
-    ussr_put_u8(&w, static_cast<std::uint8_t>(args.size()));
-    ussr_put_bytes(&w, reinterpret_cast<const std::uint8_t*>(args.data()), static_cast<std::uint16_t>(args.size()));
-    ussr_frame_end(&w, start);
-    std::string err = write_all(s.fd, buf, w.pos, cfg.blocked_timeout);
+    const std::string name = world.module_name(m).substr(0, USSR_MAX_NAME);
+    const std::string args = s.args.substr(0, USSR_MAX_ARGS);
+    UssrWelcome wm{};
+    wm.version = USSR_PROTOCOL_VERSION;
+    wm.module = static_cast<std::uint16_t>(m);
+    wm.module_count = static_cast<std::uint16_t>(slots.size());
+    wm.seed = derive_seed(seed, m);
+    wm.time = now_ms();
+    wm.family = world.module_kind(m) == ModuleKind::mtran ? USSR_FAMILY_MTRAN : USSR_FAMILY_ATRON;
+    wm.connectors = static_cast<std::uint8_t>(world.num_connectors(m));
+    wm.joints = static_cast<std::uint8_t>(world.num_joints(m));
+    wm.name_size = static_cast<std::uint8_t>(name.size());
+    wm.name = reinterpret_cast<const std::uint8_t*>(name.data());
+    wm.args_size = static_cast<std::uint8_t>(args.size());
+    wm.args = reinterpret_cast<const std::uint8_t*>(args.data());
+    const int8_t enc = ussr_encode_welcome(&w, &wm);
+    std::string err = enc == USSR_OK ? write_all(s.fd, buf, w.pos, cfg.blocked_timeout)
+                                     : cat("WELCOME does not encode: ", ussr_status_text(enc));
     event(m, HostEventKind::connected, cat(who(m), ": controller connected"));
     if (!err.empty()) cut_off(m, HostEventKind::exited, "could not be welcomed: " + err);
     return true;
@@ -310,40 +306,49 @@ struct ControllerHost::Impl {
     return (s.sleep_flags & USSR_SLEEP_WAKE_ON_IDLE) && idle(m);
   }
 
-  // the sensor block of module m's family (protocol.h), without its leading length byte
-  void put_sensors(UssrCursor& c, int m, bool proximity) {
-    if (world.module_kind(m) == ModuleKind::mtran) {
-      // M-TRAN: both joints' angles, then their speeds, then one flag per joint
-      for (int j = 0; j < 2; ++j) ussr_put_f32(&c, static_cast<float>(world.joint_angle(m, j)));
-      for (int j = 0; j < 2; ++j) ussr_put_f32(&c, static_cast<float>(world.joint_speed(m, j)));
-      ussr_put_u8(&c, static_cast<std::uint8_t>((world.is_rotating(m, 0) ? USSR_MTRAN_ROTATING_0 : 0) |
-                                                (world.is_rotating(m, 1) ? USSR_MTRAN_ROTATING_1 : 0)));
-    } else {
-      ussr_put_f32(&c, static_cast<float>(world.joint_angle(m)));
-      ussr_put_f32(&c, static_cast<float>(world.joint_speed(m)));
-      ussr_put_u8(&c, world.is_rotating(m) ? USSR_ATRON_ROTATING : 0);
+  // the connector part of module m's sensor block, proximity only if the controller asked for it
+  UssrConnectorSensors connector_sensors(int m, bool proximity) const {
+    UssrConnectorSensors k{};
+    const int nc = std::min(USSR_MAX_CONNECTORS, world.num_connectors(m));
+    for (int c = 0; c < nc; ++c) {
+      const ConnectorState st = world.connector_state(m, c);
+      const auto bit = static_cast<std::uint8_t>(1u << c);
+      if (world.is_connected(m, c)) k.connected |= bit;
+      if (st == ConnectorState::connecting || st == ConnectorState::disconnecting) k.latch |= bit;
+      if (world.is_other_connector_nearby(m, c)) k.nearby |= bit;
     }
-    std::uint8_t connected = 0, moving = 0, nearby = 0;
-    const int nc = std::min(8, world.num_connectors(m));
-    for (int k = 0; k < nc; ++k) {
-      ConnectorState st = world.connector_state(m, k);
-      if (world.is_connected(m, k)) connected |= static_cast<std::uint8_t>(1u << k);
-      if (st == ConnectorState::connecting || st == ConnectorState::disconnecting)
-        moving |= static_cast<std::uint8_t>(1u << k);
-      if (world.is_other_connector_nearby(m, k)) nearby |= static_cast<std::uint8_t>(1u << k);
-    }
-    ussr_put_u8(&c, connected);
-    ussr_put_u8(&c, moving);
-    ussr_put_u8(&c, nearby);
-    Eigen::Vector3d tilt = world.tilt(m);
-    for (int k = 0; k < 3; ++k) ussr_put_i8(&c, clamp_i8(tilt[k]));
+    const Eigen::Vector3d tilt = world.tilt(m);
+    for (int i = 0; i < 3; ++i) k.tilt[i] = clamp_i8(tilt[i]);
     if (proximity) {
-      for (int k = 0; k < world.num_connectors(m); ++k) {
-        double d = world.proximity(m, k, cfg.proximity_range);
-        double v = d < 0 ? 0.0 : 1.0 - d / cfg.proximity_range;
-        ussr_put_u8(&c, static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)));
+      k.proximity_count = static_cast<std::uint8_t>(nc);
+      for (int c = 0; c < nc; ++c) {
+        const double d = world.proximity(m, c, cfg.proximity_range);
+        const double v = d < 0 ? 0.0 : 1.0 - d / cfg.proximity_range;
+        k.proximity[c] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
       }
     }
+    return k;
+  }
+
+  // module m's sensor block (protocol.h) into c, with the family's codec
+  int8_t put_sensors(UssrCursor& c, int m, bool proximity) const {
+    if (world.module_kind(m) == ModuleKind::mtran) {
+      UssrMtranSensors b{};
+      for (int j = 0; j < USSR_MTRAN_JOINTS; ++j) {
+        b.angle[j] = static_cast<float>(world.joint_angle(m, j));
+        b.speed[j] = static_cast<float>(world.joint_speed(m, j));
+      }
+      b.flags = static_cast<std::uint8_t>((world.is_rotating(m, 0) ? USSR_MTRAN_ROTATING_0 : 0) |
+                                          (world.is_rotating(m, 1) ? USSR_MTRAN_ROTATING_1 : 0));
+      b.connectors = connector_sensors(m, proximity);
+      return ussr_encode_mtran_sensors(&c, &b);
+    }
+    UssrAtronSensors b{};
+    b.angle = static_cast<float>(world.joint_angle(m));
+    b.speed = static_cast<float>(world.joint_speed(m));
+    b.flags = world.is_rotating(m) ? USSR_ATRON_ROTATING : 0;
+    b.connectors = connector_sensors(m, proximity);
+    return ussr_encode_atron_sensors(&c, &b);
   }
 
   // send module m its tick and waiting packets
@@ -353,21 +358,18 @@ struct ControllerHost::Impl {
     if (packets.size() > 255) packets.resize(255);  // cannot happen with rx_packets <= 25
     std::vector<std::uint8_t> out((packets.size() + 1) * (USSR_MAX_FRAME + 2));
     UssrCursor c = ussr_cursor(out.data(), static_cast<std::uint16_t>(std::min<size_t>(out.size(), 65535)));
-    std::uint16_t start = ussr_frame_begin(&c, USSR_OP_TICK);
-    ussr_put_u32(&c, now_ms());
-    ussr_put_u8(&c, static_cast<std::uint8_t>(packets.size()));
-    const bool prox = (s.sense & USSR_SENSE_PROXIMITY) != 0;
-    const int block = world.module_kind(m) == ModuleKind::mtran ? USSR_MTRAN_SENSOR_BYTES : USSR_ATRON_SENSOR_BYTES;
-    ussr_put_u8(&c, static_cast<std::uint8_t>(block + (prox ? world.num_connectors(m) : 0)));
-    put_sensors(c, m, prox);
-    ussr_frame_end(&c, start);
-    for (const Packet& p : packets) {
-      std::uint16_t ps = ussr_frame_begin(&c, USSR_OP_PACKET);
-      ussr_put_u8(&c, static_cast<std::uint8_t>(p.channel));
-      ussr_put_u8(&c, static_cast<std::uint8_t>(p.data.size()));
-      ussr_put_bytes(&c, p.data.data(), static_cast<std::uint16_t>(p.data.size()));
-      ussr_frame_end(&c, ps);
+    std::uint8_t block[USSR_MAX_SENSOR_BYTES];
+    UssrCursor b = ussr_cursor(block, sizeof block);
+    int8_t st = put_sensors(b, m, (s.sense & USSR_SENSE_PROXIMITY) != 0);
+    UssrTick tick{now_ms(), static_cast<std::uint8_t>(packets.size()), static_cast<std::uint8_t>(b.pos), block};
+    if (st == USSR_OK) st = ussr_encode_tick(&c, &tick);
+    for (size_t i = 0; i < packets.size() && st == USSR_OK; ++i) {
+      const Packet& p = packets[i];
+      UssrPacket pm{static_cast<std::uint8_t>(p.channel), static_cast<std::uint8_t>(p.data.size()), p.data.data()};
+      st = ussr_encode_packet(&c, &pm);
     }
+    // the world and comm only make what the protocol can carry, so this is a bug, not a fault
+    USSR_THROW_UNLESS(st == USSR_OK, "the tick of ", who(m), " does not encode: ", ussr_status_text(st));
     s.in_turn = true;
     s.commands.clear();
     s.turn_frames = 0;
@@ -377,74 +379,51 @@ struct ControllerHost::Impl {
     if (!err.empty()) cut_off(m, HostEventKind::exited, "stopped listening: " + err);
   }
 
-  // decode one command frame of module m; empty string if fine, else what is wrong
-  std::string decode(int m, const std::uint8_t* f, std::uint16_t len) {
-    Slot& s = slots[m];
-    UssrCursor c = ussr_cursor(const_cast<std::uint8_t*>(f + 1), static_cast<std::uint16_t>(len - 1));
-    Command cmd;
-    cmd.op = f[0];
-    auto exact = [&](std::uint16_t n) { return len - 1 == n; };
-    switch (cmd.op) {
-      case USSR_OP_SLEEP:
-        if (!exact(5)) return cat("SLEEP with ", len - 1, " payload bytes (expected 5)");
-        s.wake_ms = ussr_get_u32(&c), s.sleep_flags = ussr_get_u8(&c);
-        s.in_turn = false;
-        ++s.turns;
-        return "";
-      case USSR_OP_ROTATE_TO:
-        if (!exact(6)) return cat("ROTATE_TO with ", len - 1, " payload bytes (expected 6)");
-        cmd.index = ussr_get_u8(&c), cmd.value = ussr_get_f32(&c), cmd.dir = ussr_get_i8(&c);
-        if (cmd.index >= world.num_joints(m)) return cat("ROTATE_TO joint ", cmd.index, " does not exist");
-        if (!std::isfinite(cmd.value)) return "ROTATE_TO angle is not finite";
-        if (cmd.dir < -1 || cmd.dir > 1) return cat("ROTATE_TO direction ", cmd.dir, " is not -1, 0 or 1");
+  // what is wrong with a frame of n payload bytes that the codec would not decode
+  static std::string bad_frame(const UssrOpcodeInfo& info, size_t n, int8_t st) {
+    if (!info.variable && (st == USSR_E_SHORT || st == USSR_E_LONG))
+      return cat(info.name, " with ", n, " payload bytes (expected ", int(info.payload), ")");
+    return cat(info.name, " with ", n, " payload bytes: ", ussr_status_text(st));
+  }
+
+  // decode one command frame of module m into cmd with the codec, and check it against the
+  // module; empty string if fine, else what is wrong
+  std::string decode(int m, const std::uint8_t* f, std::uint16_t len, Command& cmd) {
+    const UssrOpcodeInfo* info = ussr_opcode_info(f[0]);
+    if (!info || !(info->direction & USSR_TO_SIMULATOR) || f[0] == USSR_OP_HELLO)
+      return cat("unknown or misdirected opcode 0x", std::hex, int(f[0]));
+    UssrMessage& msg = cmd.msg;
+    const int8_t st = ussr_decode_message(f, len, &msg);
+    if (st != USSR_OK) return bad_frame(*info, len - 1u, st);
+    switch (msg.op) {
+      case USSR_OP_ROTATE_TO: {
+        const UssrRotateTo& r = msg.u.rotate_to;
+        if (r.joint >= world.num_joints(m)) return cat("ROTATE_TO joint ", int(r.joint), " does not exist");
+        if (!std::isfinite(r.angle)) return "ROTATE_TO angle is not finite";
+        if (r.dir < -1 || r.dir > 1) return cat("ROTATE_TO direction ", int(r.dir), " is not -1, 0 or 1");
         break;
-      case USSR_OP_ROTATE_CONTINUOUS:
-        if (!exact(5)) return cat("ROTATE_CONTINUOUS with ", len - 1, " payload bytes (expected 5)");
-        cmd.index = ussr_get_u8(&c), cmd.value = ussr_get_f32(&c);
-        if (cmd.index >= world.num_joints(m)) return cat("ROTATE_CONTINUOUS joint ", cmd.index, " does not exist");
-        if (!(std::abs(cmd.value) <= 1.0f)) return cat("ROTATE_CONTINUOUS speed ", cmd.value, " is outside [-1, 1]");
+      }
+      case USSR_OP_ROTATE_CONTINUOUS: {
+        const UssrRotateContinuous& r = msg.u.rotate_continuous;
+        if (r.joint >= world.num_joints(m)) return cat("ROTATE_CONTINUOUS joint ", int(r.joint), " does not exist");
+        if (!(std::abs(r.speed) <= 1.0f)) return cat("ROTATE_CONTINUOUS speed ", r.speed, " is outside [-1, 1]");
         break;
+      }
       case USSR_OP_STOP:
-        if (!exact(1)) return cat("STOP with ", len - 1, " payload bytes (expected 1)");
-        cmd.index = ussr_get_u8(&c);
-        if (cmd.index >= world.num_joints(m)) return cat("STOP joint ", cmd.index, " does not exist");
+        if (msg.u.value >= world.num_joints(m)) return cat("STOP joint ", int(msg.u.value), " does not exist");
         break;
       case USSR_OP_CONNECT:
       case USSR_OP_DISCONNECT:
-        if (!exact(1)) return cat("CONNECT/DISCONNECT with ", len - 1, " payload bytes (expected 1)");
-        cmd.index = ussr_get_u8(&c);
-        if (cmd.index >= world.num_connectors(m)) return cat("connector ", cmd.index, " does not exist");
+        if (msg.u.value >= world.num_connectors(m)) return cat("connector ", int(msg.u.value), " does not exist");
         break;
-      case USSR_OP_SEND: {
-        if (len - 1 < 2) return "SEND without channel and size";
-        cmd.index = ussr_get_u8(&c);
-        std::uint8_t size = ussr_get_u8(&c);
-        if (len - 1 != 2 + size) return cat("SEND says ", int(size), " bytes but carries ", len - 3);
-        if (size == 0 || size > USSR_MAX_PACKET) return cat("SEND of ", int(size), " bytes (1 to ", USSR_MAX_PACKET, " allowed)");
-        if (cmd.index != USSR_CHANNEL_RADIO && cmd.index >= world.num_connectors(m))
-          return cat("SEND on channel ", cmd.index, ", which does not exist");
-        cmd.bytes.resize(size);
-        ussr_get_bytes(&c, cmd.bytes.data(), size);
+      case USSR_OP_SEND:
+        if (msg.u.packet.channel != USSR_CHANNEL_RADIO && msg.u.packet.channel >= world.num_connectors(m))
+          return cat("SEND on channel ", int(msg.u.packet.channel), ", which does not exist");
+        cmd.bytes.assign(msg.u.packet.data, msg.u.packet.data + msg.u.packet.size);
         break;
-      }
-      case USSR_OP_LOG: {
-        if (len - 1 < 1) return "LOG without length";
-        std::uint8_t size = ussr_get_u8(&c);
-        if (len - 1 != 1 + size) return cat("LOG says ", int(size), " bytes but carries ", len - 2);
-        cmd.bytes.resize(size);
-        ussr_get_bytes(&c, cmd.bytes.data(), size);
-        break;
-      }
-      case USSR_OP_SENSE:
-        if (!exact(1)) return cat("SENSE with ", len - 1, " payload bytes (expected 1)");
-        s.sense = ussr_get_u8(&c);
-        return "";
-      case USSR_OP_BYE:
-        return "BYE";
-      default:
-        return cat("unknown or misdirected opcode 0x", std::hex, int(cmd.op));
+      case USSR_OP_LOG: cmd.bytes.assign(msg.u.text.text, msg.u.text.text + msg.u.text.size); break;
+      default: break;  // SLEEP, SENSE and BYE act on the turn, not on the world
     }
-    s.commands.push_back(std::move(cmd));
     return "";
   }
 
@@ -468,15 +447,22 @@ struct ControllerHost::Impl {
         cut_off(m, HostEventKind::protocol, cat("sent more than ", USSR_MAX_TURN_FRAMES, " frames in one turn"));
         return false;
       }
-      std::string err = decode(m, s.in.data() + pos + 2, len);
+      Command cmd;
+      std::string err = decode(m, s.in.data() + pos + 2, len, cmd);
       pos += 2u + len;
-      if (err == "BYE") {
-        cut_off(m, HostEventKind::exited, "said goodbye");
-        return false;
-      }
       if (!err.empty()) {
         cut_off(m, HostEventKind::protocol, "sent a bad frame: " + err);
         return false;
+      }
+      switch (cmd.msg.op) {
+        case USSR_OP_BYE: cut_off(m, HostEventKind::exited, "said goodbye"); return false;
+        case USSR_OP_SLEEP:
+          s.wake_ms = cmd.msg.u.sleep.wake, s.sleep_flags = cmd.msg.u.sleep.flags;
+          s.in_turn = false;
+          ++s.turns;
+          break;
+        case USSR_OP_SENSE: s.sense = cmd.msg.u.value; break;
+        default: s.commands.push_back(std::move(cmd));
       }
     }
     s.in.erase(s.in.begin(), s.in.begin() + static_cast<long>(pos));
@@ -557,17 +543,25 @@ struct ControllerHost::Impl {
 
   void apply(int m) {
     Slot& s = slots[m];
-    for (Command& cmd : s.commands) {
-      switch (cmd.op) {
-        case USSR_OP_ROTATE_TO:
-          world.rotate_to(m, cmd.value, cmd.dir > 0 ? Direction::positive : cmd.dir < 0 ? Direction::negative
-                                                                                       : Direction::shortest, cmd.index);
+    for (const Command& cmd : s.commands) {
+      const UssrMessage& c = cmd.msg;
+      switch (c.op) {
+        case USSR_OP_ROTATE_TO: {
+          const int dir = c.u.rotate_to.dir;
+          world.rotate_to(m, c.u.rotate_to.angle, dir > 0 ? Direction::positive : dir < 0 ? Direction::negative
+                                                                                      : Direction::shortest,
+                          c.u.rotate_to.joint);
           break;
-        case USSR_OP_ROTATE_CONTINUOUS: world.rotate_continuous(m, cmd.value, cmd.index); break;
-        case USSR_OP_STOP: world.stop(m, cmd.index); break;
-        case USSR_OP_CONNECT: world.connect(m, cmd.index); break;
-        case USSR_OP_DISCONNECT: world.disconnect(m, cmd.index); break;
-        case USSR_OP_SEND: comm.send(m, cmd.index == USSR_CHANNEL_RADIO ? kRadioChannel : cmd.index, cmd.bytes); break;
+        }
+        case USSR_OP_ROTATE_CONTINUOUS: world.rotate_continuous(m, c.u.rotate_continuous.speed, c.u.rotate_continuous.joint); break;
+        case USSR_OP_STOP: world.stop(m, c.u.value); break;
+        case USSR_OP_CONNECT: world.connect(m, c.u.value); break;
+        case USSR_OP_DISCONNECT: world.disconnect(m, c.u.value); break;
+        case USSR_OP_SEND: {
+          const int channel = c.u.packet.channel;
+          comm.send(m, channel == USSR_CHANNEL_RADIO ? kRadioChannel : channel, cmd.bytes);
+          break;
+        }
         case USSR_OP_LOG: event(m, HostEventKind::log, printable_log(cmd.bytes)); break;
         default: break;
       }
@@ -625,9 +619,11 @@ struct ControllerHost::Impl {
   void shutdown() {
     if (closed) return;
     closed = true;
-    std::uint8_t bye[3] = {1, 0, USSR_OP_BYE};
+    std::uint8_t bye[3];
+    UssrCursor c = ussr_cursor(bye, sizeof bye);
+    const bool encoded = ussr_encode_bye(&c) == USSR_OK;
     for (Slot& s : slots)
-      if (s.fd >= 0) write_all(s.fd, bye, sizeof bye, 0.1);
+      if (encoded && s.fd >= 0) write_all(s.fd, bye, c.pos, 0.1);
     for (const Pending& p : pending) ::close(p.fd);
     pending.clear();
     // give the processes a moment to leave on their own, then kill the rest

@@ -47,8 +47,9 @@ float mtran_speed(uint8_t j);
 /// rotation at the end of the range); returns 1 or 0.
 uint8_t mtran_is_rotating(uint8_t j);
 /// Sleep until both joints have stopped and no latch moves (at least one step after a motion
-/// command), running the message handler meanwhile; returns USSR_OK, USSR_E_TIMEOUT after timeout
-/// [ms] (USSR_FOREVER: none) or USSR_E_BUSY inside the handler.
+/// command), running the message handler meanwhile; returns USSR_OK, USSR_WOKEN if the handler
+/// called ussr_wake, USSR_E_TIMEOUT after timeout [ms] (USSR_FOREVER: none) or USSR_E_BUSY inside
+/// the handler.
 int8_t mtran_wait_idle(uint32_t timeout);
 
 /* ---- connectors ---------------------------------------------------------------------------- */

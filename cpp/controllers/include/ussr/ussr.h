@@ -17,7 +17,7 @@ extern "C" {
 
 /* ---- status codes ------------------------------------------------------------------------ */
 
-/* USSR_OK (0) and the cursor errors (-1..-3) come from protocol.h */
+/* USSR_OK (0) and the codec's errors (-1..-7) come from protocol.h */
 typedef enum {
   USSR_E_ARG = -10,           /* an argument is out of range (connector, speed, pointer) */
   USSR_E_SIZE = -11,          /* a packet or text is too long */
@@ -135,10 +135,12 @@ typedef void (*UssrMessageHandler)(uint8_t channel, const uint8_t* data, uint8_t
 /// returns USSR_OK, USSR_E_ARG, USSR_E_SIZE, USSR_E_NO_NEIGHBOUR or USSR_E_CLOSED.
 int8_t ussr_send(uint8_t channel, const uint8_t* data, uint8_t size);
 /// From the message handler: end the wait that is running (ussr_delay, ussr_delay_until,
-/// atron_wait_idle) after this tick, so it returns USSR_WOKEN and the main loop can react at once.
+/// atron_wait_idle, mtran_wait_idle) after this tick, so it returns USSR_WOKEN and the main loop
+/// can react at once.
 void ussr_wake(void);
 /// Set the handler called for inbound packets while the controller waits (ussr_delay, ussr_yield,
-/// atron_wait_idle; NULL: drop them); set it before ussr_init to also get the first tick's packets.
+/// atron_wait_idle, mtran_wait_idle; NULL: drop them); set it before ussr_init to also get the
+/// first tick's packets.
 void ussr_set_message_handler(UssrMessageHandler handler);
 
 #ifdef __cplusplus
