@@ -151,10 +151,52 @@ static void test_wrong_block(void) {
   fake_close(&s);
 }
 
+/* the handler's ussr_wake ends mtran_wait_idle early, as it ends atron_wait_idle and ussr_delay */
+static void wake_on_packet(uint8_t channel, const uint8_t* data, uint8_t size) {
+  (void)channel, (void)data, (void)size;
+  ussr_wake();
+}
+
+static void child_wait_woken(void) {
+  ussr_set_message_handler(wake_on_packet);
+  if (ussr_init() != USSR_OK) exit(40);
+  mtran_rotate_to_deg(0, 30);
+  ussr_log_int("wait=", mtran_wait_idle(USSR_FOREVER));
+  ussr_delay(1000);
+  exit(41);
+}
+
+static void test_wait_idle_returns_when_woken(void) {
+  FakeSim s;
+  FakeMtran a;
+  memset(&a, 0, sizeof a);
+  fake_listen(&s, 0);
+  fake_fork(&s, 0, child_wait_woken);
+  if (fake_accept(&s) == 0) {
+    fake_expect_hello(&s, 0);
+    fake_welcome_joints(&s, USSR_PROTOCOL_VERSION, 0, 2, 1, 0, USSR_FAMILY_MTRAN, 6, 2, "m0", "");
+    fake_tick_mtran(&s, 100, 0, NULL);
+    fake_expect_rotate_joint(&s, 0, 30 * RAD_PER_DEG, 0);
+    fake_expect_sleep(&s, USSR_FOREVER, USSR_SLEEP_WAKE_ON_IDLE | USSR_SLEEP_WAKE_ON_PACKET);
+    /* still turning, but a packet came and the handler woke the wait: it returns USSR_WOKEN */
+    a.flags = USSR_MTRAN_ROTATING_0;
+    fake_tick_mtran(&s, 110, 1, &a);
+    fake_packet(&s, 0, "x", 1);
+    fake_expect_log(&s, "wait=1");
+    fake_expect_sleep(&s, 1110, USSR_SLEEP_WAKE_ON_PACKET);
+    fake_bye(&s);
+    CHECK(fake_wait(&s, 3000) == 0);
+  } else {
+    ++fake_failures;
+  }
+  fake_close(&s);
+}
+
 int main(void) {
   test_closed();
   test_session();
   test_wrong_block();
+  test_wait_idle_returns_when_woken();
   if (fake_failures) fprintf(stderr, "%d check(s) failed\n", fake_failures);
   else printf("M-TRAN SDK tests passed\n");
   return fake_failures ? 1 : 0;

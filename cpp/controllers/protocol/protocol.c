@@ -158,249 +158,189 @@ const UssrOpcodeInfo* ussr_opcode_info(uint8_t op) {
   return 0;
 }
 
-/* ---- helpers of the message codecs -------------------------------------------------------- */
+/* ---- field lists: every message's layout, once ------------------------------------------------
+ * A message is a list of fields, each a kind and the offset of its member in the message's struct:
+ * W1, W2, W4 an integer or float of that many bytes (little-endian; VERSION: the u16 version that
+ * starts HELLO and WELCOME, checked first); STRING a u8 size then that many bytes, with the offsets
+ * of the size and pointer members and the size's range. One reader and one writer walk the lists,
+ * so a new field is one line here. On AVR the lists live in flash (PROGMEM), not in RAM. */
 
-/* a cursor for reading a payload (the get functions never write through it) */
-static UssrCursor reader(const uint8_t* p, uint16_t n) { return ussr_cursor((uint8_t*)p, n); }
+#if defined(__AVR__)
+#include <avr/pgmspace.h>
+#define FIELDS const uint8_t PROGMEM
+#define ROM(p) pgm_read_byte(p)
+#else
+#define FIELDS const uint8_t
+#define ROM(p) (*(p))
+#endif
 
-/* the status of a decode that has read every field: the cursor's, or USSR_E_LONG if bytes are left */
-static int8_t done(const UssrCursor* c) {
-  if (c->status != USSR_OK) return c->status;
-  return c->pos == c->size ? USSR_OK : USSR_E_LONG;
-}
+#include <stddef.h>
+
+enum { END = 0, W1 = 1, W2 = 2, W4 = 4, VERSION = 5, STRING = 6 };
+
+/* A W member is copied byte for byte: every target of the SDK and the simulator (AVR, ARM
+ * Cortex-M, x86-64, AArch64) stores integers and IEEE-754 floats little-endian, as the wire does,
+ * so a member's bytes are its wire bytes and no shifts are needed (they cost flash on AVR). Only
+ * single members are copied, never a struct: padding never reaches the wire. A big-endian target
+ * would need the bytes reversed here, so the build refuses one; tests/controllers/test_protocol.c
+ * checks the bytes of every message on the host. */
+#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "the wire codec copies little-endian members byte for byte: reverse them for a big-endian target"
+#endif
+#define AT(type, member) (uint8_t) offsetof(type, member)
+#define STR(type, size, data, min, max) STRING, AT(type, size), AT(type, data), min, max
+
+static FIELDS hello_fields[] = {VERSION, AT(UssrHello, version), W2, AT(UssrHello, module),
+                                STR(UssrHello, token_size, token, 0, USSR_MAX_TOKEN), END};
+static FIELDS welcome_fields[] = {VERSION, AT(UssrWelcome, version), W2, AT(UssrWelcome, module),
+                                  W2, AT(UssrWelcome, module_count), W4, AT(UssrWelcome, seed),
+                                  W4, AT(UssrWelcome, time), W1, AT(UssrWelcome, family),
+                                  W1, AT(UssrWelcome, connectors), W1, AT(UssrWelcome, joints),
+                                  STR(UssrWelcome, name_size, name, 0, USSR_MAX_NAME),
+                                  STR(UssrWelcome, args_size, args, 0, USSR_MAX_ARGS), END};
+static FIELDS string_fields[] = {STR(UssrString, size, text, 0, 0xff), END};
+static FIELDS tick_fields[] = {W4, AT(UssrTick, time), W1, AT(UssrTick, packets),
+                               STR(UssrTick, sensor_size, sensors, 0, 0xff), END};
+static FIELDS packet_fields[] = {W1, AT(UssrPacket, channel), STR(UssrPacket, size, data, 0, USSR_MAX_PACKET), END};
+static FIELDS send_fields[] = {W1, AT(UssrPacket, channel), STR(UssrPacket, size, data, 1, USSR_MAX_PACKET), END};
+static FIELDS sleep_fields[] = {W4, AT(UssrSleep, wake), W1, AT(UssrSleep, flags), END};
+static FIELDS rotate_to_fields[] = {W1, AT(UssrRotateTo, joint), W4, AT(UssrRotateTo, angle),
+                                    W1, AT(UssrRotateTo, dir), END};
+static FIELDS rotate_continuous_fields[] = {W1, AT(UssrRotateContinuous, joint), W4, AT(UssrRotateContinuous, speed), END};
+static FIELDS u8_fields[] = {W1, 0, END};
+static FIELDS no_fields[] = {END};
+static FIELDS atron_fields[] = {W4, AT(UssrAtronSensors, angle), W4, AT(UssrAtronSensors, speed),
+                                W1, AT(UssrAtronSensors, flags), END};
+static FIELDS mtran_fields[] = {W4, AT(UssrMtranSensors, angle[0]), W4, AT(UssrMtranSensors, angle[1]),
+                                W4, AT(UssrMtranSensors, speed[0]), W4, AT(UssrMtranSensors, speed[1]),
+                                W1, AT(UssrMtranSensors, flags), END};
+static FIELDS connector_fields[] = {W1, AT(UssrConnectorSensors, connected), W1, AT(UssrConnectorSensors, latch),
+                                    W1, AT(UssrConnectorSensors, nearby), W1, AT(UssrConnectorSensors, tilt[0]),
+                                    W1, AT(UssrConnectorSensors, tilt[1]), W1, AT(UssrConnectorSensors, tilt[2]), END};
 
 /* mark the cursor with an error unless it has one */
 static void fail(UssrCursor* c, int8_t status) {
   if (c->status == USSR_OK) c->status = status;
 }
 
-/* a byte string: u8 size (min..max), then the bytes */
-static void put_string(UssrCursor* c, uint8_t size, const uint8_t* data, uint8_t min, uint8_t max) {
-  if (size < min || size > max) {
-    fail(c, USSR_E_LIMIT);
-    return;
+/* append the fields of list f from the struct at m */
+static void put_fields(UssrCursor* c, const uint8_t* f, const void* m) {
+  const uint8_t* b = (const uint8_t*)m;
+  uint8_t kind;
+  while ((kind = ROM(f)) != END) {
+    const uint8_t* at = b + ROM(f + 1);
+    if (kind == STRING) {
+      const uint8_t size = *at, min = ROM(f + 3), max = ROM(f + 4);
+      const uint8_t* data;
+      memcpy(&data, b + ROM(f + 2), sizeof data);
+      if (size < min || size > max) fail(c, USSR_E_LIMIT);
+      ussr_put_u8(c, size);
+      if (size) ussr_put_bytes(c, data, size);
+      f += 5;
+    } else {
+      ussr_put_bytes(c, at, kind == VERSION ? 2 : kind); /* its bytes are its wire bytes */
+      f += 2;
+    }
   }
-  ussr_put_u8(c, size);
-  if (size) ussr_put_bytes(c, data, size);
 }
 
-/* read a byte string in place: its size (checked against min..max first), then skip its bytes */
-static void get_string(UssrCursor* c, uint8_t* size, const uint8_t** data, uint8_t min, uint8_t max) {
-  *size = ussr_get_u8(c);
-  *data = c->data + c->pos;
-  if (c->status != USSR_OK) return;
-  if (*size < min || *size > max) {
-    fail(c, USSR_E_LIMIT);
-    return;
+/* read the fields of list f into the struct at m, stopping at the first error (the fields read
+ * before it keep their values); returns the cursor's status or USSR_E_OTHER_VERSION */
+static int8_t get_fields(UssrCursor* c, const uint8_t* f, void* m) {
+  uint8_t* b = (uint8_t*)m;
+  uint8_t kind;
+  while ((kind = ROM(f)) != END && c->status == USSR_OK) {
+    uint8_t* at = b + ROM(f + 1);
+    if (kind == STRING) {
+      const uint8_t min = ROM(f + 3), max = ROM(f + 4);
+      const uint8_t* data;
+      *at = ussr_get_u8(c);
+      data = c->data + c->pos;
+      memcpy(b + ROM(f + 2), &data, sizeof data);
+      if (c->status != USSR_OK) break;
+      if (*at < min || *at > max) fail(c, USSR_E_LIMIT);
+      else if (room(c, *at, USSR_E_SHORT)) c->pos = (uint16_t)(c->pos + *at);
+      f += 5;
+    } else {
+      /* a member's bytes are its wire bytes (see LITTLE_ENDIAN above) */
+      const uint8_t w = kind == VERSION ? 2 : kind;
+      ussr_get_bytes(c, at, w);
+      /* another version may lay out the rest differently: stop after its version */
+      if (kind == VERSION && c->status == USSR_OK && (at[0] | at[1] << 8) != USSR_PROTOCOL_VERSION)
+        return USSR_E_OTHER_VERSION;
+      f += 2;
+    }
   }
-  if ((uint32_t)c->pos + *size > c->size) {
-    fail(c, USSR_E_SHORT);
-    return;
-  }
-  c->pos = (uint16_t)(c->pos + *size);
+  return c->status;
 }
 
-/* the version field that starts HELLO and WELCOME: USSR_E_OTHER_VERSION if it is not ours */
-static int8_t get_version(UssrCursor* c, uint16_t* version) {
-  *version = ussr_get_u16(c);
-  if (c->status != USSR_OK) return c->status;
-  return *version == USSR_PROTOCOL_VERSION ? USSR_OK : USSR_E_OTHER_VERSION;
-}
-
-/* ---- session messages --------------------------------------------------------------------- */
-
-int8_t ussr_encode_hello(UssrCursor* c, const UssrHello* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_HELLO);
-  ussr_put_u16(c, m->version);
-  ussr_put_u16(c, m->module);
-  put_string(c, m->token_size, m->token, 0, USSR_MAX_TOKEN);
+/* a whole frame: opcode, then the fields */
+static int8_t encode(UssrCursor* c, uint8_t op, const uint8_t* f, const void* m) {
+  uint16_t start = ussr_frame_begin(c, (UssrOpcode)op);
+  put_fields(c, f, m);
   return ussr_frame_end(c, start);
 }
 
-int8_t ussr_decode_hello(const uint8_t* p, uint16_t n, UssrHello* m) {
-  UssrCursor c = reader(p, n);
-  int8_t s = get_version(&c, &m->version);
+/* a whole payload: the fields, then nothing (USSR_E_LONG if bytes are left) */
+static int8_t decode(const uint8_t* f, const uint8_t* p, uint16_t n, void* m) {
+  UssrCursor c = ussr_cursor((uint8_t*)p, n); /* the get functions never write through it */
+  int8_t s = get_fields(&c, f, m);
   if (s != USSR_OK) return s;
-  m->module = ussr_get_u16(&c);
-  get_string(&c, &m->token_size, &m->token, 0, USSR_MAX_TOKEN);
-  return done(&c);
+  return c.pos == c.size ? USSR_OK : USSR_E_LONG;
+}
+
+/* ---- messages ----------------------------------------------------------------------------- */
+
+int8_t ussr_encode_hello(UssrCursor* c, const UssrHello* m) { return encode(c, USSR_OP_HELLO, hello_fields, m); }
+int8_t ussr_decode_hello(const uint8_t* p, uint16_t n, UssrHello* m) { return decode(hello_fields, p, n, m); }
+
+/* a known family has at most its connectors, any family at most USSR_MAX_CONNECTORS */
+static uint8_t connectors_fit(const UssrWelcome* m) {
+  uint8_t most = ussr_family_connectors(m->family);
+  return m->connectors <= (most ? most : USSR_MAX_CONNECTORS);
 }
 
 int8_t ussr_encode_welcome(UssrCursor* c, const UssrWelcome* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_WELCOME);
-  ussr_put_u16(c, m->version);
-  ussr_put_u16(c, m->module);
-  ussr_put_u16(c, m->module_count);
-  ussr_put_u32(c, m->seed);
-  ussr_put_u32(c, m->time);
-  ussr_put_u8(c, m->family);
-  ussr_put_u8(c, m->connectors);
-  ussr_put_u8(c, m->joints);
-  put_string(c, m->name_size, m->name, 0, USSR_MAX_NAME);
-  put_string(c, m->args_size, m->args, 0, USSR_MAX_ARGS);
-  /* a known family has at most its connectors, any family at most USSR_MAX_CONNECTORS */
-  if (m->connectors > (ussr_family_connectors(m->family) ? ussr_family_connectors(m->family) : USSR_MAX_CONNECTORS))
-    fail(c, USSR_E_LIMIT);
-  return ussr_frame_end(c, start);
+  if (!connectors_fit(m)) fail(c, USSR_E_LIMIT);
+  return encode(c, USSR_OP_WELCOME, welcome_fields, m);
 }
 
 int8_t ussr_decode_welcome(const uint8_t* p, uint16_t n, UssrWelcome* m) {
-  UssrCursor c = reader(p, n);
-  uint8_t most;
-  int8_t s = get_version(&c, &m->version);
-  if (s != USSR_OK) return s;
-  m->module = ussr_get_u16(&c);
-  m->module_count = ussr_get_u16(&c);
-  m->seed = ussr_get_u32(&c);
-  m->time = ussr_get_u32(&c);
-  m->family = ussr_get_u8(&c);
-  m->connectors = ussr_get_u8(&c);
-  m->joints = ussr_get_u8(&c);
-  get_string(&c, &m->name_size, &m->name, 0, USSR_MAX_NAME);
-  get_string(&c, &m->args_size, &m->args, 0, USSR_MAX_ARGS);
-  s = done(&c);
-  most = ussr_family_connectors(m->family);
-  if (s == USSR_OK && m->connectors > (most ? most : USSR_MAX_CONNECTORS)) s = USSR_E_LIMIT;
-  return s;
+  int8_t s = decode(welcome_fields, p, n, m);
+  return s == USSR_OK && !connectors_fit(m) ? USSR_E_LIMIT : s;
 }
 
-int8_t ussr_encode_refuse(UssrCursor* c, const UssrString* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_REFUSE);
-  put_string(c, m->size, m->text, 0, 0xff);
-  return ussr_frame_end(c, start);
-}
-
-int8_t ussr_decode_refuse(const uint8_t* p, uint16_t n, UssrString* m) {
-  UssrCursor c = reader(p, n);
-  get_string(&c, &m->size, &m->text, 0, 0xff);
-  return done(&c);
-}
-
-int8_t ussr_encode_bye(UssrCursor* c) { return ussr_frame_end(c, ussr_frame_begin(c, USSR_OP_BYE)); }
-
-int8_t ussr_decode_bye(const uint8_t* p, uint16_t n) {
-  (void)p;
-  return n == 0 ? USSR_OK : USSR_E_LONG;
-}
-
-/* ---- turns: simulator to controller ------------------------------------------------------- */
-
-int8_t ussr_encode_tick(UssrCursor* c, const UssrTick* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_TICK);
-  ussr_put_u32(c, m->time);
-  ussr_put_u8(c, m->packets);
-  put_string(c, m->sensor_size, m->sensors, 0, 0xff);
-  return ussr_frame_end(c, start);
-}
-
-int8_t ussr_decode_tick(const uint8_t* p, uint16_t n, UssrTick* m) {
-  UssrCursor c = reader(p, n);
-  m->time = ussr_get_u32(&c);
-  m->packets = ussr_get_u8(&c);
-  get_string(&c, &m->sensor_size, &m->sensors, 0, 0xff);
-  return done(&c);
-}
-
-int8_t ussr_encode_packet(UssrCursor* c, const UssrPacket* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_PACKET);
-  ussr_put_u8(c, m->channel);
-  put_string(c, m->size, m->data, 0, USSR_MAX_PACKET);
-  return ussr_frame_end(c, start);
-}
-
-int8_t ussr_decode_packet(const uint8_t* p, uint16_t n, UssrPacket* m) {
-  UssrCursor c = reader(p, n);
-  m->channel = ussr_get_u8(&c);
-  get_string(&c, &m->size, &m->data, 0, USSR_MAX_PACKET);
-  return done(&c);
-}
-
-/* ---- turns: controller to simulator ------------------------------------------------------- */
-
-int8_t ussr_encode_sleep(UssrCursor* c, const UssrSleep* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_SLEEP);
-  ussr_put_u32(c, m->wake);
-  ussr_put_u8(c, m->flags);
-  return ussr_frame_end(c, start);
-}
-
-int8_t ussr_decode_sleep(const uint8_t* p, uint16_t n, UssrSleep* m) {
-  UssrCursor c = reader(p, n);
-  m->wake = ussr_get_u32(&c);
-  m->flags = ussr_get_u8(&c);
-  return done(&c);
-}
+int8_t ussr_encode_refuse(UssrCursor* c, const UssrString* m) { return encode(c, USSR_OP_REFUSE, string_fields, m); }
+int8_t ussr_decode_refuse(const uint8_t* p, uint16_t n, UssrString* m) { return decode(string_fields, p, n, m); }
+int8_t ussr_encode_tick(UssrCursor* c, const UssrTick* m) { return encode(c, USSR_OP_TICK, tick_fields, m); }
+int8_t ussr_decode_tick(const uint8_t* p, uint16_t n, UssrTick* m) { return decode(tick_fields, p, n, m); }
+int8_t ussr_encode_packet(UssrCursor* c, const UssrPacket* m) { return encode(c, USSR_OP_PACKET, packet_fields, m); }
+int8_t ussr_decode_packet(const uint8_t* p, uint16_t n, UssrPacket* m) { return decode(packet_fields, p, n, m); }
+int8_t ussr_encode_sleep(UssrCursor* c, const UssrSleep* m) { return encode(c, USSR_OP_SLEEP, sleep_fields, m); }
+int8_t ussr_decode_sleep(const uint8_t* p, uint16_t n, UssrSleep* m) { return decode(sleep_fields, p, n, m); }
 
 int8_t ussr_encode_rotate_to(UssrCursor* c, const UssrRotateTo* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_ROTATE_TO);
-  ussr_put_u8(c, m->joint);
-  ussr_put_f32(c, m->angle);
-  ussr_put_i8(c, m->dir);
-  return ussr_frame_end(c, start);
+  return encode(c, USSR_OP_ROTATE_TO, rotate_to_fields, m);
 }
-
 int8_t ussr_decode_rotate_to(const uint8_t* p, uint16_t n, UssrRotateTo* m) {
-  UssrCursor c = reader(p, n);
-  m->joint = ussr_get_u8(&c);
-  m->angle = ussr_get_f32(&c);
-  m->dir = ussr_get_i8(&c);
-  return done(&c);
+  return decode(rotate_to_fields, p, n, m);
 }
-
 int8_t ussr_encode_rotate_continuous(UssrCursor* c, const UssrRotateContinuous* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_ROTATE_CONTINUOUS);
-  ussr_put_u8(c, m->joint);
-  ussr_put_f32(c, m->speed);
-  return ussr_frame_end(c, start);
+  return encode(c, USSR_OP_ROTATE_CONTINUOUS, rotate_continuous_fields, m);
 }
-
 int8_t ussr_decode_rotate_continuous(const uint8_t* p, uint16_t n, UssrRotateContinuous* m) {
-  UssrCursor c = reader(p, n);
-  m->joint = ussr_get_u8(&c);
-  m->speed = ussr_get_f32(&c);
-  return done(&c);
+  return decode(rotate_continuous_fields, p, n, m);
 }
 
-int8_t ussr_encode_u8(UssrCursor* c, UssrOpcode op, uint8_t v) {
-  uint16_t start;
-  if (op != USSR_OP_STOP && op != USSR_OP_CONNECT && op != USSR_OP_DISCONNECT && op != USSR_OP_SENSE)
-    return USSR_E_OPCODE;
-  start = ussr_frame_begin(c, op);
-  ussr_put_u8(c, v);
-  return ussr_frame_end(c, start);
-}
+int8_t ussr_encode_u8(UssrCursor* c, UssrOpcode op, uint8_t v) { return encode(c, op, u8_fields, &v); }
+int8_t ussr_decode_u8(const uint8_t* p, uint16_t n, uint8_t* v) { return decode(u8_fields, p, n, v); }
 
-int8_t ussr_decode_u8(const uint8_t* p, uint16_t n, uint8_t* v) {
-  UssrCursor c = reader(p, n);
-  *v = ussr_get_u8(&c);
-  return done(&c);
-}
-
-int8_t ussr_encode_send(UssrCursor* c, const UssrPacket* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_SEND);
-  ussr_put_u8(c, m->channel);
-  put_string(c, m->size, m->data, 1, USSR_MAX_PACKET);
-  return ussr_frame_end(c, start);
-}
-
-int8_t ussr_decode_send(const uint8_t* p, uint16_t n, UssrPacket* m) {
-  UssrCursor c = reader(p, n);
-  m->channel = ussr_get_u8(&c);
-  get_string(&c, &m->size, &m->data, 1, USSR_MAX_PACKET);
-  return done(&c);
-}
-
-int8_t ussr_encode_log(UssrCursor* c, const UssrString* m) {
-  uint16_t start = ussr_frame_begin(c, USSR_OP_LOG);
-  put_string(c, m->size, m->text, 0, 0xff);
-  return ussr_frame_end(c, start);
-}
-
-int8_t ussr_decode_log(const uint8_t* p, uint16_t n, UssrString* m) {
-  UssrCursor c = reader(p, n);
-  get_string(&c, &m->size, &m->text, 0, 0xff);
-  return done(&c);
-}
+int8_t ussr_encode_send(UssrCursor* c, const UssrPacket* m) { return encode(c, USSR_OP_SEND, send_fields, m); }
+int8_t ussr_decode_send(const uint8_t* p, uint16_t n, UssrPacket* m) { return decode(send_fields, p, n, m); }
+int8_t ussr_encode_log(UssrCursor* c, const UssrString* m) { return encode(c, USSR_OP_LOG, string_fields, m); }
+int8_t ussr_decode_log(const uint8_t* p, uint16_t n, UssrString* m) { return decode(string_fields, p, n, m); }
+int8_t ussr_encode_bye(UssrCursor* c) { return encode(c, USSR_OP_BYE, no_fields, 0); }
+int8_t ussr_decode_bye(const uint8_t* p, uint16_t n) { return decode(no_fields, p, n, 0); }
 
 /* ---- any message -------------------------------------------------------------------------- */
 
@@ -467,9 +407,9 @@ const char* ussr_family_name(uint8_t family) {
 
 /* the fields of each block must add up to its size (C99 static assertions) */
 typedef char ussr_atron_block_check[4 + 4 + 1 + USSR_CONNECTOR_SENSOR_BYTES == USSR_ATRON_SENSOR_BYTES ? 1 : -1];
+typedef char ussr_mtran_block_check[4 * USSR_MTRAN_JOINTS * 2 + 1 + USSR_CONNECTOR_SENSOR_BYTES == USSR_MTRAN_SENSOR_BYTES ? 1 : -1];
 typedef char ussr_largest_block_check[USSR_MTRAN_SENSOR_BYTES + USSR_MTRAN_CONNECTORS == USSR_MAX_SENSOR_BYTES &&
                                       USSR_ATRON_SENSOR_BYTES + USSR_ATRON_CONNECTORS <= USSR_MAX_SENSOR_BYTES ? 1 : -1];
-typedef char ussr_mtran_block_check[4 * USSR_MTRAN_JOINTS * 2 + 1 + USSR_CONNECTOR_SENSOR_BYTES == USSR_MTRAN_SENSOR_BYTES ? 1 : -1];
 
 int8_t ussr_check_sensors(uint8_t family, uint8_t connectors, uint8_t n) {
   uint8_t base = ussr_sensor_bytes(family);
@@ -479,76 +419,51 @@ int8_t ussr_check_sensors(uint8_t family, uint8_t connectors, uint8_t n) {
   return n < full ? USSR_E_SHORT : USSR_E_LONG;
 }
 
-static void put_connectors(UssrCursor* c, const UssrConnectorSensors* s, uint8_t most) {
-  uint8_t i;
-  ussr_put_u8(c, s->connected);
-  ussr_put_u8(c, s->latch);
-  ussr_put_u8(c, s->nearby);
-  for (i = 0; i < 3; ++i) ussr_put_i8(c, s->tilt[i]);
-  if (s->proximity_count > most) {
-    fail(c, USSR_E_LIMIT);
-    return;
-  }
-  ussr_put_bytes(c, s->proximity, s->proximity_count);
-}
-
-/* the connector part; proximity bytes for each connector if the block is longer than its base */
-static void get_connectors(UssrCursor* c, UssrConnectorSensors* s, uint8_t proximity) {
-  uint8_t i;
-  s->connected = ussr_get_u8(c);
-  s->latch = ussr_get_u8(c);
-  s->nearby = ussr_get_u8(c);
-  for (i = 0; i < 3; ++i) s->tilt[i] = ussr_get_i8(c);
-  s->proximity_count = proximity;
-  for (i = 0; i < USSR_MAX_CONNECTORS; ++i) s->proximity[i] = i < proximity ? ussr_get_u8(c) : 0;
+/* a block: the family's joint fields f from m, then the connector part */
+static int8_t encode_block(UssrCursor* c, const uint8_t* f, const void* m, const UssrConnectorSensors* k, uint8_t family) {
+  put_fields(c, f, m);
+  put_fields(c, connector_fields, k);
+  if (k->proximity_count > ussr_family_connectors(family)) fail(c, USSR_E_LIMIT);
+  else ussr_put_bytes(c, k->proximity, k->proximity_count);
+  return c->status;
 }
 
 int8_t ussr_encode_atron_sensors(UssrCursor* c, const UssrAtronSensors* s) {
-  ussr_put_f32(c, s->angle);
-  ussr_put_f32(c, s->speed);
-  ussr_put_u8(c, s->flags);
-  put_connectors(c, &s->connectors, USSR_ATRON_CONNECTORS);
-  return c->status;
-}
-
-int8_t ussr_decode_atron_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, UssrAtronSensors* s) {
-  /* the connector part checks the block's length */
-  UssrCursor c = reader(p, n);
-  int8_t st = ussr_decode_connector_sensors(p, n, USSR_FAMILY_ATRON, connectors, &s->connectors);
-  if (st != USSR_OK) return st;
-  s->angle = ussr_get_f32(&c);
-  s->speed = ussr_get_f32(&c);
-  s->flags = ussr_get_u8(&c);
-  return USSR_OK;
+  return encode_block(c, atron_fields, s, &s->connectors, USSR_FAMILY_ATRON);
 }
 
 int8_t ussr_encode_mtran_sensors(UssrCursor* c, const UssrMtranSensors* s) {
-  uint8_t j;
-  for (j = 0; j < USSR_MTRAN_JOINTS; ++j) ussr_put_f32(c, s->angle[j]);
-  for (j = 0; j < USSR_MTRAN_JOINTS; ++j) ussr_put_f32(c, s->speed[j]);
-  ussr_put_u8(c, s->flags);
-  put_connectors(c, &s->connectors, USSR_MTRAN_CONNECTORS);
-  return c->status;
-}
-
-int8_t ussr_decode_mtran_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, UssrMtranSensors* s) {
-  UssrCursor c = reader(p, n);
-  uint8_t j;
-  int8_t st = ussr_decode_connector_sensors(p, n, USSR_FAMILY_MTRAN, connectors, &s->connectors);
-  if (st != USSR_OK) return st;
-  for (j = 0; j < USSR_MTRAN_JOINTS; ++j) s->angle[j] = ussr_get_f32(&c);
-  for (j = 0; j < USSR_MTRAN_JOINTS; ++j) s->speed[j] = ussr_get_f32(&c);
-  s->flags = ussr_get_u8(&c);
-  return USSR_OK;
+  return encode_block(c, mtran_fields, s, &s->connectors, USSR_FAMILY_MTRAN);
 }
 
 int8_t ussr_decode_connector_sensors(const uint8_t* p, uint8_t n, uint8_t family, uint8_t connectors,
                                      UssrConnectorSensors* s) {
-  uint8_t base = ussr_sensor_bytes(family);
-  UssrCursor c = reader(p, n);
   int8_t st = ussr_check_sensors(family, connectors, n);
+  uint8_t i, base = ussr_sensor_bytes(family);
+  UssrCursor c;
   if (st != USSR_OK) return st;
+  /* the connector part ends the block's base; proximity bytes follow if the block is longer */
+  c = ussr_cursor((uint8_t*)p, n);
   c.pos = (uint16_t)(base - USSR_CONNECTOR_SENSOR_BYTES);
-  get_connectors(&c, s, n > base ? connectors : 0);
-  return done(&c);
+  get_fields(&c, connector_fields, s);
+  s->proximity_count = n > base ? connectors : 0;
+  ussr_get_bytes(&c, s->proximity, s->proximity_count);
+  for (i = s->proximity_count; i < USSR_MAX_CONNECTORS; ++i) s->proximity[i] = 0;
+  return c.status;
+}
+
+/* a block: the connector part (which checks the length), then the family's joint fields f */
+static int8_t decode_block(const uint8_t* f, const uint8_t* p, uint8_t n, uint8_t family, uint8_t connectors, void* m,
+                           UssrConnectorSensors* k) {
+  UssrCursor c = ussr_cursor((uint8_t*)p, n);
+  int8_t st = ussr_decode_connector_sensors(p, n, family, connectors, k);
+  return st != USSR_OK ? st : get_fields(&c, f, m);
+}
+
+int8_t ussr_decode_atron_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, UssrAtronSensors* s) {
+  return decode_block(atron_fields, p, n, USSR_FAMILY_ATRON, connectors, s, &s->connectors);
+}
+
+int8_t ussr_decode_mtran_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, UssrMtranSensors* s) {
+  return decode_block(mtran_fields, p, n, USSR_FAMILY_MTRAN, connectors, s, &s->connectors);
 }

@@ -285,8 +285,8 @@ int8_t ussr_decode_rotate_to(const uint8_t* p, uint16_t n, UssrRotateTo* m);
 int8_t ussr_encode_rotate_continuous(UssrCursor* c, const UssrRotateContinuous* m);
 /** Decode a ROTATE_CONTINUOUS payload. */
 int8_t ussr_decode_rotate_continuous(const uint8_t* p, uint16_t n, UssrRotateContinuous* m);
-/** Append a frame whose payload is one u8: STOP (joint), CONNECT, DISCONNECT (connector) or SENSE
- *  (USSR_SENSE_* bits); USSR_E_OPCODE for any other opcode. */
+/** Append a frame whose payload is one u8: op is STOP (joint), CONNECT, DISCONNECT (connector) or
+ *  SENSE (USSR_SENSE_* bits). */
 int8_t ussr_encode_u8(UssrCursor* c, UssrOpcode op, uint8_t v);
 /** Decode a payload of one u8 (STOP, CONNECT, DISCONNECT, SENSE). */
 int8_t ussr_decode_u8(const uint8_t* p, uint16_t n, uint8_t* v);

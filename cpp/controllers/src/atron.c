@@ -11,17 +11,15 @@
 #define DEG_PER_RAD 57.2957795f
 #define RAD_PER_DEG 0.0174532925f
 
-/* the last tick's sensor block, decoded once per tick (all zero unless the session is an ATRON's) */
+/* the last tick's sensor block, decoded once per tick (all zero unless the session is an ATRON's:
+ * ussr_init gets the first tick, and no process has a second session after one that ticked) */
 static UssrAtronSensors atron;
 
 static const UssrAtronSensors* sensors(void) {
   UssrSession* s = &ussr_session;
-  if (s->family != USSR_FAMILY_ATRON) {
-    ussr_zero(&atron, (uint16_t)sizeof atron);
-  } else if (s->fresh) {
-    /* the session has checked the block's length: this cannot fail */
-    if (ussr_decode_atron_sensors(s->sensors, s->sensor_size, s->connectors, &atron) != USSR_OK)
-      ussr_zero(&atron, (uint16_t)sizeof atron);
+  /* the session has checked the block's length, so this cannot fail */
+  if (s->fresh && s->family == USSR_FAMILY_ATRON) {
+    ussr_decode_atron_sensors(s->sensors, s->sensor_size, s->connectors, &atron);
     s->fresh = 0;
   }
   return &atron;

@@ -10,17 +10,15 @@
 #define DEG_PER_RAD 57.2957795f
 #define RAD_PER_DEG 0.0174532925f
 
-/* the last tick's sensor block, decoded once per tick (all zero unless the session is an M-TRAN's) */
+/* the last tick's sensor block, decoded once per tick (all zero unless the session is an M-TRAN's:
+ * ussr_init gets the first tick, and no process has a second session after one that ticked) */
 static UssrMtranSensors mtran;
 
 static const UssrMtranSensors* sensors(void) {
   UssrSession* s = &ussr_session;
-  if (s->family != USSR_FAMILY_MTRAN) {
-    ussr_zero(&mtran, (uint16_t)sizeof mtran);
-  } else if (s->fresh) {
-    /* the session has checked the block's length: this cannot fail */
-    if (ussr_decode_mtran_sensors(s->sensors, s->sensor_size, s->connectors, &mtran) != USSR_OK)
-      ussr_zero(&mtran, (uint16_t)sizeof mtran);
+  /* the session has checked the block's length, so this cannot fail */
+  if (s->fresh && s->family == USSR_FAMILY_MTRAN) {
+    ussr_decode_mtran_sensors(s->sensors, s->sensor_size, s->connectors, &mtran);
     s->fresh = 0;
   }
   return &mtran;

@@ -160,7 +160,7 @@ static void await_tick(void) {
 /* ---- outbound frames ---------------------------------------------------------------------- */
 
 UssrCursor* ussr_out(void) {
-  out = ussr_cursor(tx, (uint16_t)sizeof tx);
+  out.data = tx, out.size = (uint16_t)sizeof tx, out.pos = 0, out.status = USSR_OK;
   return &out;
 }
 
