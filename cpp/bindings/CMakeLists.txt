@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: MIT
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(_core module.cpp)
+pybind11_add_module(_core module.cpp protocol.cpp)
 target_link_libraries(_core PRIVATE ussr::core)
+# the wire codec is compiled into the core; its header is the controller side's
+target_include_directories(_core PRIVATE ${PROJECT_SOURCE_DIR}/cpp/controllers/protocol)
 # the commit the extension is built from ("-dirty" with uncommitted changes), for results' provenance;
 # CMake configures again whenever git's index changes, so a persistent build dir stays current
 find_package(Git QUIET)

@@ -20,6 +20,8 @@
 namespace py = pybind11;
 using namespace ussr;
 
+void bind_protocol(py::module_& parent);  // protocol.cpp: ussr._core.protocol, the wire codec
+
 namespace {
 
 // long stepping calls give the interpreter a chance to run its signal handlers every this many steps
@@ -56,6 +58,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "ussr core: ODE world, module models, descriptions (private; use the ussr package).";
   m.attr("__version__") = USSR_VERSION;
   m.attr("build_id") = USSR_BUILD_ID;  // git describe of the source it was built from
+  bind_protocol(m);
 
   // exceptions: ussr.Error and its subclasses
   static py::handle error = py::exception<Error>(m, "Error").release();

@@ -19,7 +19,8 @@ function(ussr_c99 target)
   target_compile_options(${target} PRIVATE ${USSR_C_WARNINGS})
 endfunction()
 
-# the bundled controllers that are firmware too (the others exist to test the host's fault handling)
+# the bundled controllers that are firmware too (gait is an M-TRAN's; the fault-handling test
+# controllers live in tests/controllers/faulty)
 set(USSR_FIRMWARE_CONTROLLERS car walker snake idle learner)
 
 # under an MCU toolchain file (cmake/toolchains/), the firmware build instead
@@ -54,7 +55,7 @@ configure_file(protocol/protocol.h ${CMAKE_CURRENT_BINARY_DIR}/sdk/include/proto
 set(USSR_SDK_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/sdk CACHE INTERNAL "staged controller SDK")
 
 # the bundled controllers
-set(USSR_BUNDLED_CONTROLLERS car walker snake idle learner gait crash hang garbage)
+set(USSR_BUNDLED_CONTROLLERS car walker snake idle learner gait)
 set(USSR_CONTROLLER_BIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/bin CACHE INTERNAL "bundled controllers")
 foreach(name ${USSR_BUNDLED_CONTROLLERS})
   add_executable(ussr_ctl_${name} bundled/${name}.c)

@@ -30,8 +30,19 @@ foreach(name sdk bundled sdk_mtran)
 endforeach()
 add_test(NAME sdk COMMAND test_sdk)
 add_test(NAME sdk_mtran COMMAND test_sdk_mtran)
-add_test(NAME sdk_bundled COMMAND test_bundled ${USSR_CONTROLLER_BIN_DIR})
+add_test(NAME sdk_bundled COMMAND test_bundled ${USSR_CONTROLLER_BIN_DIR} ${CMAKE_CURRENT_BINARY_DIR}/faulty)
 add_dependencies(test_bundled ussr_controllers)
+
+# the controllers that test the host's fault handling: built here for the tests, never installed
+# (the Python tests compile the same sources against the installed SDK)
+foreach(name crash hang garbage)
+  add_executable(faulty_${name} faulty/${name}.c)
+  set_target_properties(faulty_${name} PROPERTIES OUTPUT_NAME ${name} RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/faulty
+                        C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_link_libraries(faulty_${name} PRIVATE ussr::controller_host)
+  target_compile_options(faulty_${name} PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${USSR_WARNINGS_AS_ERRORS}>:-Werror>)
+  add_dependencies(test_bundled faulty_${name})
+endforeach()
 
 # each public SDK header alone, as C99 and as C++, from the staged (installed-layout) include dir
 foreach(header protocol ussr atron learning mtran)

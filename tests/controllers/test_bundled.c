@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* Host tests of the bundled controllers (argv[1]: their directory) against the fake simulator:
- * the frames of their first turns, and how the fault controllers misbehave. */
+ * the frames of their first turns, and how the fault controllers (argv[2]: the directory of the
+ * test build of tests/controllers/faulty) misbehave. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <signal.h>
@@ -14,12 +15,14 @@
 #define PI_F 3.14159265f
 
 static const char* bin_dir = ".";
+static const char* faulty_dir = ".";
 
-/* start controller name as module id of count with args; 0 once WELCOME and the first tick went */
-static int start(FakeSim* s, const char* name, uint16_t id, uint16_t count, const char* args,
-                 const FakeAtron* a) {
+/* start controller name of dir as module id of count with args; 0 once WELCOME and the first tick
+ * went */
+static int start_in(const char* dir, FakeSim* s, const char* name, uint16_t id, uint16_t count, const char* args,
+                    const FakeAtron* a) {
   char path[512];
-  snprintf(path, sizeof path, "%s/%s", bin_dir, name);
+  snprintf(path, sizeof path, "%s/%s", dir, name);
   fake_listen(s, 0);
   fake_exec(s, id, path);
   if (fake_accept(s) != 0 || fake_expect_hello(s, id) != 0) {
@@ -30,6 +33,11 @@ static int start(FakeSim* s, const char* name, uint16_t id, uint16_t count, cons
   fake_welcome(s, USSR_PROTOCOL_VERSION, id, count, 99, 0, USSR_FAMILY_ATRON, 8, name, args);
   fake_tick(s, 0, 0, a);
   return 0;
+}
+
+/* a bundled controller */
+static int start(FakeSim* s, const char* name, uint16_t id, uint16_t count, const char* args, const FakeAtron* a) {
+  return start_in(bin_dir, s, name, id, count, args, a);
 }
 
 /* end the run with BYE; the controller must exit with 0 */
@@ -187,7 +195,7 @@ static void test_idle(void) {
 
 /* the fault controllers: reach after_ms, then misbehave */
 static int start_fault(FakeSim* s, const char* name, const char* args) {
-  if (start(s, name, 0, 1, args, NULL) != 0) return -1;
+  if (start_in(faulty_dir, s, name, 0, 1, args, NULL) != 0) return -1;
   fake_expect_sleep(s, 100, 0);
   fake_tick(s, 100, 0, NULL);
   return 0;
@@ -240,6 +248,7 @@ static void test_faults(void) {
 
 int main(int argc, char** argv) {
   if (argc > 1) bin_dir = argv[1];
+  if (argc > 2) faulty_dir = argv[2];
   test_car();
   test_walker();
   test_snake();

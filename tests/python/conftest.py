@@ -7,6 +7,21 @@ from pathlib import Path
 import pytest
 
 DATA = Path(__file__).resolve().parents[1] / "data"
+# the controllers that test the host's fault handling (crash, hang, garbage): test sources, not bundled
+FAULTY = Path(__file__).resolve().parents[1] / "controllers" / "faulty"
+
+
+def faulty(name: str) -> str:
+    """A fault-handling test controller's source, as a description's controller attribute names it (ussr
+    compiles it against the installed SDK, once)."""
+    return str(FAULTY / f"{name}.c")
+
+
+def faulty_program(name: str) -> Path:
+    """A fault-handling test controller compiled against the installed SDK: its executable."""
+    from ussr.controllers import compile_controller
+
+    return compile_controller(FAULTY / f"{name}.c")
 
 
 @pytest.fixture

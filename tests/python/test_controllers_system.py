@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 import ussr
-from conftest import DATA, robot_xml, run_cli, sigint_default
+from conftest import DATA, faulty, robot_xml, run_cli, sigint_default
 
 CONTROLLERS = DATA / "controllers"
 
@@ -55,7 +55,7 @@ def test_snake_tokens_arrive_in_order_with_the_modelled_latency():
 
 
 def test_a_crashing_controller_leaves_its_module_limp_and_the_run_alive(tmp_path):
-    xml = robot_xml('<module name="a" cell="0 0 0" controller="crash after_ms=500"/>'
+    xml = robot_xml(f'<module name="a" cell="0 0 0" controller="{faulty("crash")} after_ms=500"/>'
                     '<module name="b" cell="1 1 0" controller="car speed=1"/>')
     with ussr.Simulation(write(tmp_path, xml)) as sim:
         sim.run(2.0)
@@ -70,7 +70,7 @@ def test_a_crashing_controller_leaves_its_module_limp_and_the_run_alive(tmp_path
 
 
 def test_a_hung_controller_is_killed_after_the_turn_timeout(tmp_path):
-    xml = robot_xml('<module name="a" cell="0 0 0" controller="hang after_ms=100"/>')
+    xml = robot_xml(f'<module name="a" cell="0 0 0" controller="{faulty("hang")} after_ms=100"/>')
     with ussr.Simulation(write(tmp_path, xml), turn_timeout=0.3) as sim:
         pid = sim.host.pid(0)
         sim.run(1.0)  # returns only because the host kills the hung process (no wall-clock bound: CI may be loaded)
@@ -84,7 +84,7 @@ def test_a_hung_controller_is_killed_after_the_turn_timeout(tmp_path):
 @pytest.mark.parametrize("mode,expected", [("oversize", "length 65535"), ("badop", "unknown"),
                                            ("truncated", "truncated")])
 def test_a_controller_sending_garbage_is_cut_off(tmp_path, mode, expected):
-    xml = robot_xml(f'<module name="a" cell="0 0 0" controller="garbage mode={mode} after_ms=50"/>')
+    xml = robot_xml(f'<module name="a" cell="0 0 0" controller="{faulty("garbage")} mode={mode} after_ms=50"/>')
     # a truncated frame, then waiting without using CPU: judged by blocked_timeout
     with ussr.Simulation(write(tmp_path, xml), turn_timeout=0.3, blocked_timeout=0.3) as sim:
         sim.run(0.5)
@@ -92,7 +92,7 @@ def test_a_controller_sending_garbage_is_cut_off(tmp_path, mode, expected):
 
 
 def test_strict_mode_fails_the_run_with_exit_status_3(tmp_path):
-    xml = robot_xml('<module name="a" cell="0 0 0" controller="crash after_ms=100"/>', run='<run duration="1"/>')
+    xml = robot_xml(f'<module name="a" cell="0 0 0" controller="{faulty("crash")} after_ms=100"/>', run='<run duration="1"/>')
     r = run_cli("run", str(write(tmp_path, xml)), "--strict", "--quiet")
     assert r.returncode == 3
     assert "module 'a' (0): controller" in r.stderr and "strict" in r.stderr

@@ -3,14 +3,13 @@
 input a broken controller can send (oversized, truncated, unknown, malformed, out of turn, fuzz)."""
 
 import random
-import struct
 import threading
 import time
 
 import pytest
 
 import ussr
-from wire import BYE, LOG, ROTATE_TO, SLEEP, TICK, WireController, frame
+from wire import BYE, LOG, SEND, SLEEP, TICK, P, WireController, frame
 
 ONE = '<ussr version="1"><world gravity="0"/><robot><module name="m" cell="0 0 0" controller="idle"/></robot></ussr>'
 
@@ -100,9 +99,11 @@ BAD = {
     "unknown opcode": (frame(0x77), "unknown or misdirected opcode 0x77"),
     "wrong payload": (frame(SLEEP, b"\x00"), "SLEEP with 1 payload bytes"),
     "tick from controller": (frame(TICK, b"\x00" * 6), "opcode 0x10"),
-    "bad joint": (frame(ROTATE_TO, struct.pack("<Bfb", 3, 1.0, 0)), "joint 3 does not exist"),
-    "nan angle": (frame(ROTATE_TO, struct.pack("<Bfb", 0, float("nan"), 0)), "not finite"),
-    "short log": (frame(LOG, b"\x09ab"), "LOG says 9 bytes"),
+    "bad joint": (P.encode_rotate_to(3, 1.0, 0), "joint 3 does not exist"),
+    "nan angle": (P.encode_rotate_to(0, float("nan"), 0), "not finite"),
+    "short log": (frame(LOG, b"\x09ab"), "LOG with 3 payload bytes: the payload ends inside a field"),
+    "long sleep": (frame(SLEEP, b"\x00" * 6), "SLEEP with 6 payload bytes (expected 5)"),
+    "send of nothing": (frame(SEND, b"\x00\x00"), "SEND with 2 payload bytes: a length or count is out of its range"),
 }
 
 
@@ -132,7 +133,7 @@ def test_a_truncated_frame_then_close_is_reported(tmp_path):
     def client(w):
         w.welcome()
         w.tick()
-        w.raw(frame(SLEEP, struct.pack("<IB", 100, 0))[:4])
+        w.raw(P.encode_sleep(100, 0)[:4])
 
     sim, thread, errors = start(tmp_path, client)
     with sim:
@@ -143,13 +144,13 @@ def test_a_truncated_frame_then_close_is_reported(tmp_path):
 @pytest.mark.parametrize("apart", [False, True])
 def test_a_frame_outside_the_turn_is_rejected_at_the_next_tick(tmp_path, apart):
     text = b"out of turn"
-    stray = frame(LOG, bytes([len(text)]) + text)
+    stray = P.encode_log(text)
     sent = threading.Event()
 
     def client(w):
         w.welcome()
         w.tick()
-        sleep = frame(SLEEP, struct.pack("<IB", 500, 0))
+        sleep = P.encode_sleep(500, 0)
         if apart:
             w.raw(sleep)
             time.sleep(0.05)
@@ -252,7 +253,7 @@ def test_a_log_line_of_any_bytes_is_kept_as_printable_text(tmp_path):
         w.welcome()
         w.tick()
         for b in hostile:
-            w.raw(frame(LOG, bytes([len(b)]) + b))
+            w.raw(P.encode_log(b))
         w.sleep(0)
         w.tick()
         w.finish()

@@ -5,7 +5,6 @@ or blocked turns judged the same on a loaded machine."""
 
 import os
 import signal
-import struct
 import subprocess
 import sys
 import tempfile
@@ -18,7 +17,9 @@ import pytest
 import ussr
 from ussr import _core
 from ussr.controllers import bundled_controllers
-from wire import LOG, REFUSE, SLEEP, WireController, frame
+
+from conftest import faulty_program
+from wire import P, REFUSE, WireController
 
 HERE = Path(__file__).parent
 ONE = '<ussr version="1"><world gravity="0"/><robot><module name="m" cell="0 0 0" controller="{}"/></robot></ussr>'
@@ -142,7 +143,7 @@ def test_a_bad_token_argument_is_refused(tmp_path):
 # ---- processes ---------------------------------------------------------------------------------
 
 def test_a_hung_controllers_children_are_killed_with_it(tmp_path):
-    hang = bundled_controllers()["hang"]
+    hang = faulty_program("hang")
     ctrl = script(tmp_path, "ctrl.sh", f"sleep 300 &\necho $! > {tmp_path}/child.pid\nexec {hang} after_ms=100\n")
     desc = tmp_path / "robot.xml"
     desc.write_text(ONE.format(ctrl))
@@ -175,7 +176,7 @@ def test_a_controller_reads_nothing_from_the_simulators_stdin(tmp_path):
 
 
 def test_controllers_die_with_a_killed_simulator_and_its_folder_is_cleaned_up_later(tmp_path):
-    hang = bundled_controllers()["hang"]
+    hang = faulty_program("hang")
     ctrl = script(tmp_path, "ctrl.sh", f"echo $$ > {tmp_path}/ctrl.pid\nexec {hang}\n")
     desc = tmp_path / "robot.xml"
     desc.write_text(ONE.format(ctrl))
@@ -249,8 +250,8 @@ def test_a_log_flood_in_one_turn_is_cut_off(tmp_path):
         w.tick()
         try:
             for _ in range(2000):
-                w.raw(frame(LOG, bytes([5]) + b"flood"))
-            w.raw(frame(SLEEP, struct.pack("<IB", 0, 0)))
+                w.raw(P.encode_log(b"flood"))
+            w.raw(P.encode_sleep(0, 0))
         except OSError:
             pass  # cut off mid-flood
         w.close()

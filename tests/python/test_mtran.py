@@ -61,10 +61,8 @@ def test_mtran_module_from_python():
 
 
 def test_the_host_speaks_the_mtran_family_and_sensor_block(tmp_path):
-    import struct
-
     from test_host_faults import start
-    from wire import ROTATE_TO, TICK, frame
+    from wire import TICK
 
     xml = ('<ussr version="1"><world gravity="0"/><robot><module name="m" type="MTRAN" cell="0 0 0" '
            'controller="idle"/></robot></ussr>')
@@ -72,14 +70,13 @@ def test_the_host_speaks_the_mtran_family_and_sensor_block(tmp_path):
 
     def client(w):
         seen["welcome"] = w.welcome()
-        op, p = w.read_frame()
-        seen["first"] = (op, p[5], struct.unpack_from("<bbb", p, 6 + 20))  # opcode, block length, tilt
-        w.raw(frame(ROTATE_TO, struct.pack("<Bfb", 1, 0.5, 0)))
+        t = w.tick()
+        seen["first"] = (t["op"], len(t["block"]), t["tilt"])
+        w.rotate_to(0.5, joint=1)
         w.sleep(1500)
-        op, p = w.read_frame()
-        assert op == TICK
-        a0, a1, _, _, flags, _, _, _, tx, ty, tz = struct.unpack_from("<ffffBBBBbbb", p, 6)
-        seen["later"] = dict(a0=a0, a1=a1, flags=flags, tilt=(tx, ty, tz))
+        t = w.tick()
+        assert t["op"] == TICK
+        seen["later"] = dict(a0=t["angle"][0], a1=t["angle"][1], flags=t["flags"], tilt=t["tilt"])
         w.finish()
 
     sim, thread, errors = start(tmp_path, client, xml=xml)

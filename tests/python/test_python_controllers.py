@@ -248,9 +248,9 @@ def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int 
     """Run one controller against a scripted simulator: WELCOME (an ATRON, with args), then each tick of
     `ticks` (time, sensor block, packets) whatever the controller asked for, then BYE. Returns (HELLO,
     the frames the controller sent after each tick, its exit status, its stderr)."""
-    from wire import PACKET, TICK, WELCOME, frame
     import socket as so
-    import struct as st
+
+    from wire import P
     path = str(tmp_path / f"fake{len(list(tmp_path.iterdir()))}.sock")
     server = so.socket(so.AF_UNIX, so.SOCK_STREAM)
     server.bind(path)
@@ -290,12 +290,9 @@ def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int 
         if raw_after_hello:
             send(raw_after_hello)
         else:
-            name, a = b"m3", args.encode()
-            send(frame(WELCOME, st.pack("<HHHIIBBB", welcome_version, module, 5, seed, 0, *family) +
-                       bytes((len(name),)) + name + bytes((len(a),)) + a))
+            send(P.encode_welcome(module, 5, seed, 0, *family, b"m3", args.encode(), version=welcome_version))
             for t, block, packets in ticks:
-                send(frame(TICK, st.pack("<IBB", t, len(packets), len(block)) + block) +
-                             b"".join(frame(PACKET, bytes((ch, len(d))) + d) for ch, d in packets))
+                send(P.encode_tick(t, len(packets), block) + b"".join(P.encode_packet(ch, d) for ch, d in packets))
                 sent = []
                 while True:
                     f = read_frame()
@@ -308,7 +305,7 @@ def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int 
                 if not sent or sent[-1][0] == 0x30:
                     break
             else:
-                send(frame(0x30))  # BYE
+                send(P.encode_bye())
         rest = read_frame() if not raw_after_hello else None
         code = proc.wait(timeout=120)
         conn.close()
@@ -322,8 +319,8 @@ def fake_simulator(tmp_path: Path, command: list, args: str, ticks, module: int 
 
 
 def atron_block(angle: float, flags: int, connected: int, nearby: int, latch: int = 0) -> bytes:
-    import struct as st
-    return st.pack("<ffBBBBbbb", angle, 0.5, flags, connected, latch, nearby, 3, -4, 5)
+    from wire import atron_block
+    return atron_block(angle, flags, connected, nearby, latch)
 
 
 def scripted_ticks():
@@ -362,15 +359,14 @@ def test_python_and_c_put_the_same_bytes_on_the_wire(tmp_path, example, args):
 
 
 def test_python_and_c_put_the_same_bytes_on_the_wire_for_an_mtran(tmp_path):
-    import struct as st
     from ussr.controllers import compile_controller
+    from wire import mtran_block
     ticks = []
     for i in range(60):
         flags = (1 if 10 <= i < 30 else 0) | (2 if 15 <= i < 25 else 0)
-        block = st.pack("<ffffBBBBbbb", -1.5 + 0.051 * i, 0.7 - 0.023 * i, 0.1, -0.2, flags, 0b000011,
-                        0b100 if i < 12 else 0, 0b010011, -7, 8, 90)
-        if i >= 2:
-            block += bytes(range(40, 46))  # proximity, once SENSE asked for it
+        # proximity once SENSE asked for it
+        block = mtran_block((-1.5 + 0.051 * i, 0.7 - 0.023 * i), (0.1, -0.2), flags, 0b000011, 0b100 if i < 12 else 0,
+                            0b010011, (-7, 8, 90), bytes(range(40, 46)) if i >= 2 else b"")
         ticks.append((i * 10, block, []))
     c = fake_simulator(tmp_path, [str(compile_controller(CONTROLLERS / "mtran_probe.c"))], "", ticks,
                        family=(2, 6, 2))

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: MIT
 """A minimal controller written in Python against the wire protocol, for fault-injection tests.
 
-It speaks the frames of cpp/controllers/protocol/protocol.h directly, so a test can send exactly
-the malformed, truncated or oversized bytes a broken controller would.
+Its frames are encoded and decoded by the protocol's one codec (cpp/controllers/protocol, bound as
+``ussr._core.protocol``), and so are the opcodes; ``frame`` builds raw bytes around any payload, so a
+test can still send exactly the malformed, truncated or oversized bytes a broken controller would.
 """
 
 from __future__ import annotations
@@ -10,16 +11,38 @@ from __future__ import annotations
 import socket
 import struct
 
-HELLO, WELCOME, REFUSE, TICK, PACKET = 0x01, 0x02, 0x03, 0x10, 0x11
+from ussr._core import protocol as P
+
+HELLO, WELCOME, REFUSE, TICK, PACKET = P.OP_HELLO, P.OP_WELCOME, P.OP_REFUSE, P.OP_TICK, P.OP_PACKET
 SLEEP, ROTATE_TO, ROTATE_CONTINUOUS, STOP, CONNECT, DISCONNECT, SEND, LOG, SENSE, BYE = (
-    0x20, 0x21, 0x22, 0x23, 0x24, 0x25, 0x26, 0x27, 0x28, 0x30)
-VERSION = 2
-ANY_MODULE = 0xFFFF
-RADIO = 0xFF
+    P.OP_SLEEP, P.OP_ROTATE_TO, P.OP_ROTATE_CONTINUOUS, P.OP_STOP, P.OP_CONNECT, P.OP_DISCONNECT, P.OP_SEND,
+    P.OP_LOG, P.OP_SENSE, P.OP_BYE)
+VERSION = P.VERSION
+ANY_MODULE = P.ANY_MODULE
+RADIO = P.CHANNEL_RADIO
 
 
 def frame(op: int, payload: bytes = b"") -> bytes:
+    """Raw frame bytes around any payload, well-formed or not (the codec makes the well-formed ones)."""
     return struct.pack("<HB", len(payload) + 1, op) + payload
+
+
+def decoded(result: tuple) -> dict:
+    """The fields of a decoder's (status, fields), which must have decoded."""
+    status, fields = result
+    assert status == P.OK, P.status_text(status)
+    return fields
+
+
+def atron_block(angle: float, flags: int, connected: int, nearby: int, latch: int = 0, speed: float = 0.5,
+                tilt=(3, -4, 5), proximity: bytes = b"") -> bytes:
+    """An ATRON sensor block of a TICK."""
+    return P.encode_atron_sensors(angle, speed, flags, connected, latch, nearby, list(tilt), proximity)
+
+
+def mtran_block(angle, speed, flags: int, connected: int, latch: int, nearby: int, tilt, proximity: bytes = b"") -> bytes:
+    """An M-TRAN sensor block of a TICK (angle and speed: one value per joint)."""
+    return P.encode_mtran_sensors(list(angle), list(speed), flags, connected, latch, nearby, list(tilt), proximity)
 
 
 class WireController:
@@ -38,7 +61,8 @@ class WireController:
             except OSError:
                 self.sock.close()
                 raise
-        self.raw(frame(HELLO, struct.pack("<HHB", version, module, len(token)) + token))
+        self.family, self.connectors = P.FAMILY_ATRON, 8  # until WELCOME says
+        self.raw(P.encode_hello(module, token, version))
 
     def raw(self, data: bytes) -> None:
         self.sock.sendall(data)
@@ -66,45 +90,51 @@ class WireController:
     def welcome(self) -> dict:
         op, p = self.read_frame()
         if op == REFUSE:
-            return {"refused": p[1:1 + p[0]].decode()}
+            return {"refused": decoded(P.decode_refuse(p))["text"].decode()}
         assert op == WELCOME, op
-        version, module, count, seed, time_ms, family, connectors, joints = struct.unpack_from("<HHHIIBBB", p)
-        off = struct.calcsize("<HHHIIBBB")
-        name = p[off + 1:off + 1 + p[off]].decode()
-        off += 1 + p[off]
-        args = p[off + 1:off + 1 + p[off]].decode()
-        return dict(version=version, module=module, count=count, seed=seed, time_ms=time_ms, family=family,
-                    connectors=connectors, joints=joints, name=name, args=args)
+        w = decoded(P.decode_welcome(p))
+        self.family, self.connectors = w["family"], w["connectors"]
+        return dict(version=w["version"], module=w["module"], count=w["module_count"], seed=w["seed"],
+                    time_ms=w["time"], family=w["family"], connectors=w["connectors"], joints=w["joints"],
+                    name=w["name"].decode(), args=w["args"].decode())
 
     def tick(self) -> dict:
-        """Read a TICK and its packets."""
+        """Read a TICK and its packets; the sensor block decoded for the WELCOME's family (an M-TRAN's
+        angle and speed are pairs, one value per joint)."""
         op, p = self.read_frame()
         if op != TICK:
             return {"op": op}
-        time_ms, npackets, nsensor = struct.unpack_from("<IBB", p)
-        sensors = p[6:6 + nsensor]
-        angle, speed, flags, connected, moving, nearby, tx, ty, tz = struct.unpack_from("<ffBBBBbbb", sensors)
+        t = decoded(P.decode_tick(p))
+        if self.family == P.FAMILY_MTRAN:
+            s = decoded(P.decode_mtran_sensors(t["sensors"], self.connectors))
+            rotating = s["flags"] & (P.MTRAN_ROTATING_0 | P.MTRAN_ROTATING_1)
+        else:
+            s = decoded(P.decode_atron_sensors(t["sensors"], self.connectors))
+            rotating = s["flags"] & P.ATRON_ROTATING
         packets = []
-        for _ in range(npackets):
+        for _ in range(t["packets"]):
             op2, q = self.read_frame()
             assert op2 == PACKET
-            packets.append((q[0], q[2:2 + q[1]]))
-        return dict(op=TICK, time_ms=time_ms, angle=angle, speed=speed, rotating=bool(flags & 1),
-                    connected=connected, nearby=nearby, moving=moving, tilt=(tx, ty, tz), packets=packets,
-                    proximity=sensors[15:])
+            k = decoded(P.decode_packet(q))
+            packets.append((k["channel"], k["data"]))
+        return dict(op=TICK, time_ms=t["time"], angle=s["angle"], speed=s["speed"], flags=s["flags"],
+                    rotating=bool(rotating), connected=s["connected"], nearby=s["nearby"], moving=s["latch"],
+                    tilt=s["tilt"], packets=packets, proximity=s["proximity"], block=t["sensors"])
 
     def sleep(self, wake_ms: int, flags: int = 0) -> None:
-        self.raw(frame(SLEEP, struct.pack("<IB", wake_ms, flags)))
+        self.raw(P.encode_sleep(wake_ms, flags))
+
+    def rotate_to(self, angle: float, joint: int = 0, direction: int = 0) -> None:
+        self.raw(P.encode_rotate_to(joint, angle, direction))
 
     def rotate_continuous(self, speed: float, joint: int = 0) -> None:
-        self.raw(frame(ROTATE_CONTINUOUS, struct.pack("<Bf", joint, speed)))
+        self.raw(P.encode_rotate_continuous(joint, speed))
 
     def send(self, channel: int, data: bytes) -> None:
-        self.raw(frame(SEND, struct.pack("<BB", channel, len(data)) + data))
+        self.raw(P.encode_send(channel, data))
 
     def log(self, text: str) -> None:
-        t = text.encode()
-        self.raw(frame(LOG, bytes([len(t)]) + t))
+        self.raw(P.encode_log(text.encode()))
 
     def finish(self) -> int:
         """Sleep for good and wait for the simulator's BYE (or the end of the stream); returns its opcode."""

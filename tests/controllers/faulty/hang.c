@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
-/* hang (a fault-handling test): after after_ms [ms] (default 0), spins forever in the middle of
- * its turn, never sending SLEEP. */
+/* hang (a fault-handling test, built for the tests only): after after_ms [ms] (default 0), spins
+ * forever in the middle of its turn, never sending SLEEP. */
 #include "ussr/ussr.h"
 
 int main(void) {

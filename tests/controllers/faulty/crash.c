@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
-/* crash (a fault-handling test): after after_ms [ms] (default 0), dies of SIGSEGV. */
+/* crash (a fault-handling test, built for the tests only): after after_ms [ms] (default 0), dies
+ * of SIGSEGV. */
 #include <signal.h>
 #include <stdlib.h>
 
