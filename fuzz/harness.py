@@ -3,8 +3,9 @@
 
     python -m fuzz.harness NAME [libFuzzer options] [CORPUS_DIR ...]
 
-NAME is one of TARGETS. Each input goes through the public API that reads that kind of file; the
-only exceptions allowed are ussr's documented error classes (ussr.errors.Error and its
+NAME is one of TARGETS. Each input goes through the public API that reads that kind of file (or,
+for ``wire``, the protocol codec's decoders, which answer with a status); the only exceptions allowed
+are ussr's documented error classes (ussr.errors.Error and its
 subclasses, e.g. DescriptionError, RecordingError). Anything else, a crash (segfault, abort), an
 input that takes longer than -timeout, or memory over -rss_limit_mb is a finding: libFuzzer stops
 and writes the input as crash-*/timeout-*/oom-* into -artifact_prefix.
@@ -15,6 +16,7 @@ from __future__ import annotations
 import os
 import re
 import shutil
+import struct
 import sys
 import tempfile
 import zlib
@@ -110,7 +112,95 @@ def recording(data: bytes) -> None:
         pass
 
 
-TARGETS = {"description": description, "legacy": description, "parameters": parameters, "recording": recording}
+# the wire codec (cpp/controllers/protocol, bound as _core.protocol): each decoded message encoded back
+P = _core.protocol
+ENCODE = {
+    P.OP_HELLO: lambda f: P.encode_hello(f["module"], f["token"], f["version"]),
+    P.OP_WELCOME: lambda f: P.encode_welcome(f["module"], f["module_count"], f["seed"], f["time"], f["family"],
+                                             f["connectors"], f["joints"], f["name"], f["args"], f["version"]),
+    P.OP_REFUSE: lambda f: P.encode_refuse(f["text"]),
+    P.OP_TICK: lambda f: P.encode_tick(f["time"], f["packets"], f["sensors"]),
+    P.OP_PACKET: lambda f: P.encode_packet(f["channel"], f["data"]),
+    P.OP_SLEEP: lambda f: P.encode_sleep(f["wake"], f["flags"]),
+    P.OP_ROTATE_TO: lambda f: P.encode_rotate_to(f["joint"], f["angle"], f["dir"]),
+    P.OP_ROTATE_CONTINUOUS: lambda f: P.encode_rotate_continuous(f["joint"], f["speed"]),
+    **{op: (lambda f, op=op: P.encode_u8(op, f["value"])) for op in (P.OP_STOP, P.OP_CONNECT, P.OP_DISCONNECT,
+                                                                      P.OP_SENSE)},
+    P.OP_SEND: lambda f: P.encode_send(f["channel"], f["data"]),
+    P.OP_LOG: lambda f: P.encode_log(f["text"]),
+    P.OP_BYE: lambda f: P.encode_bye(),
+}
+SENSORS = {  # family: (decode, encode from the decoded fields)
+    P.FAMILY_ATRON: (P.decode_atron_sensors, lambda s: P.encode_atron_sensors(
+        s["angle"], s["speed"], s["flags"], s["connected"], s["latch"], s["nearby"], list(s["tilt"]), s["proximity"])),
+    P.FAMILY_MTRAN: (P.decode_mtran_sensors, lambda s: P.encode_mtran_sensors(
+        list(s["angle"]), list(s["speed"]), s["flags"], s["connected"], s["latch"], s["nearby"], list(s["tilt"]),
+        s["proximity"])),
+}
+
+
+def _same(a, b) -> bool:
+    """Decoded fields equal, a NaN equal to a NaN (a float's NaN payload may change on its way through
+    Python's double, which is why the bytes alone are not compared)."""
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (a != a and b != b)
+    if isinstance(a, (tuple, list)):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    return a == b
+
+
+def _round_trip(what: str, data: bytes, fields: dict, again: bytes, decode) -> None:
+    """A message that decoded encodes back to its bytes (or, with a NaN, to bytes that decode the same)."""
+    if again != data and not _same(decode(again), fields):
+        raise AssertionError(f"{what} {data.hex()} decodes to {fields} but encodes back to {again.hex()}")
+
+
+def wire(data: bytes) -> None:
+    """The wire codec's decoders: after a first byte that gives a connector count, the input is a
+    stream of frames, each found with frame_peek and decoded with decode_message, as the simulator
+    and the SDK read them, then once more one frame's opcode and payload (and one sensor block);
+    every sensor block is decoded for each family (the same input as fuzz/wire_fuzzer.c). The only outcomes
+    allowed are a status or a message that encodes back to the same bytes (one codec, both ways);
+    an exception or a message that does not survive the round trip is a finding."""
+    if not data:
+        return
+    connectors, pos = data[0] % 10, 1
+    while pos < len(data):
+        status, length = P.frame_peek(data[pos:pos + 65535])
+        if status != P.OK:
+            outcome(f"peek {status}")
+            break
+        _frame(data[pos + 2:pos + 2 + length], connectors)
+        pos += 2 + length
+    # the rest once more as one frame's opcode and payload: a mutation need not keep a length consistent
+    if len(data) - 1 <= P.MAX_FRAME:
+        _frame(data[1:], connectors)
+    _sensors(data[1:256], connectors)
+
+
+def _frame(body: bytes, connectors: int) -> None:
+    status, op, fields = P.decode_message(body)
+    outcome(f"{op} {status} {len(body)}")  # the C decoders have no counters here: their outcomes guide
+    if status != P.OK:
+        return
+    frame = struct.pack("<H", len(body)) + body
+    _round_trip(f"frame {op:#x}", frame, fields, ENCODE[op](fields), lambda b: P.decode_message(b[2:])[2])
+    if op == P.OP_TICK:
+        _sensors(fields["sensors"], connectors)
+
+
+def _sensors(block: bytes, connectors: int) -> None:
+    for family, (decode, encode) in SENSORS.items():
+        status, s = decode(block, connectors)
+        outcome(f"sensors {family} {connectors} {status}")
+        if status == P.OK:
+            _round_trip(f"sensor block of family {family}", block, s, encode(s), lambda b, d=decode: d(b, connectors)[1])
+
+
+TARGETS = {"description": description, "legacy": description, "parameters": parameters, "recording": recording,
+           "wire": wire}
 
 
 def main() -> None:

@@ -27,7 +27,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-HARNESSES = ("description", "legacy", "parameters", "recording")
+HARNESSES = ("description", "legacy", "parameters", "recording", "wire")
 
 
 def _seeds(name: str, folder: Path) -> None:
@@ -39,6 +39,8 @@ def _seeds(name: str, folder: Path) -> None:
         files = sorted((ROOT / "tests" / "data").glob("legacy_*.xml"))
     elif name == "parameters":
         files = sorted((ROOT / "calibration" / "parameters").glob("*.toml"))
+    elif name == "wire":
+        return _wire_seeds(folder)
     else:
         return _recording_seeds(folder)
     for f in files:
@@ -65,8 +67,37 @@ def _recording_seeds(folder: Path) -> None:
                 (folder / f"{robot}-members").write_bytes(b"\x00" + SEPARATOR.join(z.read(m) for m in MEMBERS))
 
 
+def _wire_seeds(folder: Path) -> None:
+    """Both sides of a session, encoded by the codec: a connector count, then frames."""
+    from ussr._core import protocol as P
+
+    atron = P.encode_atron_sensors(-1.5, 0.25, P.ATRON_ROTATING, 0b10000001, 0b10, 0b10000101, [3, -4, 90])
+    near = P.encode_atron_sensors(3.14, 0.0, 0, 0, 0, 0xff, [0, 0, 0], bytes(range(0, 255, 32)))
+    mtran = P.encode_mtran_sensors([0.5, -1.5], [0.1, -0.2], P.MTRAN_ROTATING_1, 0b1000, 0b10, 0b1, [3, -4, 85],
+                                   bytes(range(40, 46)))
+    seeds = {
+        "simulator-atron": bytes([8]) + P.encode_welcome(3, 8, 99, 0, P.FAMILY_ATRON, 8, 1, b"leg_fl", b"mode=table")
+        + P.encode_tick(0, 2, atron) + P.encode_packet(7, b"N\x01") + P.encode_packet(P.CHANNEL_RADIO, b"reward")
+        + P.encode_tick(10, 0, near) + P.encode_bye(),
+        "simulator-mtran": bytes([6]) + P.encode_welcome(0, 1, 7, 250, P.FAMILY_MTRAN, 6, 2, b"m0", b"")
+        + P.encode_tick(250, 0, mtran) + P.encode_refuse(b"no module is waiting"),
+        "controller": bytes([8]) + P.encode_hello(P.ANY_MODULE, b"0123456789abcdef") + P.encode_sleep(100, 3)
+        + P.encode_rotate_to(0, 1.5707964, -1) + P.encode_rotate_continuous(1, -0.5) + P.encode_u8(P.OP_STOP, 0)
+        + P.encode_u8(P.OP_CONNECT, 2) + P.encode_u8(P.OP_DISCONNECT, 4) + P.encode_u8(P.OP_SENSE, 1)
+        + P.encode_send(P.CHANNEL_RADIO, b"hop=3") + P.encode_log(b"learner: q=0.5") + P.encode_bye(),
+    }
+    for name, data in seeds.items():
+        (folder / name).write_bytes(data)
+
+
 def _dictionary(name: str, path: Path) -> None:
     """The string literals of the reader's source (element, attribute, key and field names)."""
+    if name == "wire":
+        # each opcode, with the length field of its smallest frame
+        from ussr._core import protocol as P
+
+        path.write_text("".join(f'"\\x{e["payload"] + 1:02x}\\x00\\x{e["op"]:02x}"\n' for e in P.OPCODES))
+        return
     if name == "recording":
         sources = [ROOT / "python" / "ussr" / "recording.py"]
         extra = ['"{"', '"}"', '"["', '"]"', '":"', '"\\x93NUMPY"', '"descr"', '"shape"', '"fortran_order"',
@@ -101,7 +132,10 @@ def run_one(name: str, out: Path, seconds: float | None, runs: int | None, timeo
     before = {q.name for q in work.iterdir()}
     limit = [f"-max_total_time={int(seconds)}"] if seconds else []
     limit += [f"-runs={runs}"] if runs else []
-    cmd = [sys.executable, "-m", "fuzz.harness", name, *limit, f"-timeout={int(timeout)}",
+    # the wire codec's native harness is C itself (fuzz/wire_fuzzer.c), beside the instrumented package
+    program = ([str((native.parent / "wire_fuzzer").resolve())] if native and name == "wire" else
+               [sys.executable, "-m", "fuzz.harness", name])
+    cmd = [*program, *limit, f"-timeout={int(timeout)}",
            f"-rss_limit_mb={rss_mb}", "-print_final_stats=1", f"-dict={work / 'tokens.dict'}",
            f"-artifact_prefix={work}/", str(corpus), str(seeds)]
     t0 = time.monotonic()
@@ -109,7 +143,8 @@ def run_one(name: str, out: Path, seconds: float | None, runs: int | None, timeo
     log = work / "last.log"  # libFuzzer's progress, as it runs
     with tempfile.TemporaryDirectory(prefix="ussr-fuzz-", dir="/dev/shm" if Path("/dev/shm").is_dir() else None) as tmp, \
             open(log, "w") as f:
-        env = {**os.environ, "USSR_FUZZ_WORK": tmp, **(_native_env(native) if native else {})}
+        # (the C harness links its own libFuzzer and sanitizers: nothing to preload)
+        env = {**os.environ, "USSR_FUZZ_WORK": tmp, **(_native_env(native) if native and name != "wire" else {})}
         p = subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT, env=env)
     wall = time.monotonic() - t0
     output = log.read_text(errors="replace")

@@ -5,8 +5,11 @@ from __future__ import annotations
 import collections.abc
 import numpy
 import numpy.typing
+import types
 import typing
-__all__: list[str] = ['ATRON_UNIT', 'CollisionShape', 'Comm', 'CommConfig', 'CommCounters', 'Connection', 'ConnectionDef', 'ConnectorGeometry', 'ConnectorState', 'ControllerError', 'DIRECT_ALWAYS', 'ControllerHost', 'DescriptionError', 'Direction', 'Error', 'HostConfig', 'HostEvent', 'HostEventKind', 'HostTimings', 'JointMode', 'MTRAN_CELL', 'Material', 'Model', 'ModuleDef', 'ModuleKind', 'Packet', 'Parameters', 'PartShape', 'PhysicsError', 'Pose', 'RADIO_CHANNEL', 'RigidMode', 'SourceRef', 'StepTimings', 'World', 'WorldConfig', 'WorldStats', 'apply_world_preset', 'atron_cell_orientation', 'atron_cell_position', 'atron_orientation', 'atron_orientation_names', 'build_id', 'default_parameters', 'embedded_parameter_files', 'known_module_types', 'load_description', 'load_parameters', 'material_by_name', 'material_names', 'mtran_cell_position', 'mtran_orientation', 'mtran_orientation_names', 'parse_description', 'parse_parameters', 'validate']
+__all__: list[str] = ['ATRON_UNIT', 'CollisionShape', 'Comm', 'CommConfig', 'CommCounters', 'Connection', 'ConnectionDef', 'ConnectorGeometry', 'ConnectorState', 'ControllerError', 'DIRECT_ALWAYS', 'ControllerHost', 'DescriptionError', 'Direction', 'Error', 'HostConfig', 'HostEvent', 'HostEventKind', 'HostTimings', 'JointMode', 'MTRAN_CELL', 'Material', 'Model', 'ModuleDef', 'ModuleKind', 'Packet', 'Parameters', 'PartShape', 'PhysicsError', 'Pose', 'RADIO_CHANNEL', 'RigidMode', 'SourceRef', 'StepTimings', 'World', 'WorldConfig', 'WorldStats', 'apply_world_preset', 'atron_cell_orientation', 'atron_cell_position', 'atron_orientation', 'atron_orientation_names', 'build_id', 'default_parameters', 'embedded_parameter_files', 'known_module_types', 'load_description', 'load_parameters', 'material_by_name', 'material_names', 'mtran_cell_position', 'mtran_orientation', 'mtran_orientation_names', 'parse_description', 'parse_parameters', 'protocol', 'validate']
+# the wire codec (cpp/bindings/protocol.cpp), a submodule: a single-file stub cannot hold its own stub
+protocol: types.ModuleType
 class Error(Exception):
     pass
 class DescriptionError(Error):
