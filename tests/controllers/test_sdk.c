@@ -231,7 +231,26 @@ static void child_init_then_sleep(void) {
   exit(41);
 }
 
-enum { BAD_SENSOR_LENGTH, BAD_FRAME_LENGTH, BAD_OPCODE, BAD_TICK_LENGTH, BAD_PACKET, BYE_PAYLOAD, HANG_UP };
+enum {
+  BAD_SENSOR_LENGTH, BAD_FRAME_LENGTH, BAD_OPCODE, BAD_TICK_LENGTH, BAD_PACKET, BYE_PAYLOAD, HANG_UP,
+  WELCOME_CONNECTORS, WELCOME_NAME, WELCOME_TRUNCATED
+};
+
+/* a WELCOME the codec would not write: encoded right, then spoiled byte by byte */
+static void bad_welcome(FakeSim* s, int how) {
+  uint8_t w[USSR_MAX_FRAME + 2];
+  UssrCursor c = ussr_cursor(w, sizeof w);
+  UssrWelcome m;
+  memset(&m, 0, sizeof m);
+  m.version = USSR_PROTOCOL_VERSION, m.module_count = 1, m.family = USSR_FAMILY_ATRON, m.connectors = 8;
+  m.joints = 1, m.name_size = 31, m.name = (const uint8_t*)"nnnnnnnnnnnnnnnnnnnnnnnnnnnnnnn", m.args = w;
+  CHECK(ussr_encode_welcome(&c, &m) == USSR_OK);
+  /* [u16 length][opcode] then version 2, module 2, count 2, seed 4, time 4, family, connectors, joints, name */
+  if (how == WELCOME_CONNECTORS) w[18] = 9; /* an ATRON has 8 */
+  if (how == WELCOME_NAME) w[20] = 32;      /* above USSR_MAX_NAME, bytes or not */
+  if (how == WELCOME_TRUNCATED) --c.pos, --w[0];
+  fake_send_raw(s, w, c.pos);
+}
 
 /* run one session that the simulator spoils at the first sleep; returns the exit code */
 static int spoiled(int how) {
@@ -246,6 +265,12 @@ static int spoiled(int how) {
     return -2;
   }
   fake_expect_hello(&s, 0);
+  if (how >= WELCOME_CONNECTORS) {
+    bad_welcome(&s, how);
+    code = fake_wait(&s, 3000);
+    fake_close(&s);
+    return code;
+  }
   fake_welcome(&s, USSR_PROTOCOL_VERSION, 0, 1, 1, 0, USSR_FAMILY_ATRON, 8, "m0", "");
   if (how == BAD_SENSOR_LENGTH) {
     /* TICK with a 5-byte sensor block */
@@ -296,6 +321,9 @@ static void test_faults(void) {
   CHECK(spoiled(BAD_PACKET) == 3);
   CHECK(spoiled(BYE_PAYLOAD) == 3);
   CHECK(spoiled(HANG_UP) == 0);
+  CHECK(spoiled(WELCOME_CONNECTORS) == 3);
+  CHECK(spoiled(WELCOME_NAME) == 3);
+  CHECK(spoiled(WELCOME_TRUNCATED) == 3);
 }
 
 /* REFUSE: init says so; waiting without a session then exits with 2 */

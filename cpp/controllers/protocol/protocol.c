@@ -223,48 +223,38 @@ static void fail(UssrCursor* c, int8_t status) {
   if (c->status == USSR_OK) c->status = status;
 }
 
-/* append the fields of list f from the struct at m */
-static void put_fields(UssrCursor* c, const uint8_t* f, const void* m) {
-  const uint8_t* b = (const uint8_t*)m;
-  uint8_t kind;
-  while ((kind = ROM(f)) != END) {
-    const uint8_t* at = b + ROM(f + 1);
-    if (kind == STRING) {
-      const uint8_t size = *at, min = ROM(f + 3), max = ROM(f + 4);
-      const uint8_t* data;
-      memcpy(&data, b + ROM(f + 2), sizeof data);
-      if (size < min || size > max) fail(c, USSR_E_LIMIT);
-      ussr_put_u8(c, size);
-      if (size) ussr_put_bytes(c, data, size);
-      f += 5;
-    } else {
-      ussr_put_bytes(c, at, kind == VERSION ? 2 : kind); /* its bytes are its wire bytes */
-      f += 2;
-    }
-  }
-}
-
-/* read the fields of list f into the struct at m, stopping at the first error (the fields read
- * before it keep their values); returns the cursor's status or USSR_E_OTHER_VERSION */
-static int8_t get_fields(UssrCursor* c, const uint8_t* f, void* m) {
+/* walk field list f over the struct at m: append its fields to c (out = 1; m is only read), or read
+ * them from c (out = 0), stopping at the first error (the fields read before it keep their values);
+ * returns the cursor's status, or USSR_E_OTHER_VERSION after a version that is not ours. One walker
+ * for both ways keeps the codec small on AVR. */
+static int8_t walk(UssrCursor* c, const uint8_t* f, void* m, uint8_t out) {
   uint8_t* b = (uint8_t*)m;
   uint8_t kind;
   while ((kind = ROM(f)) != END && c->status == USSR_OK) {
     uint8_t* at = b + ROM(f + 1);
     if (kind == STRING) {
       const uint8_t min = ROM(f + 3), max = ROM(f + 4);
+      uint8_t* ptr = b + ROM(f + 2);
       const uint8_t* data;
-      *at = ussr_get_u8(c);
-      data = c->data + c->pos;
-      memcpy(b + ROM(f + 2), &data, sizeof data);
+      if (out) {
+        memcpy(&data, ptr, sizeof data);
+        ussr_put_u8(c, *at);
+      } else {
+        *at = ussr_get_u8(c);
+        data = c->data + c->pos;
+        memcpy(ptr, &data, sizeof data);
+      }
+      /* the size in its range, then its bytes: copied out, or skipped (they stay in the payload) */
       if (c->status != USSR_OK) break;
       if (*at < min || *at > max) fail(c, USSR_E_LIMIT);
+      else if (out) ussr_put_bytes(c, data, *at);
       else if (room(c, *at, USSR_E_SHORT)) c->pos = (uint16_t)(c->pos + *at);
       f += 5;
     } else {
-      /* a member's bytes are its wire bytes (see LITTLE_ENDIAN above) */
+      /* a member's bytes are its wire bytes (see the byte order check above) */
       const uint8_t w = kind == VERSION ? 2 : kind;
-      ussr_get_bytes(c, at, w);
+      if (out) ussr_put_bytes(c, at, w);
+      else ussr_get_bytes(c, at, w);
       /* another version may lay out the rest differently: stop after its version */
       if (kind == VERSION && c->status == USSR_OK && (at[0] | at[1] << 8) != USSR_PROTOCOL_VERSION)
         return USSR_E_OTHER_VERSION;
@@ -273,6 +263,12 @@ static int8_t get_fields(UssrCursor* c, const uint8_t* f, void* m) {
   }
   return c->status;
 }
+
+/* append the fields of list f from the struct at m */
+static void put_fields(UssrCursor* c, const uint8_t* f, const void* m) { walk(c, f, (void*)m, 1); }
+
+/* read the fields of list f into the struct at m */
+static int8_t get_fields(UssrCursor* c, const uint8_t* f, void* m) { return walk(c, f, m, 0); }
 
 /* a whole frame: opcode, then the fields */
 static int8_t encode(UssrCursor* c, uint8_t op, const uint8_t* f, const void* m) {
