@@ -86,15 +86,14 @@ int8_t atron_stop(void) {
   return s != USSR_OK ? s : ussr_joint_stop(0);
 }
 
-int8_t atron_connect(uint8_t c) {
+/* CONNECT or DISCONNECT of a male connector */
+static int8_t latch(UssrOpcode op, uint8_t c) {
   int8_t s = ready();
-  return s != USSR_OK ? s : ussr_latch(USSR_OP_CONNECT, c, atron_is_male(c));
+  return s != USSR_OK ? s : ussr_latch(op, c, atron_is_male(c));
 }
 
-int8_t atron_disconnect(uint8_t c) {
-  int8_t s = ready();
-  return s != USSR_OK ? s : ussr_latch(USSR_OP_DISCONNECT, c, atron_is_male(c));
-}
+int8_t atron_connect(uint8_t c) { return latch(USSR_OP_CONNECT, c); }
+int8_t atron_disconnect(uint8_t c) { return latch(USSR_OP_DISCONNECT, c); }
 
 /* ---- state -------------------------------------------------------------------------------- */
 

@@ -63,15 +63,14 @@ int8_t mtran_stop(uint8_t j) {
   return j < MTRAN_JOINTS ? ussr_joint_stop(j) : USSR_E_ARG;
 }
 
-int8_t mtran_connect(uint8_t c) {
+/* CONNECT or DISCONNECT of a male connector */
+static int8_t latch(UssrOpcode op, uint8_t c) {
   int8_t s = ready();
-  return s != USSR_OK ? s : ussr_latch(USSR_OP_CONNECT, c, mtran_is_male(c));
+  return s != USSR_OK ? s : ussr_latch(op, c, mtran_is_male(c));
 }
 
-int8_t mtran_disconnect(uint8_t c) {
-  int8_t s = ready();
-  return s != USSR_OK ? s : ussr_latch(USSR_OP_DISCONNECT, c, mtran_is_male(c));
-}
+int8_t mtran_connect(uint8_t c) { return latch(USSR_OP_CONNECT, c); }
+int8_t mtran_disconnect(uint8_t c) { return latch(USSR_OP_DISCONNECT, c); }
 
 /* ---- state -------------------------------------------------------------------------------- */
 
