@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""The connector part of every family's sensor block (contacts.c): masks, tilt and proximity."""
+"""The connector part of every family's sensor block (sensors.c in the C SDK): masks, tilt and proximity."""
 
 from __future__ import annotations
 

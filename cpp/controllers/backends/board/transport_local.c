@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* The SDK transport of a module that runs on its own: this file plays the simulator's part of
- * protocol v1 on the MCU. Frames the SDK writes are executed as they complete (commands go to
+ * the protocol on the MCU, through the protocol's codec. Frames the SDK writes are executed as they complete (commands go to
  * the drivers, LOG to the console); what the SDK reads is made here: WELCOME from the board's
  * identity, and after each SLEEP a TICK from the ms clock and the sensor drivers, followed by
  * the packets the drivers received. The controller source does not change. */
@@ -45,61 +45,66 @@ uint16_t ussr_transport_open(void) {
 
 /* ---- what the SDK reads ------------------------------------------------------------------- */
 
-static UssrCursor begin(UssrOpcode op, uint16_t* start) {
-  UssrCursor c = ussr_cursor(in, (uint16_t)sizeof in);
-  *start = ussr_frame_begin(&c, op);
-  return c;
-}
-
-static void finish(UssrCursor* c, uint16_t start) {
-  if (ussr_frame_end(c, start) != USSR_OK) misuse();
+/* a frame for the SDK to read, from the codec's encoder status */
+static void finish(const UssrCursor* c, int8_t status) {
+  if (status != USSR_OK) misuse();
   in_pos = 0, in_len = c->pos;
 }
 
-static void put_string(UssrCursor* c, const char* s, uint8_t max) {
+/* a string of the board's identity, at most max bytes of it */
+static uint8_t length(const char* s, uint8_t max) {
   uint8_t n = 0;
   while (s && s[n] && n < max) ++n;
-  ussr_put_u8(c, n);
-  ussr_put_bytes(c, (const uint8_t*)s, n);
+  return n;
 }
 
 static void make_welcome(void) {
-  uint16_t start;
-  UssrCursor c = begin(USSR_OP_WELCOME, &start);
-  ussr_put_u16(&c, USSR_PROTOCOL_VERSION);
-  ussr_put_u16(&c, id.module_id);
-  ussr_put_u16(&c, id.module_count);
-  ussr_put_u32(&c, id.seed);
-  ussr_put_u32(&c, board_millis());
-  ussr_put_u8(&c, id.family);
-  ussr_put_u8(&c, id.connectors);
-  ussr_put_u8(&c, id.joints);
-  put_string(&c, id.name, USSR_MAX_NAME);
-  put_string(&c, id.args, USSR_MAX_ARGS);
-  finish(&c, start);
+  UssrCursor c = ussr_cursor(in, (uint16_t)sizeof in);
+  UssrWelcome w;
+  w.version = USSR_PROTOCOL_VERSION, w.module = id.module_id, w.module_count = id.module_count;
+  w.seed = id.seed, w.time = board_millis(), w.family = id.family, w.connectors = id.connectors;
+  w.joints = id.joints;
+  w.name_size = length(id.name, USSR_MAX_NAME), w.name = (const uint8_t*)id.name;
+  w.args_size = length(id.args, USSR_MAX_ARGS), w.args = (const uint8_t*)id.args;
+  finish(&c, ussr_encode_welcome(&c, &w));
 }
 
-/* the family's sensor block (protocol.h), without its length byte */
-static uint8_t put_sensors(UssrCursor* c, const BoardSensors* s) {
-  uint16_t from = c->pos;
-  uint8_t k, joints = id.family == USSR_FAMILY_MTRAN ? 2 : 1;
-  for (k = 0; k < joints; ++k) ussr_put_f32(c, s->angle[k]);
-  for (k = 0; k < joints; ++k) ussr_put_f32(c, s->speed[k]);
-  ussr_put_u8(c, s->rotating);
-  ussr_put_u8(c, s->connected);
-  ussr_put_u8(c, s->latch_moving);
-  ussr_put_u8(c, s->nearby);
-  for (k = 0; k < 3; ++k) ussr_put_i8(c, s->tilt[k]);
-  if (sense & USSR_SENSE_PROXIMITY)
-    for (k = 0; k < id.connectors && k < 8; ++k) ussr_put_u8(c, s->proximity[k]);
-  return (uint8_t)(c->pos - from);
+/* the connector part of the sensors, proximity once the SDK asked for it */
+static void connectors(UssrConnectorSensors* k, const BoardSensors* s) {
+  uint8_t i;
+  k->connected = s->connected, k->latch = s->latch_moving, k->nearby = s->nearby;
+  for (i = 0; i < 3; ++i) k->tilt[i] = s->tilt[i];
+  k->proximity_count = (sense & USSR_SENSE_PROXIMITY) ? id.connectors : 0;
+  for (i = 0; i < USSR_MAX_CONNECTORS; ++i) k->proximity[i] = s->proximity[i];
+}
+
+/* the family's sensor block into block; returns its length */
+static uint8_t put_sensors(uint8_t* block, const BoardSensors* s) {
+  UssrCursor c = ussr_cursor(block, USSR_MAX_SENSOR_BYTES);
+  int8_t st;
+  if (id.family == USSR_FAMILY_MTRAN) {
+    UssrMtranSensors m;
+    uint8_t j;
+    for (j = 0; j < USSR_MTRAN_JOINTS; ++j) m.angle[j] = s->angle[j], m.speed[j] = s->speed[j];
+    m.flags = s->rotating;
+    connectors(&m.connectors, s);
+    st = ussr_encode_mtran_sensors(&c, &m);
+  } else {
+    UssrAtronSensors a;
+    a.angle = s->angle[0], a.speed = s->speed[0], a.flags = s->rotating;
+    connectors(&a.connectors, s);
+    st = ussr_encode_atron_sensors(&c, &a);
+  }
+  if (st != USSR_OK) misuse();
+  return (uint8_t)c.pos;
 }
 
 /* after SLEEP: idle until the wake time, a packet or idleness (as the SLEEP flags say) */
 static void make_tick(void) {
   BoardSensors s;
-  uint16_t start, length_at;
-  UssrCursor c;
+  uint8_t block[USSR_MAX_SENSOR_BYTES];
+  UssrCursor c = ussr_cursor(in, (uint16_t)sizeof in);
+  UssrTick t;
   for (;;) {
     board_sensors(&s);
     if (board_millis() >= wake) break; /* as the simulator compares: USSR_FOREVER never comes */
@@ -107,24 +112,18 @@ static void make_tick(void) {
     if ((wake_flags & USSR_SLEEP_WAKE_ON_IDLE) && !s.rotating && !s.latch_moving) break;
     board_idle();
   }
-  c = begin(USSR_OP_TICK, &start);
-  ussr_put_u32(&c, board_millis());
   packets_due = board_packets_waiting();
-  ussr_put_u8(&c, packets_due);
-  length_at = c.pos;
-  ussr_put_u8(&c, 0);
-  in[length_at] = put_sensors(&c, &s);
-  finish(&c, start);
+  t.time = board_millis(), t.packets = packets_due, t.sensors = block;
+  t.sensor_size = put_sensors(block, &s);
+  finish(&c, ussr_encode_tick(&c, &t));
 }
 
 static void make_packet(void) {
   uint8_t data[USSR_MAX_PACKET], channel = 0, size = board_receive(&channel, data);
-  uint16_t start;
-  UssrCursor c = begin(USSR_OP_PACKET, &start);
-  ussr_put_u8(&c, channel);
-  ussr_put_u8(&c, size);
-  ussr_put_bytes(&c, data, size);
-  finish(&c, start);
+  UssrCursor c = ussr_cursor(in, (uint16_t)sizeof in);
+  UssrPacket p;
+  p.channel = channel, p.size = size, p.data = data;
+  finish(&c, ussr_encode_packet(&c, &p));
   --packets_due;
 }
 
@@ -142,44 +141,31 @@ void ussr_transport_read(uint8_t* data, uint16_t n) {
 
 /* ---- what the SDK writes ------------------------------------------------------------------ */
 
-/* one complete frame from the SDK: op at out[2], payload after it */
+/* one complete frame from the SDK (length + opcode + payload in out), decoded by the codec */
 static void execute(void) {
-  UssrCursor c = ussr_cursor(out + 3, (uint16_t)(out_len - 3));
-  uint8_t op = out[2], k, size;
-  switch (op) {
+  UssrMessage m;
+  if (ussr_decode_message(out + 2, (uint16_t)(out_len - 2), &m) != USSR_OK) misuse();
+  switch (m.op) {
     case USSR_OP_HELLO: state = SEND_WELCOME; break;
-    case USSR_OP_SLEEP:
-      wake = ussr_get_u32(&c), wake_flags = ussr_get_u8(&c);
-      break;
-    case USSR_OP_ROTATE_TO: {
-      float angle;
-      k = ussr_get_u8(&c), angle = ussr_get_f32(&c);
-      board_joint_rotate_to(k, angle, ussr_get_i8(&c));
-      break;
-    }
+    case USSR_OP_SLEEP: wake = m.u.sleep.wake, wake_flags = m.u.sleep.flags; break;
+    case USSR_OP_ROTATE_TO: board_joint_rotate_to(m.u.rotate_to.joint, m.u.rotate_to.angle, m.u.rotate_to.dir); break;
     case USSR_OP_ROTATE_CONTINUOUS:
-      k = ussr_get_u8(&c);
-      board_joint_rotate_continuous(k, ussr_get_f32(&c));
+      board_joint_rotate_continuous(m.u.rotate_continuous.joint, m.u.rotate_continuous.speed);
       break;
-    case USSR_OP_STOP: board_joint_stop(ussr_get_u8(&c)); break;
-    case USSR_OP_CONNECT: board_latch(ussr_get_u8(&c), 1); break;
-    case USSR_OP_DISCONNECT: board_latch(ussr_get_u8(&c), 0); break;
-    case USSR_OP_SEND:
-      k = ussr_get_u8(&c), size = ussr_get_u8(&c);
-      board_send(k, out + 5, size);
-      break;
+    case USSR_OP_STOP: board_joint_stop(m.u.value); break;
+    case USSR_OP_CONNECT: board_latch(m.u.value, 1); break;
+    case USSR_OP_DISCONNECT: board_latch(m.u.value, 0); break;
+    case USSR_OP_SEND: board_send(m.u.packet.channel, m.u.packet.data, m.u.packet.size); break;
     case USSR_OP_LOG:
-      /* the text ends the frame; out has room for its NUL */
-      size = ussr_get_u8(&c);
-      out[4 + size] = 0;
+      /* the text ends the frame (at out + 4); out has room for its NUL */
+      out[4 + m.u.text.size] = 0;
       board_console_write((const char*)out + 4);
       board_console_write("\n");
       break;
-    case USSR_OP_SENSE: sense = ussr_get_u8(&c); break;
+    case USSR_OP_SENSE: sense = m.u.value; break;
     case USSR_OP_BYE: break; /* ussr_transport_exit follows */
-    default: misuse();
+    default: misuse();       /* a frame the simulator sends */
   }
-  if (c.status != USSR_OK) misuse();
 }
 
 void ussr_transport_write(const uint8_t* data, uint16_t n) {
