@@ -196,7 +196,8 @@ def _sensors(block: bytes, connectors: int) -> None:
         status, s = decode(block, connectors)
         outcome(f"sensors {family} {connectors} {status}")
         if status == P.OK:
-            _round_trip(f"sensor block of family {family}", block, s, encode(s), lambda b, d=decode: d(b, connectors)[1])
+            _round_trip(f"sensor block of family {family}", block, s, encode(s),
+                        lambda b, d=decode: d(b, connectors)[1])
 
 
 TARGETS = {"description": description, "legacy": description, "parameters": parameters, "recording": recording,

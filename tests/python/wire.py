@@ -40,7 +40,8 @@ def atron_block(angle: float, flags: int, connected: int, nearby: int, latch: in
     return P.encode_atron_sensors(angle, speed, flags, connected, latch, nearby, list(tilt), proximity)
 
 
-def mtran_block(angle, speed, flags: int, connected: int, latch: int, nearby: int, tilt, proximity: bytes = b"") -> bytes:
+def mtran_block(angle, speed, flags: int, connected: int, latch: int, nearby: int, tilt,
+                proximity: bytes = b"") -> bytes:
     """An M-TRAN sensor block of a TICK (angle and speed: one value per joint)."""
     return P.encode_mtran_sensors(list(angle), list(speed), flags, connected, latch, nearby, list(tilt), proximity)
 
