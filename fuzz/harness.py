@@ -170,7 +170,7 @@ def wire(data: bytes) -> None:
     while pos < len(data):
         status, length = P.frame_peek(data[pos:pos + 65535])
         if status != P.OK:
-            outcome(f"peek {status}")
+            _feature(0xef, status)
             break
         _frame(data[pos + 2:pos + 2 + length], connectors)
         pos += 2 + length
@@ -180,9 +180,14 @@ def wire(data: bytes) -> None:
     _sensors(data[1:256], connectors)
 
 
+def _feature(*values: int) -> None:
+    """outcome() for a few small integers, without its text rewriting (a frame stream has many)."""
+    _FEATURE[zlib.crc32(bytes(v & 0xff for v in values)) % _FEATURES]()
+
+
 def _frame(body: bytes, connectors: int) -> None:
     status, op, fields = P.decode_message(body)
-    outcome(f"{op} {status} {len(body)}")  # the C decoders have no counters here: their outcomes guide
+    _feature(op, status, len(body))  # the C decoders have no counters here: their outcomes guide
     if status != P.OK:
         return
     frame = struct.pack("<H", len(body)) + body
@@ -194,7 +199,7 @@ def _frame(body: bytes, connectors: int) -> None:
 def _sensors(block: bytes, connectors: int) -> None:
     for family, (decode, encode) in SENSORS.items():
         status, s = decode(block, connectors)
-        outcome(f"sensors {family} {connectors} {status}")
+        _feature(0xee, family, connectors, status)
         if status == P.OK:
             _round_trip(f"sensor block of family {family}", block, s, encode(s),
                         lambda b, d=decode: d(b, connectors)[1])
