@@ -13,8 +13,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .robots import load
-
 __all__ = ["ShapeDifference", "compare"]
 
 
@@ -53,8 +51,7 @@ def compare(sim, target) -> ShapeDifference:
     name, path, or Model, as ussr.Simulation takes it), as assembled at its start."""
     from .sim import Simulation
 
-    model = target if not isinstance(target, (str, bytes)) and hasattr(target, "modules") else load(target)
-    with Simulation(model, controllers=False) as goal:
+    with Simulation(target, controllers=False) as goal:
         goal_names = [m.name for m in goal.modules]
         goal_conn = _connections(goal.world, goal_names)
         goal_pos = {n: np.asarray(goal.module(n).position, dtype=float) for n in goal_names}

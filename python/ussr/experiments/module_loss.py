@@ -134,15 +134,7 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     fig, ax = plt.subplots(figsize=(8, 4.5))
     bin_ = max(1, min(20, k_end // 50))
     for s in STRATEGIES:
-        traces = [r[:k_end] for r, *_ in data[s] if len(r) >= k_end]
-        if not traces:
-            continue
-        v = np.array(traces)[:, :k_end // bin_ * bin_].reshape(len(traces), -1, bin_).mean(axis=2)
-        x = (np.arange(v.shape[1]) + 1) * bin_
-        sd = np.std(v, axis=0, ddof=1) if len(v) > 1 else None
-        ax.plot(x, v.mean(axis=0) * 100, label=f"{s} (n = {len(traces)})")
-        if sd is not None:
-            ax.fill_between(x, (v.mean(axis=0) - sd) * 100, (v.mean(axis=0) + sd) * 100, alpha=0.2)
+        report.plot_binned(ax, [r for r, *_ in data[s]], k_end, bin_, s)
     ax.axvline(k_loss, color="k", ls="--", lw=1)
     ax.text(k_loss, ax.get_ylim()[1] * 0.95, " m4 lost", va="top")
     ax.set_xlabel("iteration")

@@ -105,6 +105,20 @@ def per_minute(traces: list[tuple[np.ndarray, np.ndarray]], minutes: float) -> t
     return edges[1:], np.array(means)
 
 
+def plot_binned(ax, traces: list[np.ndarray], iterations: int, bin_: int, label: str) -> None:
+    """Plot the mean over trials of per-iteration rewards [m/s] in bins of `bin_` iterations, in cm/s,
+    with a band of +- one sample std; traces shorter than `iterations` are left out."""
+    traces = [r[:iterations] for r in traces if len(r) >= iterations]
+    if not traces:
+        return
+    v = np.array(traces)[:, :iterations // bin_ * bin_].reshape(len(traces), -1, bin_).mean(axis=2)
+    x = (np.arange(v.shape[1]) + 1) * bin_
+    ax.plot(x, v.mean(axis=0) * 100, label=f"{label} (n = {len(traces)})")
+    if len(v) > 1:
+        sd = np.std(v, axis=0, ddof=1)
+        ax.fill_between(x, (v.mean(axis=0) - sd) * 100, (v.mean(axis=0) + sd) * 100, alpha=0.2)
+
+
 def censor(pref: dict[int, tuple], brief: int = 2) -> dict[int, tuple]:
     """The preferred controllers without the brief ones: a controller preferred for `brief` or fewer
     iterations between two changes is left out, as the paper's Table 2 does ("very brief
