@@ -110,43 +110,38 @@ PYBIND11_MODULE(_core, m) {
   m.def("material_by_name", py::overload_cast<const std::string&>(&material_by_name), py::arg("name"));
   m.def("material_names", &material_names);
 
-  // configs start from the calibrated defaults (calibration/parameters/world.toml)
-  py::class_<WorldConfig>(m, "WorldConfig")
-      .def(py::init([] { return default_parameters().world; }))
-      .def_readwrite("dt", &WorldConfig::dt)
-      .def_readwrite("solver_iterations", &WorldConfig::solver_iterations)
-      .def_readwrite("direct_max_rows", &WorldConfig::direct_max_rows)
-      .def_readwrite("iterations_per_row", &WorldConfig::iterations_per_row)
-      .def_readwrite("solver_sor", &WorldConfig::solver_sor)
-      .def_readwrite("linear_velocity_factor", &WorldConfig::linear_velocity_factor)
-      .def_readwrite("angular_velocity_factor", &WorldConfig::angular_velocity_factor)
-      .def_readwrite("erp", &WorldConfig::erp)
-      .def_readwrite("cfm", &WorldConfig::cfm)
-      .def_readwrite("gravity", &WorldConfig::gravity)
-      .def_readwrite("ground", &WorldConfig::ground)
-      .def_readwrite("module_friction", &WorldConfig::module_friction)
-      .def_readwrite("linear_damping", &WorldConfig::linear_damping)
-      .def_readwrite("angular_damping", &WorldConfig::angular_damping)
-      .def_readwrite("max_contacts", &WorldConfig::max_contacts)
-      .def_readwrite("contact_surface_layer", &WorldConfig::contact_surface_layer)
-      .def_readwrite("infer_range", &WorldConfig::infer_range)
-      .def_readwrite("infer_tolerance", &WorldConfig::infer_tolerance)
-      .def_readwrite("partner_range", &WorldConfig::partner_range)
-      .def_readwrite("proximity_backoff", &WorldConfig::proximity_backoff)
-      .def_readwrite("rigid", &WorldConfig::rigid)
-      .def_readwrite("shape", &WorldConfig::shape);
+  // configs start from the calibrated defaults (calibration/parameters/world.toml); their numeric
+  // fields are the rows of ussr/parameter_fields.h
+#define USSR_BIND_FIELD(type, name, lo, hi, unit, doc) .def_readwrite(#name, &S::name, doc " [" unit "]")
+  {
+    using S = WorldConfig;
+    py::class_<S>(m, "WorldConfig")
+        .def(py::init([] { return default_world_config(); }))
+        .def(py::init<const S&>(), py::arg("other"), "A copy.")
+        USSR_WORLD_FIELDS(USSR_BIND_FIELD)
+        .def_readwrite("ground", &S::ground)
+        .def_readwrite("rigid", &S::rigid)
+        .def_readwrite("shape", &S::shape);
+  }
+  {
+    using S = CommConfig;
+    py::class_<S>(m, "CommConfig")
+        .def(py::init([] { return default_comm_config(); }))
+        .def(py::init<const S&>(), py::arg("other"), "A copy.")
+        USSR_COMM_FIELDS(USSR_BIND_FIELD);
+  }
+#undef USSR_BIND_FIELD
 
-  py::class_<CommConfig>(m, "CommConfig")
-      .def(py::init([] { return default_parameters().comm; }))
-      .def_readwrite("ir_range", &CommConfig::ir_range)
-      .def_readwrite("ir_cone_deg", &CommConfig::ir_cone_deg)
-      .def_readwrite("baud", &CommConfig::baud)
-      .def_readwrite("bits_per_byte", &CommConfig::bits_per_byte)
-      .def_readwrite("tx_queue_bytes", &CommConfig::tx_queue_bytes)
-      .def_readwrite("rx_packets", &CommConfig::rx_packets)
-      .def_readwrite("ir_loss", &CommConfig::ir_loss)
-      .def_readwrite("radio_loss", &CommConfig::radio_loss)
-      .def_readwrite("radio", &CommConfig::radio);
+  py::class_<FieldInfo>(m, "FieldInfo", "One numeric parameter field (cpp/ussr/include/ussr/parameter_fields.h).")
+      .def_readonly("key", &FieldInfo::key)
+      .def_readonly("type", &FieldInfo::type)
+      .def_readonly("lo", &FieldInfo::lo)
+      .def_readonly("hi", &FieldInfo::hi)
+      .def_readonly("unit", &FieldInfo::unit)
+      .def_readonly("doc", &FieldInfo::doc)
+      .def("__repr__", [](const FieldInfo& f) { return cat("FieldInfo('", f.key, "', ", f.type, ", [", f.lo, ", ", f.hi, "] ", f.unit, ")"); });
+  m.def("parameter_fields", &parameter_fields,
+        "Every numeric field of the world, comm, atron and mtran sections: key, type, range, unit, doc.");
 
   // the calibrated parameters, addressed by key ("atron.max_torque", ...)
   py::class_<Parameters>(m, "Parameters")
@@ -251,8 +246,13 @@ PYBIND11_MODULE(_core, m) {
   py::class_<Model>(m, "Model")
       .def(py::init<>())
       .def_readwrite("params", &Model::params)
-      .def_readwrite("world", &Model::world)
-      .def_readwrite("comm", &Model::comm)
+      // the same objects as params.world and params.comm (one copy of each setting)
+      .def_property(
+          "world", [](Model& mo) -> WorldConfig& { return mo.params.world; },
+          [](Model& mo, const WorldConfig& w) { mo.params.world = w; }, py::return_value_policy::reference_internal)
+      .def_property(
+          "comm", [](Model& mo) -> CommConfig& { return mo.params.comm; },
+          [](Model& mo, const CommConfig& c) { mo.params.comm = c; }, py::return_value_policy::reference_internal)
       .def_readwrite("modules", &Model::modules)
       .def_readwrite("connections", &Model::connections)
       .def_readwrite("terrain", &Model::terrain)

@@ -43,7 +43,7 @@ TEST_CASE("bad input names the line") {
   CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 0\"/>\n<module name=\"a\" cell=\"2 0 0\"/>\n" + tail) == 4);
   CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 0\" orientation=\"UD\"/>\n" + tail) == 3);  // wrong axis
   CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 0\" behaviour=\"dance\"/>\n" + tail) == 3);
-  CHECK(error_line("<ussr>\n<world dt=\"-1\"/>\n<robot><module cell=\"0 0 0\"/></robot></ussr>") == 0);
+  CHECK(error_line("<ussr>\n<world dt=\"-1\"/>\n<robot><module cell=\"0 0 0\"/></robot></ussr>") == 2);  // range, at <world>
 }
 
 TEST_CASE("explicit connections must join touching male and female connectors") {
@@ -67,7 +67,7 @@ TEST_CASE("legacy USSR robot and simulation files load, converted to z-up") {
   CHECK(m.modules[1].legacy_type);
   Model s = load_description(std::string(USSR_TEST_DATA) + "/legacy_simulation.xml");
   CHECK(s.modules.size() == 2);
-  CHECK(s.world.dt == doctest::Approx(0.01));
-  CHECK(s.world.ground.name == "wood");
+  CHECK(s.params.world.dt == doctest::Approx(0.01));
+  CHECK(s.params.world.ground.name == "wood");
   CHECK_THROWS_AS(load_description(std::string(USSR_TEST_DATA) + "/no_such_file.xml"), DescriptionError);
 }

@@ -43,8 +43,8 @@ TEST_CASE("the embedded files give the calibrated values and every field") {
   CHECK(material_by_name("WOOD").friction == 0.65);
   // a model starts from them, and the variant words take their fields from them
   Model m;
-  CHECK(m.world.dt == 0.01);
-  CHECK(m.comm.ir_range == 0.05);
+  CHECK(m.params.world.dt == 0.01);
+  CHECK(m.params.comm.ir_range == 0.05);
   CHECK(parse_module_type("ATRON super").atron.max_torque == 500.0);
   CHECK(parse_module_type("ATRON smooth").atron.ring_scale == 0.9 / 0.935);
   CHECK(parse_module_type("ATRON limited").atron.limit_deg == 90.0);
@@ -78,6 +78,36 @@ TEST_CASE("keys get and set with range checks") {
   CHECK_THROWS_AS(p.set("mtran.cylinder_facets", 2.5), std::invalid_argument);
   CHECK_THROWS_AS(p.set("comm.radio", 2), std::invalid_argument);
   CHECK_THROWS_AS(p.set("material.mud.friction", 1), std::out_of_range);
+}
+
+TEST_CASE("one field list: defaults, fields by name, range checks") {
+  CHECK(WorldConfig{}.dt == 0.0);  // value-initialised: zeros, not a world
+  CHECK(default_world_config().dt == default_parameters().world.dt);
+  CHECK(default_world_config().dt > 0);
+  CHECK(default_comm_config().baud > 0);
+  CHECK(default_atron_params().mass > 0);
+  CHECK(default_mtran_params().block_mass > 0);
+  WorldConfig w = default_world_config();
+  set_field(w, "solver_iterations", 33);
+  CHECK(w.solver_iterations == 33);
+  CHECK_THROWS_AS(set_field(w, "iterations", 3), std::out_of_range);
+  CHECK_THROWS_AS(set_field(w, "solver_iterations", 2.5), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(set_field(w, "dt", 1), "world.dt must be in [1e-06, 0.05] s, got 1", std::invalid_argument);
+  CHECK_NOTHROW(check_fields(w));
+  w.erp = 2;
+  CHECK_THROWS_WITH_AS(check_fields(w), "world.erp must be in [0, 1], got 2", std::invalid_argument);
+  // every key of the table is a key of Parameters, and the other way round for the four sections
+  Parameters p = default_parameters();
+  int n = 0;
+  for (const FieldInfo& f : parameter_fields()) {
+    CHECK(p.get(f.key) >= f.lo);
+    CHECK(p.get(f.key) <= f.hi);
+    ++n;
+  }
+  int keys = 0;
+  for (const auto& k : p.keys())
+    if (k.rfind("material.", 0) != 0 && k.rfind("atron.variant.", 0) != 0) ++keys;
+  CHECK(n == keys);
 }
 
 TEST_CASE("bad parameter files name the file, the line and what is wrong") {
@@ -117,8 +147,8 @@ TEST_CASE("a description's <parameters> overlays a file on the model and its mod
                               "<module cell=\"0 0 0\"/></robot></ussr>",
                               "t.xml", ".");
   CHECK(m.params.atron.max_torque == 1.0);
-  CHECK(m.world.gravity == 0.0);
-  CHECK(m.world.dt == 0.01);  // <world> still overrides
+  CHECK(m.params.world.gravity == 0.0);
+  CHECK(m.params.world.dt == 0.01);  // <world> still overrides
   auto line_of = [](const std::string& xml) {
     try {
       parse_description(xml, "t.xml", ".");

@@ -62,10 +62,10 @@ TEST_CASE("the world's solver keys are checked") {
 
 TEST_CASE("the ussr-ase preset: USSR's step and velocity damping, and attributes override it") {
   Model m = parse_description("<ussr><world preset=\"ussr-ase\"/><robot><module cell=\"0 0 0\"/></robot></ussr>");
-  CHECK(m.world.dt == 0.01);
-  CHECK(m.world.linear_velocity_factor == 0.5);
+  CHECK(m.params.world.dt == 0.01);
+  CHECK(m.params.world.linear_velocity_factor == 0.5);
   Model o = parse_description("<ussr><world preset=\"ussr-ase\" dt=\"0.005\"/><robot><module cell=\"0 0 0\"/></robot></ussr>");
-  CHECK(o.world.dt == 0.005);
+  CHECK(o.params.world.dt == 0.005);
   CHECK_THROWS_WITH(parse_description("<ussr><world preset=\"nope\"/><robot><module cell=\"0 0 0\"/></robot></ussr>"),
                     doctest::Contains("unknown world preset 'nope'"));
 }

@@ -203,7 +203,7 @@ TEST_CASE("bad terrain is one DescriptionError naming the element and attribute"
 TEST_CASE("a model built in code is checked too") {
   Model m = parse_description("<ussr><robot><module cell=\"0 0 0\"/></robot></ussr>");
   TerrainPiece t;
-  t.material = m.world.ground;
+  t.material = m.params.world.ground;
   t.size = Eigen::Vector3d(1, -1, 1);
   m.terrain.push_back(t);
   CHECK_THROWS_WITH_AS(validate(m), doctest::Contains("terrain piece 0: size must be positive"), DescriptionError);

@@ -118,6 +118,43 @@ def test_type_stub_covers_the_extension():
     assert not missing, f"_core.pyi is stale (regenerate with pybind11-stubgen ussr._core): {missing}"
 
 
+def test_the_stub_and_the_parameter_reference_follow_the_field_list():
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    r = subprocess.run([sys.executable, "scripts/generate_parameters.py", "--check"], cwd=root,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+
+
+def test_a_world_key_set_on_the_params_is_the_world_the_simulation_gets():
+    def height_after_1s(**world):
+        model = ussr.parse_description('<ussr><robot><module name="a" position="0 0 0.3"/></robot></ussr>')
+        for key, value in world.items():
+            model.params.set(f"world.{key}", value)
+        assert model.world.gravity == model.params.get("world.gravity")  # one copy, two names
+        with ussr.Simulation(model, controllers=False) as sim:
+            sim.run(1.0)
+            return sim.module("a").position[2]
+
+    assert height_after_1s() < 0.1  # falls
+    assert height_after_1s(gravity=0.0) == pytest.approx(0.3, abs=1e-6)
+
+
+def test_every_world_field_is_a_world_attribute_checked_where_it_is_written():
+    fields = [f for f in ussr._core.parameter_fields() if f.key.startswith("world.")]
+    assert {"world.dt", "world.contact_surface_layer", "world.partner_range"} <= {f.key for f in fields}
+    model = ussr.parse_description('<ussr><world contact_surface_layer="0.002"/><robot><module cell="0 0 0"/></robot></ussr>')
+    assert model.world.contact_surface_layer == 0.002
+    with pytest.raises(ussr.DescriptionError, match=r"s\.xml:2: world\.contact_surface_layer must be in \[0, 0\.01\] m"):
+        ussr.parse_description('<ussr>\n<world contact_surface_layer="1"/><robot><module cell="0 0 0"/></robot></ussr>',
+                               "s.xml")
+    with pytest.raises(ussr.DescriptionError, match="world.max_contacts must be an integer"):
+        ussr.parse_description('<ussr><world max_contacts="2.5"/><robot><module cell="0 0 0"/></robot></ussr>')
+
+
 def test_the_readme_snippet_drives_a_leg_from_python():
     with ussr.Simulation("quadruped.xml", seed=1, controllers=False) as sim:
         sim.module("leg_fl").rotate_to(1.57)

@@ -12,7 +12,7 @@ from ussr.experiments import two_wheeler
 
 def test_sections_run_into_one_tree_with_an_index_and_resume(tmp_path, monkeypatch):
     # the two-wheeler's quick experiment stands in for a section (the real ones take minutes)
-    monkeypatch.setattr(rep, "SECTIONS", (("6.0", "two-wheeler", "stand-in"), ("6.9", None, "not there yet")))
+    monkeypatch.setattr(rep, "sections", lambda: [("6.0", "two-wheeler", "stand-in"), ("6.9", None, "not there yet")])
     rows = rep.reproduce(tmp_path, quick=True, workers=1, progress=False)
     assert rows[0]["trials"] == rows[0]["planned"] == 6
     assert rows[0]["simulated_hours"] == pytest.approx(6 * two_wheeler.QUICK["minutes"] / 60)
@@ -32,6 +32,12 @@ def test_sections_run_into_one_tree_with_an_index_and_resume(tmp_path, monkeypat
     rep.reproduce(tmp_path, quick=True, only=["6.0"], workers=1, progress=False)
     assert '<img src="two-wheeler/figures/fig.png"' in (tmp_path / "index.html").read_text()
     assert json.loads((tmp_path / "index.json").read_text())["6.0"]["trials"] == 6
+
+
+def test_every_section_of_the_paper_has_its_experiment():
+    assert [(s, n) for s, n, _ in rep.sections()] == [
+        ("6.1", "quadruped"), ("6.2", "morphology"), ("6.3", "physical"), ("6.4", "gait-table"),
+        ("6.5", "mtran-gait-table"), ("6.6", "reconfiguration"), ("6.7", "module-loss"), ("6.8", "scalability")]
 
 
 def test_an_unknown_section_is_a_clear_error(tmp_path):

@@ -15,7 +15,7 @@ void near_callback(void* data, dGeomID g1, dGeomID g2) {
   if (b1 == b2) return;  // one body, or two static geoms (ground and terrain)
   intptr_t i1 = reinterpret_cast<intptr_t>(dGeomGetData(g1)) - 1;
   intptr_t i2 = reinterpret_cast<intptr_t>(dGeomGetData(g2)) - 1;
-  const WorldConfig& wc = self->model.world;
+  const WorldConfig& wc = self->model.params.world;
   const int c1 = b1 ? self->parts[i1].cluster : -1, c2 = b2 ? self->parts[i2].cluster : -1;
   double mu;
   dContact contact[16];

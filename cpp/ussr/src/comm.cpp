@@ -22,7 +22,7 @@ std::uint64_t splitmix(std::uint64_t& x) {
 }  // namespace
 
 Comm::Comm(const World& world, std::uint64_t seed)
-    : world_(world), config_(world.model().comm), rng_(seed ^ 0x636f6d6d73656564ull) {
+    : world_(world), config_(world.model().params.comm), rng_(seed ^ 0x636f6d6d73656564ull) {
   const Model& model = world.model();
   nodes_.resize(world.num_modules());
   for (int m = 0; m < world.num_modules(); ++m) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -20,11 +21,37 @@ namespace ussr {
 
 namespace {
 
+// the attributes an element accepts: its own, then the fields of a parameter section by name
+// ("world.dt" -> "dt"); kept for the program's life, as check_attributes takes C strings
+const std::vector<const char*>& attribute_names(const char* section, const std::vector<const char*>& own) {
+  static std::map<std::string, std::pair<std::vector<std::string>, std::vector<const char*>>> cache;
+  auto& [names, pointers] = cache[section];
+  if (pointers.empty()) {
+    names.assign(own.begin(), own.end());
+    const std::string prefix = cat(section, ".");
+    for (const FieldInfo& f : parameter_fields())
+      if (f.key.compare(0, prefix.size(), prefix) == 0) names.push_back(f.key.substr(prefix.size()));
+    for (const auto& s : names) pointers.push_back(s.c_str());
+  }
+  return pointers;
+}
+
+// a numeric attribute onto its field (set_field checks range and integrality)
+template <class Config>
+void set_attribute(const XmlSource& src, const pugi::xml_node& n, Config& c, const std::string& field,
+                   const char* attribute) {
+  const double v = num_attr(src, n, attribute);
+  try {
+    set_field(c, field, v);
+  } catch (const std::invalid_argument& e) {
+    src.fail(n, e.what());
+  }
+}
+
+// <world>: every numeric field of WorldConfig by its name (ussr/parameter_fields.h), and these
 void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w, const Parameters& params) {
-  check_attributes(src, n, {"preset", "dt", "gravity", "erp", "cfm", "solver", "solver_iterations", "iterations_per_row",
-                            "direct_max_rows",
-                            "solver_sor", "ground", "friction", "module_friction", "linear_damping", "angular_damping",
-                            "linear_velocity_factor", "angular_velocity_factor", "max_contacts", "rigid", "collision"});
+  static const std::vector<const char*> own = {"preset", "solver", "ground", "friction", "rigid", "collision"};
+  check_attributes(src, n, attribute_names("world", own));
   // a preset first, so that the element's other attributes override it
   if (has_attr(n, "preset")) {
     try {
@@ -33,10 +60,9 @@ void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w, c
       src.fail(n, e.what());
     }
   }
-  if (has_attr(n, "dt")) w.dt = num_attr(src, n, "dt");
-  if (has_attr(n, "gravity")) w.gravity = num_attr(src, n, "gravity");
-  if (has_attr(n, "erp")) w.erp = num_attr(src, n, "erp");
-  if (has_attr(n, "cfm")) w.cfm = num_attr(src, n, "cfm");
+  for (const pugi::xml_attribute& a : n.attributes())
+    if (std::none_of(own.begin(), own.end(), [&](const char* o) { return std::string(o) == a.name(); }))
+      set_attribute(src, n, w, a.name(), a.name());
   if (has_attr(n, "solver")) {
     // direct / iterative everywhere, or auto: by island size (direct_max_rows)
     std::string s = attr(n, "solver");
@@ -44,12 +70,6 @@ void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w, c
     else if (s == "iterative") w.direct_max_rows = 0;
     else if (s != "auto") src.fail(n, cat("<world> solver: expected auto, direct or iterative, got '", s, "'"));
   }
-  if (has_attr(n, "solver_iterations")) w.solver_iterations = static_cast<int>(num_attr(src, n, "solver_iterations"));
-  if (has_attr(n, "iterations_per_row")) w.iterations_per_row = num_attr(src, n, "iterations_per_row");
-  if (has_attr(n, "direct_max_rows")) w.direct_max_rows = static_cast<int>(num_attr(src, n, "direct_max_rows"));
-  if (has_attr(n, "solver_sor")) w.solver_sor = num_attr(src, n, "solver_sor");
-  if (has_attr(n, "linear_velocity_factor")) w.linear_velocity_factor = num_attr(src, n, "linear_velocity_factor");
-  if (has_attr(n, "angular_velocity_factor")) w.angular_velocity_factor = num_attr(src, n, "angular_velocity_factor");
   if (has_attr(n, "ground")) {
     try {
       w.ground = material_by_name(attr(n, "ground"), params.materials);
@@ -58,10 +78,6 @@ void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w, c
     }
   }
   if (has_attr(n, "friction")) w.ground.friction = num_attr(src, n, "friction");
-  if (has_attr(n, "module_friction")) w.module_friction = num_attr(src, n, "module_friction");
-  if (has_attr(n, "linear_damping")) w.linear_damping = num_attr(src, n, "linear_damping");
-  if (has_attr(n, "angular_damping")) w.angular_damping = num_attr(src, n, "angular_damping");
-  if (has_attr(n, "max_contacts")) w.max_contacts = static_cast<int>(num_attr(src, n, "max_contacts"));
   if (has_attr(n, "rigid")) {
     std::string r = attr(n, "rigid");
     if (r == "merge") w.rigid = RigidMode::merge;
@@ -76,23 +92,18 @@ void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w, c
   }
 }
 
+// <comm>: every field of CommConfig by its name, and USSR's shorter names for two of them
 void read_comm(const XmlSource& src, const pugi::xml_node& n, CommConfig& c) {
-  check_attributes(src, n, {"ir_range", "ir_cone", "baud", "bits_per_byte", "tx_queue", "rx_packets", "ir_loss",
-                            "radio_loss", "radio"});
-  auto integer = [&](const char* name) {
-    double v = num_attr(src, n, name);
-    if (v != std::floor(v)) src.fail(n, cat("<comm> ", name, ": expected an integer, got '", attr(n, name), "'"));
-    return static_cast<int>(v);
-  };
-  if (has_attr(n, "ir_range")) c.ir_range = num_attr(src, n, "ir_range");
-  if (has_attr(n, "ir_cone")) c.ir_cone_deg = num_attr(src, n, "ir_cone");
-  if (has_attr(n, "baud")) c.baud = num_attr(src, n, "baud");
-  if (has_attr(n, "bits_per_byte")) c.bits_per_byte = integer("bits_per_byte");
-  if (has_attr(n, "tx_queue")) c.tx_queue_bytes = integer("tx_queue");
-  if (has_attr(n, "rx_packets")) c.rx_packets = integer("rx_packets");
-  if (has_attr(n, "ir_loss")) c.ir_loss = num_attr(src, n, "ir_loss");
-  if (has_attr(n, "radio_loss")) c.radio_loss = num_attr(src, n, "radio_loss");
-  if (has_attr(n, "radio")) c.radio = parse_bool(src, n, "<comm> radio", attr(n, "radio"));
+  static const std::vector<std::pair<std::string, std::string>> alias = {{"ir_cone", "ir_cone_deg"},
+                                                                         {"tx_queue", "tx_queue_bytes"}};
+  check_attributes(src, n, attribute_names("comm", {"ir_cone", "tx_queue"}));
+  for (const pugi::xml_attribute& a : n.attributes()) {
+    std::string field = a.name();
+    for (const auto& [short_name, full] : alias)
+      if (field == short_name) field = full;
+    if (field == "radio") c.radio = parse_bool(src, n, "<comm> radio", a.value());
+    else set_attribute(src, n, c, field, a.name());
+  }
 }
 
 // controller="PROGRAM key=value ...": the first word names the program, the rest are its arguments
@@ -302,12 +313,12 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
       if (!is_regular_file(path))
         src.fail(n, cat("<parameters> file '", file, "': cannot open ", path, " (missing, or not a regular file)"));
       model.params = load_parameters(path, model.params);
-      model.world = model.params.world;
-      model.comm = model.params.comm;
+      model.params.world = model.params.world;
+      model.params.comm = model.params.comm;
     } else if (tag == "world") {
       if (have_world) src.fail(n, "more than one <world>");
       have_world = true;
-      read_world(src, n, model.world, model.params);
+      read_world(src, n, model.params.world, model.params);
     } else if (tag == "run") {
       if (have_run) src.fail(n, "more than one <run>");
       have_run = true;
@@ -328,7 +339,7 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
     } else if (tag == "comm") {
       if (have_comm) src.fail(n, "more than one <comm>");
       have_comm = true;
-      read_comm(src, n, model.comm);
+      read_comm(src, n, model.params.comm);
     } else {
       src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <parameters>, <world>, <comm>, <run>, <terrain> or <robot>)"));
     }

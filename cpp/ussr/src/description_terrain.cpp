@@ -203,7 +203,7 @@ void resolve_terrain_materials(Model& model, const std::vector<TerrainMaterial>&
   for (const TerrainMaterial& m : pending) {
     if (!m.ground) continue;
     TerrainPiece& t = model.terrain[m.piece];
-    t.material = model.world.ground;
+    t.material = model.params.world.ground;
     if (m.friction_given) t.material.friction = m.friction;
   }
 }

@@ -20,7 +20,7 @@ struct TerrainMaterial {
 /// model.params; the others are listed in pending.
 void read_terrain(const XmlSource& src, const pugi::xml_node& n, Model& model, std::vector<TerrainMaterial>& pending);
 
-/// Give the pending pieces the ground's material (model.world.ground) and their friction.
+/// Give the pending pieces the ground's material (model.params.world.ground) and their friction.
 void resolve_terrain_materials(Model& model, const std::vector<TerrainMaterial>& pending);
 
 }  // namespace ussr

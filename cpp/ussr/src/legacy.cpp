@@ -162,7 +162,7 @@ Model read_legacy_simulation(const XmlSource& src, const pugi::xml_node& root) {
   }
   if (model.modules.empty()) src.fail(root, "<SIMULATION> has no ROBOT_NR1 block with modules");
   if (pugi::xml_node p = root.child("PHYSICS_PARAMETERS")) {
-    WorldConfig& w = model.world;
+    WorldConfig& w = model.params.world;
     auto num = [&](const char* tag, double& out) {
       if (pugi::xml_node c = p.child(tag)) out = parse_number(src, c, cat("<", tag, ">"), c.child_value());
     };

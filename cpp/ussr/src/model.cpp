@@ -47,51 +47,22 @@ std::vector<Eigen::Vector3d> overlap_points(const ModuleDef& def, const ModuleSp
   return out;
 }
 
+// every numeric world and comm field within its range (ussr/parameter_fields.h), then what the table
+// cannot say
 void check_world(const Model& model) {
-  const WorldConfig& w = model.world;
+  const WorldConfig& w = model.params.world;
   SourceRef top{model.source, 0};
   auto need = [&](bool ok, const std::string& what) {
     if (!ok) fail(model, top, what);
   };
-  need(w.dt >= 1e-6 && w.dt <= 0.05, cat("world dt must be in [1e-06, 0.05] s, got ", w.dt));
-  need(std::abs(w.gravity) <= 1000, cat("world gravity must be in [-1000, 1000] m/s^2, got ", w.gravity));
-  need(w.erp >= 0 && w.erp <= 1, cat("world erp must be in [0, 1], got ", w.erp));
-  need(w.cfm >= 0 && w.cfm < 1, cat("world cfm must be in [0, 1), got ", w.cfm));
-  need(w.solver_iterations >= 1 && w.solver_iterations <= 1000,
-       cat("world solver_iterations must be in [1, 1000], got ", w.solver_iterations));
-  need(w.direct_max_rows >= 0 && w.direct_max_rows <= kDirectAlways,
-       cat("world direct_max_rows must be in [0, ", kDirectAlways, "], got ", w.direct_max_rows));
-  need(w.iterations_per_row >= 0 && w.iterations_per_row <= 10,
-       cat("world iterations_per_row must be in [0, 10], got ", w.iterations_per_row));
-  need(w.solver_sor >= 0.1 && w.solver_sor <= 2, cat("world solver_sor must be in [0.1, 2], got ", w.solver_sor));
-  need(w.linear_velocity_factor >= 0 && w.linear_velocity_factor <= 1,
-       cat("world linear_velocity_factor must be in [0, 1], got ", w.linear_velocity_factor));
-  need(w.angular_velocity_factor >= 0 && w.angular_velocity_factor <= 1,
-       cat("world angular_velocity_factor must be in [0, 1], got ", w.angular_velocity_factor));
-  need(w.ground.friction >= 0, cat("ground friction must be non-negative, got ", w.ground.friction));
-  need(w.module_friction >= 0, cat("module friction must be non-negative, got ", w.module_friction));
-  need(w.linear_damping >= 0 && w.linear_damping < 1, cat("linear_damping must be in [0, 1), got ", w.linear_damping));
-  need(w.angular_damping >= 0 && w.angular_damping < 1,
-       cat("angular_damping must be in [0, 1), got ", w.angular_damping));
-  auto within = [&](double v, double lo, double hi, const char* key) {
-    need(v >= lo && v <= hi, cat("world ", key, " must be in [", lo, ", ", hi, "] m, got ", v));
-  };
-  within(w.contact_surface_layer, 0, 0.01, "contact_surface_layer");
-  within(w.infer_range, 0, 1, "infer_range");
-  within(w.infer_tolerance, 0, 0.05, "infer_tolerance");
-  within(w.partner_range, 0, 1, "partner_range");
-  within(w.proximity_backoff, 0, 0.05, "proximity_backoff");
-  need(w.max_contacts >= 1 && w.max_contacts <= 16, cat("max_contacts must be in [1, 16], got ", w.max_contacts));
-  const CommConfig& c = model.comm;
-  need(c.ir_range > 0 && c.ir_range < 1, cat("comm ir_range must be in (0, 1) m, got ", c.ir_range));
-  need(c.ir_cone_deg > 0 && c.ir_cone_deg <= 360, cat("comm ir_cone must be in (0, 360] deg, got ", c.ir_cone_deg));
-  need(c.baud > 0 && std::isfinite(c.baud), cat("comm baud must be positive, got ", c.baud));
-  need(c.bits_per_byte >= 1 && c.bits_per_byte <= 64, cat("comm bits_per_byte must be in [1, 64], got ", c.bits_per_byte));
-  need(c.tx_queue_bytes >= 1 && c.tx_queue_bytes <= 65535,
-       cat("comm tx_queue must be in [1, 65535] bytes, got ", c.tx_queue_bytes));
-  need(c.rx_packets >= 1 && c.rx_packets <= 25, cat("comm rx_packets must be in [1, 25], got ", c.rx_packets));
-  need(c.ir_loss >= 0 && c.ir_loss <= 1, cat("comm ir_loss must be in [0, 1], got ", c.ir_loss));
-  need(c.radio_loss >= 0 && c.radio_loss <= 1, cat("comm radio_loss must be in [0, 1], got ", c.radio_loss));
+  try {
+    check_fields(w);
+    check_fields(model.params.comm);
+  } catch (const std::invalid_argument& e) {
+    fail(model, top, e.what());
+  }
+  need(w.ground.friction >= 0 && std::isfinite(w.ground.friction),
+       cat("ground friction must be non-negative, got ", w.ground.friction));
   need(model.duration > 0 && std::isfinite(model.duration), cat("run duration must be positive, got ", model.duration));
 }
 

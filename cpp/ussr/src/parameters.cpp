@@ -27,15 +27,23 @@ extern const int kNumEmbeddedParameters;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// one numeric field of a parameter struct, with the closed range its values must lie in
+// one numeric field of a parameter struct: a row of ussr/parameter_fields.h
 template <class S>
 struct Field {
   const char* key;
   std::variant<double S::*, int S::*, bool S::*> member;
-  double lo = -kInf, hi = kInf;
+  double lo, hi;
+  const char* unit;
+  const char* doc;
 };
+
+#define USSR_FIELD_ROW(type, name, lo, hi, unit, doc) Field<S>{#name, static_cast<type S::*>(&S::name), lo, hi, unit, doc},
+
+// "[lo, hi] unit" for error messages
+template <class S>
+std::string range_text(const Field<S>& f) {
+  return cat("[", f.lo, ", ", f.hi, "]", std::string(f.unit) == "-" ? "" : cat(" ", f.unit));
+}
 
 template <class S>
 double read_field(const S& s, const Field<S>& f) {
@@ -44,7 +52,7 @@ double read_field(const S& s, const Field<S>& f) {
 
 template <class S>
 void write_field(S& s, const Field<S>& f, double v, const std::string& key) {
-  USSR_THROW_UNLESS(std::isfinite(v) && v >= f.lo && v <= f.hi, key, " must be in [", f.lo, ", ", f.hi, "], got ", v);
+  USSR_THROW_UNLESS(std::isfinite(v) && v >= f.lo && v <= f.hi, key, " must be in ", range_text(f), ", got ", v);
   std::visit(
       [&](auto m) {
         using T = std::remove_reference_t<decltype(s.*m)>;
@@ -57,90 +65,32 @@ void write_field(S& s, const Field<S>& f, double v, const std::string& key) {
 }
 
 const std::vector<Field<WorldConfig>>& world_fields() {
-  using W = WorldConfig;
-  static const std::vector<Field<W>> f = {
-      {"dt", &W::dt, 1e-6, 0.05},
-      {"solver_iterations", &W::solver_iterations, 1, 1000},
-      {"iterations_per_row", &W::iterations_per_row, 0, 10},
-      {"direct_max_rows", &W::direct_max_rows, 0, kDirectAlways},
-      {"solver_sor", &W::solver_sor, 0.1, 2},
-      {"erp", &W::erp, 0, 1},
-      {"cfm", &W::cfm, 0, 1},
-      {"gravity", &W::gravity},
-      {"module_friction", &W::module_friction, 0},
-      {"linear_damping", &W::linear_damping, 0, 1},
-      {"angular_damping", &W::angular_damping, 0, 1},
-      {"linear_velocity_factor", &W::linear_velocity_factor, 0, 1},
-      {"angular_velocity_factor", &W::angular_velocity_factor, 0, 1},
-      {"max_contacts", &W::max_contacts, 1, 16},
-      {"contact_surface_layer", &W::contact_surface_layer, 0, 0.01},
-      {"infer_range", &W::infer_range, 0, 1},
-      {"infer_tolerance", &W::infer_tolerance, 0, 0.05},
-      {"partner_range", &W::partner_range, 0, 1},
-      {"proximity_backoff", &W::proximity_backoff, 0, 0.05},
-  };
+  using S = WorldConfig;
+  static const std::vector<Field<S>> f = {USSR_WORLD_FIELDS(USSR_FIELD_ROW)};
   return f;
 }
 
 const std::vector<Field<CommConfig>>& comm_fields() {
-  using C = CommConfig;
-  static const std::vector<Field<C>> f = {
-      {"ir_range", &C::ir_range, 0, 1},         {"ir_cone_deg", &C::ir_cone_deg, 0, 360},
-      {"baud", &C::baud, 1},                    {"bits_per_byte", &C::bits_per_byte, 1, 64},
-      {"tx_queue_bytes", &C::tx_queue_bytes, 1, 65535}, {"rx_packets", &C::rx_packets, 1, 25},
-      {"ir_loss", &C::ir_loss, 0, 1},           {"radio_loss", &C::radio_loss, 0, 1},
-      {"radio", &C::radio, 0, 1},
-  };
+  using S = CommConfig;
+  static const std::vector<Field<S>> f = {USSR_COMM_FIELDS(USSR_FIELD_ROW)};
   return f;
 }
 
-// the fields of JointServoParams and ConnectorParams, for a module parameter struct S built on them
-template <class S>
-std::vector<Field<S>> servo_and_connector_fields() {
-  auto d = [](double S::*m) { return m; };
-  return {
-      {"max_speed", d(&S::max_speed), 0},        {"max_torque", d(&S::max_torque), 0},
-      {"brake_tolerance", d(&S::brake_tolerance), 0, 1}, {"kp", d(&S::kp), 0},
-      {"hold_threshold", d(&S::hold_threshold), 0, 0.5}, {"hold_gain", d(&S::hold_gain), 0},
-      {"rigid_hold", static_cast<bool S::*>(&S::rigid_hold), 0, 1},
-      {"connect_time", d(&S::connect_time), 0}, {"disconnect_time", d(&S::disconnect_time), 0},
-      {"connect_distance", d(&S::connect_distance), 0, 0.25}, {"align_force", d(&S::align_force), 0},
-      {"align_capture", d(&S::align_capture), 0, 0.25}, {"align_tolerance", d(&S::align_tolerance), 0, 0.25},
-      {"align_depth", d(&S::align_depth), 0, 0.05},
-  };
-}
-
-template <class S>
-std::vector<Field<S>> joined(std::vector<Field<S>> own, const std::vector<Field<S>>& more) {
-  own.insert(own.end(), more.begin(), more.end());
-  return own;
-}
-
 const std::vector<Field<AtronParams>>& atron_fields() {
-  using A = AtronParams;
-  static const std::vector<Field<A>> f = joined<A>(
-      {
-          {"mass", &A::mass, 1e-6},           {"radius", &A::radius, 1e-3, 1},
-          {"pole_height", &A::pole_height, 1e-3, 1}, {"brake_torque", &A::brake_torque, 0},
-          {"ring_scale", &A::ring_scale, 0.1, 10}, {"south_scale", &A::south_scale, 0.1, 10},
-          {"friction_scale", &A::friction_scale, 0}, {"limit_deg", &A::limit_deg, 0, 90},
-      },
-      servo_and_connector_fields<A>());
+  using S = AtronParams;
+  static const std::vector<Field<S>> f = {
+      USSR_ATRON_FIELDS(USSR_FIELD_ROW) USSR_SERVO_FIELDS(USSR_FIELD_ROW) USSR_CONNECTOR_FIELDS(USSR_FIELD_ROW)};
   return f;
 }
 
 const std::vector<Field<MtranParams>>& mtran_fields() {
-  using M = MtranParams;
-  static const std::vector<Field<M>> f = joined<M>(
-      {
-          {"block_mass", &M::block_mass, 1e-6}, {"link_mass", &M::link_mass, 1e-6},
-          {"size", &M::size, 1e-3, 1},          {"axis_distance", &M::axis_distance, 1e-3, 1},
-          {"cylinder_facets", &M::cylinder_facets, 2, 256}, {"limit_deg", &M::limit_deg, 1e-3, 90},
-          {"link_block_inertia", &M::link_block_inertia, 0, 1},
-      },
-      servo_and_connector_fields<M>());
+  using S = MtranParams;
+  static const std::vector<Field<S>> f = {
+      USSR_MTRAN_FIELDS(USSR_FIELD_ROW) USSR_SERVO_FIELDS(USSR_FIELD_ROW) USSR_CONNECTOR_FIELDS(USSR_FIELD_ROW)};
   return f;
 }
+
+#undef USSR_FIELD_ROW
 
 template <class S>
 const Field<S>* find_field(const std::vector<Field<S>>& fields, const std::string& key) {
@@ -500,5 +450,57 @@ std::vector<std::string> Parameters::keys() const {
   for (const auto& f : mtran_fields()) out.push_back(cat("mtran.", f.key));
   return out;
 }
+
+namespace {
+
+template <class S>
+void describe(std::vector<FieldInfo>& out, const char* section, const std::vector<Field<S>>& fields) {
+  for (const auto& f : fields) {
+    const char* type = std::visit(
+        [](auto m) {
+          using T = std::remove_reference_t<decltype(std::declval<S&>().*m)>;
+          return std::is_same_v<T, double> ? "double" : std::is_same_v<T, int> ? "int" : "bool";
+        },
+        f.member);
+    out.push_back({cat(section, ".", f.key), type, f.lo, f.hi, f.unit, f.doc});
+  }
+}
+
+template <class S>
+void set_named(S& s, const std::vector<Field<S>>& fields, const char* section, const std::string& name, double value) {
+  const Field<S>* f = find_field(fields, name);
+  if (!f) throw std::out_of_range(cat("unknown ", section, " field '", name, "' (known: ", field_list(fields), ")"));
+  write_field(s, *f, value, cat(section, ".", name));
+}
+
+template <class S>
+void check_all(const S& s, const std::vector<Field<S>>& fields, const char* section) {
+  for (const auto& f : fields) {
+    const double v = read_field(s, f);
+    USSR_THROW_UNLESS(std::isfinite(v) && v >= f.lo && v <= f.hi, section, ".", f.key, " must be in ", range_text(f),
+                      ", got ", v);
+  }
+}
+
+}  // namespace
+
+std::vector<FieldInfo> parameter_fields() {
+  std::vector<FieldInfo> out;
+  describe(out, "world", world_fields());
+  describe(out, "comm", comm_fields());
+  describe(out, "atron", atron_fields());
+  describe(out, "mtran", mtran_fields());
+  return out;
+}
+
+const WorldConfig& default_world_config() { return default_parameters().world; }
+const CommConfig& default_comm_config() { return default_parameters().comm; }
+const AtronParams& default_atron_params() { return default_parameters().atron; }
+const MtranParams& default_mtran_params() { return default_parameters().mtran; }
+
+void set_field(WorldConfig& w, const std::string& name, double value) { set_named(w, world_fields(), "world", name, value); }
+void set_field(CommConfig& c, const std::string& name, double value) { set_named(c, comm_fields(), "comm", name, value); }
+void check_fields(const WorldConfig& w) { check_all(w, world_fields(), "world"); }
+void check_fields(const CommConfig& c) { check_all(c, comm_fields(), "comm"); }
 
 }  // namespace ussr

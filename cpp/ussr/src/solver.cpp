@@ -21,7 +21,7 @@ int cluster_of(dBodyID b) { return b ? static_cast<int>(reinterpret_cast<intptr_
 }  // namespace
 
 void World::Impl::solve(double dt) {
-  const int limit = model.world.direct_max_rows;
+  const int limit = model.params.world.direct_max_rows;
   const int nc = static_cast<int>(clusters.size());
   // islands: clusters joined by hinges, fixed joints and contacts (the ground joins nothing)
   // buffers kept in the world, so that the step allocates nothing
@@ -59,8 +59,8 @@ void World::Impl::solve(double dt) {
     }
   stats.islands_direct = direct, stats.islands_iterative = iterative, stats.max_island_rows = largest;
   if (iterative == 0) return void(dWorldStep(world, dt));
-  const int sweeps = static_cast<int>(std::ceil(model.world.iterations_per_row * largest_iterative));
-  dWorldSetQuickStepNumIterations(world, std::max(model.world.solver_iterations, sweeps));
+  const int sweeps = static_cast<int>(std::ceil(model.params.world.iterations_per_row * largest_iterative));
+  dWorldSetQuickStepNumIterations(world, std::max(model.params.world.solver_iterations, sweeps));
   if (direct == 0) return void(dWorldQuickStep(world, dt));
   // both kinds: ODE steps only enabled bodies, so each solver in turn gets its own islands
   auto enable_only = [&](bool want_direct) {
@@ -78,7 +78,7 @@ void World::Impl::solve(double dt) {
 
 // USSR's world effects (JMESimulation.addWorldEffects): velocities scaled after every step
 void World::Impl::scale_velocities() {
-  const double fv = model.world.linear_velocity_factor, fw = model.world.angular_velocity_factor;
+  const double fv = model.params.world.linear_velocity_factor, fw = model.params.world.angular_velocity_factor;
   if (fv == 1.0 && fw == 1.0) return;
   for (const Cluster& c : clusters) {
     const dReal* v = dBodyGetLinearVel(c.body);

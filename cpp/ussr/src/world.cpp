@@ -41,7 +41,7 @@ void World::Impl::step_once(World& w) {
   NearData near{this, false};
   dSpaceCollide(space, &near, &near_callback);
   const double t1 = wall_seconds();
-  solve(model.world.dt);
+  solve(model.params.world.dt);
   scale_velocities();
   const double t2 = wall_seconds();
   timings.collision += t1 - t0;
@@ -49,7 +49,7 @@ void World::Impl::step_once(World& w) {
   dJointGroupEmpty(contacts);
   ++stats.steps;
   stats.contacts_total += stats.contacts;
-  time = static_cast<double>(stats.steps) * model.world.dt;
+  time = static_cast<double>(stats.steps) * model.params.world.dt;
   refresh_poses();
 }
 
@@ -93,7 +93,7 @@ void World::step(int n) {
 }
 
 double World::time() const { return impl_->time; }
-double World::dt() const { return impl_->model.world.dt; }
+double World::dt() const { return impl_->model.params.world.dt; }
 std::uint64_t World::seed() const { return impl_->seed; }
 bool World::usable() const { return !impl_->broken; }
 WorldStats World::stats() const { return impl_->stats; }
@@ -166,7 +166,7 @@ void World::push(int m, const Eigen::Vector3d& force, double duration) {
   USSR_CHECK_INDEX(m, num_modules(), "module");
   USSR_THROW_UNLESS(force.allFinite(), "push force must be finite");
   USSR_THROW_UNLESS(std::isfinite(duration) && duration > 0, "push duration must be positive, got ", duration);
-  const int steps = std::max(1, static_cast<int>(std::lround(duration / impl_->model.world.dt)));
+  const int steps = std::max(1, static_cast<int>(std::lround(duration / impl_->model.params.world.dt)));
   impl_->pushes.push_back(PushRt{m, force, steps});
 }
 

@@ -46,7 +46,7 @@ void World::Impl::build(std::uint64_t s) {
   frame_interval = 0, frames = Frames{};
   broken = false;
   rand_state = static_cast<unsigned long>(s ^ (s >> 32));
-  const WorldConfig& wc = model.world;
+  const WorldConfig& wc = model.params.world;
 
   world = dWorldCreate();
   dWorldSetGravity(world, 0, 0, -wc.gravity);
@@ -123,7 +123,7 @@ void World::Impl::make_geom(PartRt& part) {
   const ShapeSpec& sh = ps.shape;
   const ModuleDef& def = model.modules[part.module];
   std::unique_ptr<ShapeData>& data = shapes[{def.type, def.legacy_type, part.index}];
-  const bool convex = model.world.shape == CollisionShape::convex;
+  const bool convex = model.params.world.shape == CollisionShape::convex;
   if (!data) {
     data = std::make_unique<ShapeData>();
     ShapeData& d = *data;
@@ -173,7 +173,7 @@ void World::Impl::add_link(int a, int ca, int b, int cb) {
 
 void World::Impl::infer_links() {
   const int nm = static_cast<int>(modules.size());
-  const WorldConfig& wc = model.world;
+  const WorldConfig& wc = model.params.world;
   // candidate pairs in the order of a double loop over a < b, so that links are made in that order
   std::vector<Eigen::Vector3d> centres;
   std::vector<int> owner;

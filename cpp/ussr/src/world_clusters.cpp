@@ -37,7 +37,7 @@ void World::Impl::recluster() {
     while (root[x] != x) x = root[x] = root[root[x]];
     return x;
   };
-  if (model.world.rigid == RigidMode::merge)
+  if (model.params.world.rigid == RigidMode::merge)
     for (const auto& l : links) {
       int pa = modules[l.a].first_part + modules[l.a].spec.connectors[l.ca].part;
       int pb = modules[l.b].first_part + modules[l.b].spec.connectors[l.cb].part;

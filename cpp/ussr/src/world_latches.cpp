@@ -62,7 +62,7 @@ std::pair<int, int> World::Impl::nearest_partner(int m, int c) const {
   Vector3d p = connector_world(m, c);
   std::pair<int, int> best{-1, -1};
   double best_d = spec.connection.connect_distance;
-  const double range = model.world.partner_range;
+  const double range = model.params.world.partner_range;
   for (size_t o = 0; o < modules.size(); ++o) {
     if (static_cast<int>(o) == m) continue;
     if ((parts[modules[o].first_part].world.pos - parts[modules[m].first_part].world.pos).norm() > range) continue;

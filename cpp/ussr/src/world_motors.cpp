@@ -52,7 +52,7 @@ void World::Impl::apply_motors() {
       // this step meets it here and now (up to one step's travel short of it) instead of beyond
       // (the travel is judged by the faster of the joint's speed and the motor's target speed)
       const double off = range_offset(js, angle);
-      const double dt = model.world.dt;
+      const double dt = model.params.world.dt;
       double lo = -range_half(js), hi = range_half(js);
       if (off < hi && off + std::max(cur, vel) * dt > hi) hi = off;
       if (off > lo && off + std::min(cur, vel) * dt < lo) lo = off;

@@ -149,7 +149,7 @@ double World::proximity(int m, int c, double range) const {
   USSR_THROW_UNLESS(range > 0 && std::isfinite(range), "proximity range must be positive, got ", range);
   // the ray starts inside the module (whose own parts are ignored), so a surface touching the
   // connector is seen at distance 0 rather than from inside
-  const double back = impl_->model.world.proximity_backoff;
+  const double back = impl_->model.params.world.proximity_backoff;
   const Vector3d n = impl_->connector_normal_world(m, c), p = impl_->connector_world(m, c) - back * n;
   dGeomID ray = dCreateRay(nullptr, range + back);
   dGeomRaySet(ray, p.x(), p.y(), p.z(), n.x(), n.y(), n.z());

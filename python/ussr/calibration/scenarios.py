@@ -53,11 +53,11 @@ def world_settings(**settings):
 def _apply_world(model: _core.Model, params: Optional[_core.Parameters], given: str = "") -> None:
     """The world keys of params (unless the description's world sets them), then the overrides."""
     if params is not None:
+        described = _core.WorldConfig(model.world)  # the world is part of the params: keep what the scenario set
         model.params = params
-        for key in params.keys():
-            section, _, field = key.partition(".")
-            if section == "world" and f"{field}=" not in given:
-                setattr(model.world, field, type(getattr(model.world, field))(params.get(key)))
+        for field in ("rigid", "shape", "ground") + tuple(f.key[6:] for f in _core.parameter_fields()
+                                                          if f.key.startswith("world.") and f"{f.key[6:]}=" in given):
+            setattr(model.world, field, getattr(described, field))
         if "friction=" not in given:
             model.world.ground.friction = params.get(f"material.{model.world.ground.name}.friction")
     for field, value in _WORLD_OVERRIDES.items():
@@ -492,8 +492,10 @@ def wheel_speed(params=None) -> Measurement:
 
     model = load("two-wheeler")
     if params is not None:
-        model.params = params
-        model.world.ground.friction = params.get(f"material.{model.world.ground.name}.friction")
+        ground = model.world.ground.name
+        model.params = params  # the description sets no world field but the ground
+        model.world.ground.name = ground
+        model.world.ground.friction = params.get(f"material.{ground}.friction")
     sim = _sim(model)
     sim.module("wheel_left").rotate_continuous(1.0)
     sim.module("wheel_right").rotate_continuous(-1.0)

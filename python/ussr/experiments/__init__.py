@@ -8,12 +8,18 @@ numbers beside the paper's. See docs/REPRODUCTION.md.
 
 from __future__ import annotations
 
-from . import (gait_table, module_loss, morphology, mtran_gait_table, physical, quadruped, reconfiguration,
-               scalability, two_wheeler)
+import importlib
+import pkgutil
+
 from .runner import run_trials
 from ..learning.trial import ACTION_NAMES, RewardSupervisor, TrialSpec, run_trial
 
-EXPERIMENTS = {m.NAME: m for m in (two_wheeler, quadruped, morphology, physical, gait_table, mtran_gait_table,
-                                          reconfiguration, module_loss, scalability)}
+# every module of this package with a NAME and specs() is an experiment: adding one is adding its file
+EXPERIMENTS = {}
+for _info in sorted(pkgutil.iter_modules(__path__), key=lambda i: i.name):
+    if _info.name not in ("runner", "reproduce"):
+        _module = importlib.import_module(f".{_info.name}", __name__)
+        if hasattr(_module, "NAME") and hasattr(_module, "specs"):
+            EXPERIMENTS[_module.NAME] = _module
 
 __all__ = ["ACTION_NAMES", "EXPERIMENTS", "RewardSupervisor", "TrialSpec", "run_trial", "run_trials"]

@@ -40,6 +40,7 @@ from ..learning.trial import TrialSpec
 
 NAME = "gait-table"
 TITLE = "Sect. 6.4: gait-table learning with joint-limited ATRON modules (Fig. 11)"
+SECTION = ('6.4', 'gait tables on joint-limited ATRON robots')  # (section of the paper, title) in `ussr reproduce`
 FULL = {"trials": 10, "minutes": 60.0}
 QUICK = {"trials": 1, "minutes": 3.0}
 ROBOTS = ("snake-7", "millipede-2", "millipede-3", "quadruped-limited")

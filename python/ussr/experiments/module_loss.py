@@ -24,6 +24,7 @@ from ..learning.trial import TrialSpec
 
 NAME = "module-loss"
 TITLE = "Sect. 6.7: gait-table learning with module loss (Figs. 17, 18)"
+SECTION = ('6.7', 'module loss')  # (section of the paper, title) in `ussr reproduce`
 ROBOT = "quadruped-limb-loss"
 ITERATIONS = 1000  # before the loss, and again after it
 FULL = {"trials": 10, "minutes": 2 * ITERATIONS * PERIOD / 60}

@@ -22,6 +22,7 @@ from ..learning.trial import TrialSpec
 
 NAME = "morphology"
 TITLE = "Sect. 6.2: morphology independence (the seven robots of Fig. 7)"
+SECTION = ('6.2', 'morphology independence, seven ATRON robots')  # (section of the paper, title) in `ussr reproduce`
 FULL = {"trials": 10, "minutes": 60.0}
 QUICK = {"trials": 1, "minutes": 5.0}
 ROBOTS = ("two-wheeler", "snake", "bipedal", "tripedal", "quadrupedal", "crawler", "walker")

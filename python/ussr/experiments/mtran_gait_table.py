@@ -24,6 +24,7 @@ from ..learning.trial import TrialSpec
 
 NAME = "mtran-gait-table"
 TITLE = "Sect. 6.5: gait-table learning on M-TRAN robots (Fig. 13, fall rates)"
+SECTION = ('6.5', 'gait tables on M-TRAN robots')  # (section of the paper, title) in `ussr reproduce`
 ROBOTS = ("mtran-mini-walker", "mtran-caterpillar", "mtran-walker")
 STRATEGIES = ("accelerated", "random")
 FULL = {"trials": 13, "minutes": 120.0}

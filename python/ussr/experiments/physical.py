@@ -31,6 +31,7 @@ SEARCH = {"trials": 3, "iterations": 3}
 
 NAME = "physical"
 TITLE = "Sect. 6.3: accelerated learning on the two-wheeler and the quadruped (simulated column of Table 3)"
+SECTION = ('6.3', 'simulated column of Table 3 (two-wheeler, quadruped)')  # (section of the paper, title) in `ussr reproduce`
 FULL = {"trials": 10, "minutes": 60.0}  # the paper ran its physical trials until they converged
 QUICK = {"trials": 2, "minutes": 8.0}
 ROBOTS = ("two-wheeler", "quadruped")

@@ -23,6 +23,7 @@ from ..learning.trial import ACTION_NAMES, TrialSpec
 
 NAME = "quadruped"
 TITLE = "Sect. 6.1: a typical ATRON robot (quadruped, four active legs)"
+SECTION = ('6.1', 'a typical ATRON robot: normal against accelerated learning')  # (section of the paper, title) in `ussr reproduce`
 FULL = {"trials": 10, "minutes": 60.0, "search_trials": 10, "search_iterations": 3}
 QUICK = {"trials": 2, "minutes": 5.0, "search_trials": 1, "search_iterations": 2}
 LEGS = ("leg_fl", "leg_fr", "leg_bl", "leg_br")

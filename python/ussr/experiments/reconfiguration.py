@@ -27,6 +27,7 @@ from ..learning.trial import TrialSpec
 
 NAME = "reconfiguration"
 TITLE = "Sect. 6.6: self-reconfiguration and module fault during learning (Figs. 14, 15)"
+SECTION = ('6.6', 'self-reconfiguration and module fault during learning')  # (section of the paper, title) in `ussr reproduce`
 ROBOT = "crawler"
 PERIOD = 7.0
 PHASE = 250                 # iterations between the events (paper: 250)

@@ -21,17 +21,12 @@ from typing import Optional
 from .. import _core
 from ..learning.report import json_safe
 
-# the paper's Sect. 6, in order: (section, experiment name or None, title)
-SECTIONS = (
-    ("6.1", "quadruped", "a typical ATRON robot: normal against accelerated learning"),
-    ("6.2", "morphology", "morphology independence, seven ATRON robots"),
-    ("6.3", "physical", "simulated column of Table 3 (two-wheeler, quadruped)"),
-    ("6.4", "gait-table", "gait tables on joint-limited ATRON robots"),
-    ("6.5", "mtran-gait-table", "gait tables on M-TRAN robots"),
-    ("6.6", "reconfiguration", "self-reconfiguration and module fault during learning"),
-    ("6.7", "module-loss", "module loss"),
-    ("6.8", "scalability", "scalability: millipedes of 4 to 36 legs"),
-)
+def sections() -> list[tuple[str, str, str]]:
+    """The paper's Sect. 6 in order: (section, experiment name, title), from each experiment's SECTION."""
+    from . import EXPERIMENTS
+
+    found = [(m.SECTION[0], m.NAME, m.SECTION[1]) for m in EXPERIMENTS.values() if m.SECTION]
+    return sorted(found, key=lambda s: tuple(int(x) for x in s[0].split(".")))
 
 
 def run_experiment(name: str, out: Path, *, quick: bool = False, trials: Optional[int] = None,
@@ -76,7 +71,8 @@ def run_experiment(name: str, out: Path, *, quick: bool = False, trials: Optiona
 def reproduce(out: Path, *, quick: bool = False, only: Optional[list[str]] = None, workers: Optional[int] = None,
               scheduler: Optional[str] = None, progress: bool = True, command: str = "") -> list[dict]:
     """Run the sections (all, or those in `only`, e.g. ["6.1", "6.3"]) into out/NAME; write the index."""
-    known = {s for s, _, _ in SECTIONS}
+    paper = sections()
+    known = {s for s, _, _ in paper}
     for s in only or []:
         if s not in known:
             raise ValueError(f"unknown section '{s}' (known: {', '.join(sorted(known))})")
@@ -84,7 +80,7 @@ def reproduce(out: Path, *, quick: bool = False, only: Optional[list[str]] = Non
     index_json = out / "index.json"
     done = json.loads(index_json.read_text()) if index_json.exists() else {}
     rows = []
-    for section, name, title in SECTIONS:
+    for section, name, title in paper:
         row = {"section": section, "title": title, "experiment": name}
         if name is not None and (not only or section in only):
             r = run_experiment(name, out / name, quick=quick, workers=workers, scheduler=scheduler,

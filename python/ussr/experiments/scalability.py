@@ -27,6 +27,7 @@ from ..generators import MILLIPEDE_LEGS, MODULES_PER_PAIR
 
 NAME = "scalability"
 TITLE = "Sect. 6.8: scalability, millipedes of 4 to 36 legs (Fig. 20)"
+SECTION = ('6.8', 'scalability: millipedes of 4 to 36 legs')  # (section of the paper, title) in `ussr reproduce`
 FULL = {"trials": 10, "minutes": 120.0}
 QUICK = {"trials": 1, "minutes": 3.0}
 QUICK_LEGS = (4, 8)

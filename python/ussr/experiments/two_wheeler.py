@@ -15,6 +15,7 @@ from ..learning.trial import TrialSpec
 
 NAME = "two-wheeler"
 TITLE = "Two-wheeler: accelerated learning against random actions"
+SECTION = None  # not a section of the paper: not in `ussr reproduce`
 FULL = {"trials": 10, "minutes": 30.0}
 QUICK = {"trials": 3, "minutes": 8.0}
 STRATEGIES = ("accelerated", "random")

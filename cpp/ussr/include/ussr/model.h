@@ -72,9 +72,10 @@ struct TerrainPiece {
 
 /// Everything needed to build a world; plain data, cheap to copy.
 struct Model {
-  Parameters params = default_parameters();  ///< Module and material parameters its types are built with.
-  WorldConfig world = params.world;
-  CommConfig comm = params.comm;
+  /// Every calibrated number it is built with: its world (params.world, with the description's
+  /// <world> applied), its communication model (params.comm), its module types and materials. One
+  /// copy of each, so params.set("world.dt", v) is the world's dt.
+  Parameters params = default_parameters();
   std::vector<ModuleDef> modules;
   std::vector<ConnectionDef> connections;  ///< Explicit connections (made at start).
   std::vector<TerrainPiece> terrain;       ///< Static terrain on the ground (none: the plane only).

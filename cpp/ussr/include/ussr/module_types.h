@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "ussr/parameter_fields.h"
+
 namespace ussr {
 
 /// Module families the core can build.
@@ -12,52 +14,28 @@ enum class ModuleKind {
   mtran,  ///< M-TRAN III: two blocks on a link, two joints limited to +-90 degrees, six connectors.
 };
 
-/// The motor parameters every joint type shares (calibration/parameters/*.toml).
+/// The motor parameters every joint type shares: USSR_SERVO_FIELDS (ussr/parameter_fields.h).
 struct JointServoParams {
-  double max_speed{};        ///< Joint speed cap [rad/s].
-  double max_torque{};       ///< Motor torque cap (ODE FMax) [N m].
-  double brake_tolerance{};  ///< Overspeed before braking engages, fraction of max_speed [-].
-  double kp{};               ///< Position gain [speed fraction per turn of error].
-  double hold_threshold{};   ///< Position error counted as reached [turns].
-  double hold_gain{};        ///< Servo gain while holding an angle [rad/s per rad of error].
-  bool rigid_hold{};         ///< A joint that is not moving makes its two parts one rigid body.
+  USSR_SERVO_FIELDS(USSR_DECLARE_FIELD)
 };
 
-/// The latch and alignment parameters every connector type shares.
+/// The latch and alignment parameters every connector type shares: USSR_CONNECTOR_FIELDS.
 struct ConnectorParams {
-  double connect_time{};     ///< Alignment period before a latch closes [s].
-  double disconnect_time{};  ///< Delay before a latch opens [s].
-  double connect_distance{}; ///< Max distance of a mating connector [m].
-  double align_force{};      ///< Alignment force per point pair [N].
-  double align_capture{};    ///< Distance within which alignment pulls [m].
-  double align_tolerance{};  ///< Point distance counted as aligned [m].
-  double align_depth{};      ///< Second alignment point of a pair, this far inside along the normal [m].
+  USSR_CONNECTOR_FIELDS(USSR_DECLARE_FIELD)
 };
 
-/// Geometry, mass, motor and connector parameters of an ATRON module. The numbers come from
-/// calibration/parameters/atron.toml (default_parameters().atron); a value-initialised one is all zeros.
+/// Geometry, mass, motor and connector parameters of an ATRON module: USSR_ATRON_FIELDS and the
+/// servo and connector fields. All zeros when value-initialised; default_atron_params() gives the
+/// calibrated ones (calibration/parameters/atron.toml).
 struct AtronParams : JointServoParams, ConnectorParams {
-  double mass{};             ///< Whole module [kg].
-  double radius{};           ///< Hemisphere radius [m].
-  double pole_height{};      ///< Distance from the equator plane to each pole [m].
-  double brake_torque{};     ///< Torque used when braking towards a lower speed [N m].
-  double ring_scale{};       ///< Radius scale of the north half (rubberRing: 1.05) [-].
-  double south_scale{};      ///< Radius scale of the south half (rubberRing: 0.95) [-].
-  double friction_scale{};   ///< Ground friction multiplier (smooth: glass) [-].
-  double limit_deg{};        ///< Joint range either side of the initial angle, in [0, 90] [deg]; 0 = unlimited.
+  USSR_ATRON_FIELDS(USSR_DECLARE_FIELD)
 };
 
-/// Geometry, mass, motors and connectors of an M-TRAN III module (max_torque is also the braking
-/// torque). The numbers come from calibration/parameters/mtran.toml (default_parameters().mtran);
-/// a value-initialised one is all zeros.
+/// Geometry, mass, motors and connectors of an M-TRAN III module: USSR_MTRAN_FIELDS and the servo
+/// and connector fields. All zeros when value-initialised; default_mtran_params() gives the
+/// calibrated ones (calibration/parameters/mtran.toml).
 struct MtranParams : JointServoParams, ConnectorParams {
-  double block_mass{};       ///< Each of the two blocks (shell, latches, electronics, battery) [kg].
-  double link_mass{};        ///< The centre link (frame and gear heads) [kg].
-  double size{};             ///< Block edge: half cube of size x size/2 x size plus half cylinder of diameter size [m].
-  double axis_distance{};    ///< Between the two joint axes [m].
-  int cylinder_facets{};     ///< Flat facets of each half cylinder in the collision shape [-].
-  double limit_deg{};        ///< Range of each joint either side of straight [deg].
-  bool link_block_inertia{}; ///< The link's mass spread like a solid as wide as the blocks (else the bar's own).
+  USSR_MTRAN_FIELDS(USSR_DECLARE_FIELD)
 };
 
 /// A parsed module type string such as "ATRON realistic rubberRing".

@@ -69,4 +69,33 @@ void apply_atron_variant(AtronParams& atron, const AtronVariant& variant);
 /// Parse a type string with these parameters (see parse_module_type(text, legacy)).
 ModuleType parse_module_type(const std::string& text, bool legacy, const Parameters& params);
 
+/// One numeric field of a parameter set, as listed in ussr/parameter_fields.h.
+struct FieldInfo {
+  std::string key;   ///< Full key, e.g. "world.dt", "atron.max_torque".
+  std::string type;  ///< "double", "int" or "bool".
+  double lo = 0;     ///< Least value (-infinity: unbounded).
+  double hi = 0;     ///< Greatest value (infinity: unbounded).
+  std::string unit;  ///< Unit, "-" if none.
+  std::string doc;   ///< What it is.
+};
+
+/// Every field of the world, comm, atron and mtran sections, in table order.
+std::vector<FieldInfo> parameter_fields();
+
+/// The calibrated defaults: default_parameters()'s world, comm, ATRON and M-TRAN parameters.
+const WorldConfig& default_world_config();
+const CommConfig& default_comm_config();
+const AtronParams& default_atron_params();
+const MtranParams& default_mtran_params();
+
+/// Set a numeric field by its name (e.g. "dt"), checked against its range; throws std::out_of_range
+/// for an unknown name and std::invalid_argument for a value outside the range.
+void set_field(WorldConfig& w, const std::string& name, double value);
+void set_field(CommConfig& c, const std::string& name, double value);
+
+/// Check every numeric field against its range; throws std::invalid_argument naming the first
+/// field outside it ("world.dt must be in [1e-06, 0.05] s, got 1").
+void check_fields(const WorldConfig& w);
+void check_fields(const CommConfig& c);
+
 }  // namespace ussr
