@@ -46,6 +46,9 @@ add_library(ussr_core STATIC
   ${USSR_EMBEDDED}
   server/endpoint.cpp
   server/process.cpp
+  server/handshake.cpp
+  server/controller_link.cpp
+  server/scheduler.cpp
   server/host.cpp
   # the wire protocol's encode/decode, shared with the controller SDK
   ${PROJECT_SOURCE_DIR}/cpp/controllers/protocol/protocol.c

@@ -1,67 +1,37 @@
 // SPDX-License-Identifier: MIT
-// The lockstep controller host: hello, turns (TICK + PACKETs -> commands + SLEEP), wake rules,
-// fault handling. Controllers answer in parallel; their commands are applied in module order, so
-// a run is deterministic whatever the OS scheduler does.
+// The lockstep controller host: it composes the handshake (handshake.h: who may connect), the
+// links (controller_link.h: frames in and out) and the wake rules (scheduler.h: who is awake), and
+// adds what needs the world or the processes: ticks with sensors, commands applied, hung turns.
+// Controllers answer in parallel; their commands are applied in module order, so a run is
+// deterministic whatever the OS scheduler does.
 #include "ussr/host.h"
 
 #include <poll.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "controller_link.h"
 #include "endpoint.h"
+#include "handshake.h"
 #include "process.h"
 #include "protocol.h"
+#include "scheduler.h"
 #include "ussr/error.h"
 
 namespace ussr {
 
 namespace {
 
-// one decoded controller command, applied after every awake controller has answered
-struct Command {
-  UssrMessage msg{};                // the decoded frame (its byte strings point into the input: use bytes)
-  std::vector<std::uint8_t> bytes;  // SEND payload or LOG text, copied out of the input buffer
-};
-
+// what the host keeps of a module's controller beyond the handshake and the wake rules
 struct Slot {
-  bool expected = false;   // a controller was asked for
-  bool connected = false;  // said hello
-  bool alive = false;      // connected and not cut off
-  bool in_turn = false;    // a tick was sent, no SLEEP yet
-  int fd = -1;
+  ControllerLink link;
   pid_t pid = -1;
-  std::string args, program, token;
-  std::uint32_t wake_ms = 0;
-  std::uint8_t sleep_flags = 0, sense = 0;
-  std::vector<std::uint8_t> in;
-  std::vector<Command> commands;
-  std::int64_t turns = 0, turn_frames = 0;
+  std::string program;      // a launched controller's executable
   double turn_started = 0;  // wall time [s]
   double turn_cpu = 0;      // the process's CPU time when its turn started [s]
 };
-
-// tokens compared in time independent of where they differ
-bool same_token(const std::string& a, const std::uint8_t* b, size_t n) {
-  if (a.size() != n) return false;
-  unsigned diff = 0;
-  for (size_t i = 0; i < n; ++i) diff |= static_cast<unsigned char>(a[i]) ^ b[i];
-  return diff == 0;
-}
-
-struct Pending {
-  int fd;
-  std::vector<std::uint8_t> in;
-};
-
-std::uint32_t derive_seed(std::uint64_t seed, int m) {
-  std::uint64_t z = seed * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(m) + 1;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return static_cast<std::uint32_t>(z ^ (z >> 31));
-}
 
 std::int8_t clamp_i8(double v) { return static_cast<std::int8_t>(std::clamp(std::lround(v), -127L, 127L)); }
 
@@ -111,16 +81,30 @@ struct ControllerHost::Impl {
   Listener listener;
   Comm comm;
   std::vector<Slot> slots;
-  std::vector<Pending> pending;
+  Handshake handshake;
+  TurnScheduler scheduler;
+  WakeProbes probes;
+  std::vector<ControllerLink> pending;  // connected, no HELLO answered yet
   std::vector<HostEvent> events;
   bool closed = false;
   HostTimings timings;
   std::int64_t steps = 0;  // physics steps run
 
   Impl(World& w, const HostConfig& c, std::uint64_t s)
-      : world(w), cfg(c), seed(s), listener(c.endpoint), comm(w, s), slots(w.num_modules()) {}
+      : world(w), cfg(c), seed(s), listener(c.endpoint), comm(w, s), slots(w.num_modules()),
+        handshake(labels()), scheduler(w.num_modules()) {
+    probes.has_packets = [this](int m) { return comm.has_packets(m); };
+    probes.idle = [this](int m) { return idle(m); };
+    probes.admit = [this](int m) { return boundary_check(m); };
+  }
 
   std::string who(int m) const { return cat("module '", world.module_name(m), "' (", m, ")"); }
+
+  std::vector<std::string> labels() const {
+    std::vector<std::string> out;
+    for (int m = 0; m < world.num_modules(); ++m) out.push_back(who(m));
+    return out;
+  }
 
   void event(int m, HostEventKind kind, const std::string& text) {
     events.push_back(HostEvent{world.time(), m, kind, text});
@@ -128,10 +112,10 @@ struct ControllerHost::Impl {
 
   // cut a controller off: close its socket, kill it if it was ours, and let its module go limp
   void cut_off(int m, HostEventKind kind, const std::string& reason) {
+    if (!scheduler.alive(m)) return;
+    scheduler.stop(m);
     Slot& s = slots[m];
-    if (!s.alive) return;
-    s.alive = false, s.in_turn = false;
-    if (s.fd >= 0) ::close(s.fd), s.fd = -1;
+    s.link.close();
     std::string how;
     if (s.pid > 0) {
       // a controller that left is reaped to say how it ended; any other is killed
@@ -149,6 +133,13 @@ struct ControllerHost::Impl {
     event(m, kind, text + "; the module goes limp");
   }
 
+  // cut module m off if what its link read is a fault; false if it was
+  bool judge(int m, const Reading& r) {
+    if (r.kind != Reading::fault) return true;
+    cut_off(m, r.cut, r.reason);
+    return false;
+  }
+
   void fault_check() {
     if (!cfg.strict) return;
     for (const HostEvent& e : events)
@@ -157,74 +148,36 @@ struct ControllerHost::Impl {
 
   // ---- hello ------------------------------------------------------------------------------
 
-  void refuse(int fd, const std::string& reason) {
-    std::uint8_t buf[USSR_MAX_FRAME + 2];
-    UssrCursor c = ussr_cursor(buf, sizeof buf);
-    std::string r = reason.substr(0, 150);
-    UssrString m{static_cast<std::uint8_t>(r.size()), reinterpret_cast<const std::uint8_t*>(r.data())};
-    if (ussr_encode_refuse(&c, &m) == USSR_OK) write_all(fd, buf, c.pos, 0.2);
-    ::close(fd);
+  void refuse(ControllerLink& p, const std::string& reason) {
+    const std::vector<std::uint8_t> frame = refuse_frame(reason);
+    if (!frame.empty()) p.write(frame.data(), frame.size(), 0.2);
+    p.close();
     event(-1, HostEventKind::refused, "refused a controller: " + reason);
   }
 
-  // handle a complete HELLO from a pending connection; true if it is done (welcomed or refused)
-  bool try_hello(Pending& p) {
-    std::uint16_t len = 0;
-    int8_t st = ussr_frame_peek(p.in.data(), static_cast<std::uint16_t>(std::min<size_t>(p.in.size(), 65535)), &len);
-    if (st == USSR_E_SHORT) return false;
-    if (st != USSR_OK || p.in[2] != USSR_OP_HELLO) {
-      refuse(p.fd, "expected a HELLO frame first");
+  // answer a pending connection's HELLO; true if it is done (welcomed or refused)
+  bool try_hello(ControllerLink& p) {
+    const HelloVerdict v = handshake.hello(p.input());
+    if (v.kind == HelloVerdict::more) return false;
+    if (v.kind == HelloVerdict::refuse) {
+      refuse(p, v.reason);
       return true;
     }
-    UssrHello hello{};
-    st = ussr_decode_hello(p.in.data() + 3, static_cast<std::uint16_t>(len - 1), &hello);
-    // the codec reads the version first: a controller of another version may lay out the rest differently
-    if (st == USSR_E_OTHER_VERSION) {
-      refuse(p.fd, cat("protocol version ", hello.version, " is not supported (this simulator speaks ", USSR_PROTOCOL_VERSION, ")"));
-      return true;
-    }
-    if (st != USSR_OK) {
-      refuse(p.fd, "malformed HELLO (expected version, module and a token of at most 32 bytes)");
-      return true;
-    }
-    const std::uint16_t id = hello.module;
-    const std::uint8_t token_len = hello.token_size;
-    const std::uint8_t* token = hello.token;
-    // a wrong token gets the same answer whether or not the module exists, so it tells nothing
-    const char* wrong = "no module is waiting for a controller with this token (USSR_TOKEN)";
-    int m = -1;
-    if (id == USSR_ANY_MODULE) {
-      for (size_t k = 0; k < slots.size() && m < 0; ++k)
-        if (slots[k].expected && !slots[k].connected && slots[k].pid < 0 && same_token(slots[k].token, token, token_len))
-          m = static_cast<int>(k);
-      if (m < 0) {
-        refuse(p.fd, wrong);
-        return true;
-      }
-    } else {
-      m = id;
-      if (m >= static_cast<int>(slots.size()) || !slots[m].expected || !same_token(slots[m].token, token, token_len)) {
-        refuse(p.fd, wrong);
-        return true;
-      }
-      if (slots[m].connected) {
-        refuse(p.fd, cat(who(m), " already has a controller"));
-        return true;
-      }
-    }
+    const int m = v.module;
     Slot& s = slots[m];
-    s.fd = p.fd, s.connected = true, s.alive = true, s.wake_ms = 0;
-    s.in.assign(p.in.begin() + 2 + len, p.in.end());
+    s.link = std::move(p);
+    s.link.consume(v.size);
+    scheduler.connect(m);
     // welcome: who the module is, its seed and arguments
     std::uint8_t buf[USSR_MAX_FRAME + 2];
     UssrCursor w = ussr_cursor(buf, sizeof buf);
     const std::string name = world.module_name(m).substr(0, USSR_MAX_NAME);
-    const std::string args = s.args.substr(0, USSR_MAX_ARGS);
+    const std::string args = handshake.args(m).substr(0, USSR_MAX_ARGS);
     UssrWelcome wm{};
     wm.version = USSR_PROTOCOL_VERSION;
     wm.module = static_cast<std::uint16_t>(m);
     wm.module_count = static_cast<std::uint16_t>(slots.size());
-    wm.seed = derive_seed(seed, m);
+    wm.seed = module_seed(seed, m);
     wm.time = now_ms();
     wm.family = world.module_kind(m) == ModuleKind::mtran ? USSR_FAMILY_MTRAN : USSR_FAMILY_ATRON;
     wm.connectors = static_cast<std::uint8_t>(world.num_connectors(m));
@@ -234,52 +187,44 @@ struct ControllerHost::Impl {
     wm.args_size = static_cast<std::uint8_t>(args.size());
     wm.args = reinterpret_cast<const std::uint8_t*>(args.data());
     const int8_t enc = ussr_encode_welcome(&w, &wm);
-    std::string err = enc == USSR_OK ? write_all(s.fd, buf, w.pos, cfg.blocked_timeout)
+    std::string err = enc == USSR_OK ? s.link.write(buf, w.pos, cfg.blocked_timeout)
                                      : cat("WELCOME does not encode: ", ussr_status_text(enc));
     event(m, HostEventKind::connected, cat(who(m), ": controller connected"));
     if (!err.empty()) cut_off(m, HostEventKind::exited, "could not be welcomed: " + err);
     return true;
   }
 
-  bool all_connected() const {
-    for (const Slot& s : slots)
-      if (s.expected && !s.connected) return false;
-    return true;
-  }
-
   bool wait_hellos(double timeout) {
     const double deadline = wall_now() + timeout;
     for (;;) {
-      for (int fd; (fd = listener.accept_one()) >= 0;) pending.push_back(Pending{fd, {}});
+      for (int fd; (fd = listener.accept_one()) >= 0;) pending.emplace_back(fd);
       // read hellos
       for (size_t i = 0; i < pending.size();) {
-        long r = read_some(pending[i].fd, pending[i].in);
-        bool done = false;
-        if (r == 0 || r == -2) ::close(pending[i].fd), done = true;
-        else done = try_hello(pending[i]);
+        long r = pending[i].read();
+        const bool done = r == 0 || r == -2 || try_hello(pending[i]);  // a closed one is dropped
         if (done) pending.erase(pending.begin() + static_cast<long>(i));
         else ++i;
       }
       // a launched controller that died before its hello
-      for (size_t m = 0; m < slots.size(); ++m) {
+      for (int m = 0; m < static_cast<int>(slots.size()); ++m) {
         Slot& s = slots[m];
-        if (s.expected && !s.connected && s.pid > 0) {
+        if (handshake.expected(m) && !handshake.settled(m) && s.pid > 0) {
           std::string how = reap_process(s.pid, 0);
           if (!how.empty()) {
-            s.pid = -1, s.connected = true;  // settled: it will never connect
-            world.power_off(static_cast<int>(m));
-            event(static_cast<int>(m), HostEventKind::exited,
-                  cat(who(static_cast<int>(m)), ": controller '", s.program, "' ", how,
-                      " before saying hello; the module goes limp"));
+            s.pid = -1;
+            handshake.settle(m);  // it will never connect
+            world.power_off(m);
+            event(m, HostEventKind::exited,
+                  cat(who(m), ": controller '", s.program, "' ", how, " before saying hello; the module goes limp"));
           }
         }
       }
       fault_check();
-      if (all_connected()) return true;
+      if (handshake.missing().empty()) return true;
       double left = deadline - wall_now();
       if (left <= 0) return false;
       std::vector<pollfd> fds{{listener.fd(), POLLIN, 0}};
-      for (const Pending& p : pending) fds.push_back({p.fd, POLLIN, 0});
+      for (const ControllerLink& p : pending) fds.push_back({p.fd(), POLLIN, 0});
       poll(fds.data(), fds.size(), static_cast<int>(std::min(left, 0.02) * 1000) + 1);
     }
   }
@@ -298,13 +243,6 @@ struct ControllerHost::Impl {
     return true;
   }
 
-  bool due(int m) const {
-    const Slot& s = slots[m];
-    if (!s.alive) return false;
-    if (s.wake_ms <= now_ms()) return true;
-    if ((s.sleep_flags & USSR_SLEEP_WAKE_ON_PACKET) && comm.has_packets(m)) return true;
-    return (s.sleep_flags & USSR_SLEEP_WAKE_ON_IDLE) && idle(m);
-  }
 
   // the connector part of module m's sensor block, proximity only if the controller asked for it
   UssrConnectorSensors connector_sensors(int m, bool proximity) const {
@@ -360,7 +298,7 @@ struct ControllerHost::Impl {
     UssrCursor c = ussr_cursor(out.data(), static_cast<std::uint16_t>(std::min<size_t>(out.size(), 65535)));
     std::uint8_t block[USSR_MAX_SENSOR_BYTES];
     UssrCursor b = ussr_cursor(block, sizeof block);
-    int8_t st = put_sensors(b, m, (s.sense & USSR_SENSE_PROXIMITY) != 0);
+    int8_t st = put_sensors(b, m, (s.link.sense() & USSR_SENSE_PROXIMITY) != 0);
     UssrTick tick{now_ms(), static_cast<std::uint8_t>(packets.size()), static_cast<std::uint8_t>(b.pos), block};
     if (st == USSR_OK) st = ussr_encode_tick(&c, &tick);
     for (size_t i = 0; i < packets.size() && st == USSR_OK; ++i) {
@@ -370,134 +308,23 @@ struct ControllerHost::Impl {
     }
     // the world and comm only make what the protocol can carry, so this is a bug, not a fault
     USSR_THROW_UNLESS(st == USSR_OK, "the tick of ", who(m), " does not encode: ", ussr_status_text(st));
-    s.in_turn = true;
-    s.commands.clear();
-    s.turn_frames = 0;
+    scheduler.start_turn(m);
+    s.link.start_turn();
     s.turn_started = wall_now();
     s.turn_cpu = s.pid > 0 ? process_cpu_time(s.pid) : 0;
-    std::string err = write_all(s.fd, out.data(), c.pos, cfg.blocked_timeout);
+    std::string err = s.link.write(out.data(), c.pos, cfg.blocked_timeout);
     if (!err.empty()) cut_off(m, HostEventKind::exited, "stopped listening: " + err);
-  }
-
-  // what is wrong with a frame of n payload bytes that the codec would not decode
-  static std::string bad_frame(const UssrOpcodeInfo& info, size_t n, int8_t st) {
-    if (!info.variable && (st == USSR_E_SHORT || st == USSR_E_LONG))
-      return cat(info.name, " with ", n, " payload bytes (expected ", int(info.payload), ")");
-    return cat(info.name, " with ", n, " payload bytes: ", ussr_status_text(st));
-  }
-
-  // decode one command frame of module m into cmd with the codec, and check it against the
-  // module; empty string if fine, else what is wrong
-  std::string decode(int m, const std::uint8_t* f, std::uint16_t len, Command& cmd) {
-    const UssrOpcodeInfo* info = ussr_opcode_info(f[0]);
-    if (!info || !(info->direction & USSR_TO_SIMULATOR) || f[0] == USSR_OP_HELLO)
-      return cat("unknown or misdirected opcode 0x", std::hex, int(f[0]));
-    UssrMessage& msg = cmd.msg;
-    const int8_t st = ussr_decode_message(f, len, &msg);
-    if (st != USSR_OK) return bad_frame(*info, len - 1u, st);
-    switch (msg.op) {
-      case USSR_OP_ROTATE_TO: {
-        const UssrRotateTo& r = msg.u.rotate_to;
-        if (r.joint >= world.num_joints(m)) return cat("ROTATE_TO joint ", int(r.joint), " does not exist");
-        if (!std::isfinite(r.angle)) return "ROTATE_TO angle is not finite";
-        if (r.dir < -1 || r.dir > 1) return cat("ROTATE_TO direction ", int(r.dir), " is not -1, 0 or 1");
-        break;
-      }
-      case USSR_OP_ROTATE_CONTINUOUS: {
-        const UssrRotateContinuous& r = msg.u.rotate_continuous;
-        if (r.joint >= world.num_joints(m)) return cat("ROTATE_CONTINUOUS joint ", int(r.joint), " does not exist");
-        if (!(std::abs(r.speed) <= 1.0f)) return cat("ROTATE_CONTINUOUS speed ", r.speed, " is outside [-1, 1]");
-        break;
-      }
-      case USSR_OP_STOP:
-        if (msg.u.value >= world.num_joints(m)) return cat("STOP joint ", int(msg.u.value), " does not exist");
-        break;
-      case USSR_OP_CONNECT:
-      case USSR_OP_DISCONNECT:
-        if (msg.u.value >= world.num_connectors(m)) return cat("connector ", int(msg.u.value), " does not exist");
-        break;
-      case USSR_OP_SEND:
-        if (msg.u.packet.channel != USSR_CHANNEL_RADIO && msg.u.packet.channel >= world.num_connectors(m))
-          return cat("SEND on channel ", int(msg.u.packet.channel), ", which does not exist");
-        cmd.bytes.assign(msg.u.packet.data, msg.u.packet.data + msg.u.packet.size);
-        break;
-      case USSR_OP_LOG: cmd.bytes.assign(msg.u.text.text, msg.u.text.text + msg.u.text.size); break;
-      default: break;  // SLEEP, SENSE and BYE act on the turn, not on the world
-    }
-    return "";
-  }
-
-  // parse complete frames of module m's turn; false if it was cut off. Bytes after the SLEEP stay
-  // in the buffer: they are judged at the module's next tick (boundary_check), a fixed point of
-  // simulated time, whenever they happen to arrive.
-  bool parse_frames(int m) {
-    Slot& s = slots[m];
-    size_t pos = 0;
-    while (s.alive && s.in_turn && pos < s.in.size()) {
-      std::uint16_t len = 0;
-      size_t avail = std::min<size_t>(s.in.size() - pos, 65535);
-      int8_t st = ussr_frame_peek(s.in.data() + pos, static_cast<std::uint16_t>(avail), &len);
-      if (st == USSR_E_SHORT) break;
-      if (st != USSR_OK) {
-        unsigned claimed = s.in[pos] | (avail > 1 ? s.in[pos + 1] << 8 : 0);
-        cut_off(m, HostEventKind::protocol, cat("sent a frame of length ", claimed, " (allowed 1 to ", USSR_MAX_FRAME, ")"));
-        return false;
-      }
-      if (++s.turn_frames > USSR_MAX_TURN_FRAMES) {
-        cut_off(m, HostEventKind::protocol, cat("sent more than ", USSR_MAX_TURN_FRAMES, " frames in one turn"));
-        return false;
-      }
-      Command cmd;
-      std::string err = decode(m, s.in.data() + pos + 2, len, cmd);
-      pos += 2u + len;
-      if (!err.empty()) {
-        cut_off(m, HostEventKind::protocol, "sent a bad frame: " + err);
-        return false;
-      }
-      switch (cmd.msg.op) {
-        case USSR_OP_BYE: cut_off(m, HostEventKind::exited, "said goodbye"); return false;
-        case USSR_OP_SLEEP:
-          s.wake_ms = cmd.msg.u.sleep.wake, s.sleep_flags = cmd.msg.u.sleep.flags;
-          s.in_turn = false;
-          ++s.turns;
-          break;
-        case USSR_OP_SENSE: s.sense = cmd.msg.u.value; break;
-        default: s.commands.push_back(std::move(cmd));
-      }
-    }
-    s.in.erase(s.in.begin(), s.in.begin() + static_cast<long>(pos));
-    return s.alive;
   }
 
   // before module m's tick: what it sent since its SLEEP, or that it closed the link, is judged
   // now; false if it was cut off
-  bool boundary_check(int m) {
-    Slot& s = slots[m];
-    long r = read_some(s.fd, s.in);
-    if (!s.in.empty()) {
-      cut_off(m, HostEventKind::protocol, "sent a frame outside its turn");
-      return false;
-    }
-    if (r == 0 || r == -2) {
-      cut_off(m, HostEventKind::exited, "closed its connection");
-      return false;
-    }
-    return true;
-  }
+  bool boundary_check(int m) { return judge(m, slots[m].link.boundary()); }
 
-  // read from module m's socket; false if it was cut off
-  bool pump(int m) {
-    Slot& s = slots[m];
-    long r = read_some(s.fd, s.in);
-    if (r == 0 || r == -2) {
-      bool partial = !s.in.empty();
-      cut_off(m, HostEventKind::exited, partial ? "closed its connection inside a frame (truncated)"
-                                                : (s.in_turn ? "closed its connection during its turn"
-                                                             : "closed its connection"));
-      return false;
-    }
-    if (r < 0) return true;
-    return parse_frames(m);
+  // read module m's turn from its socket
+  void pump(int m) {
+    const Reading r = slots[m].link.pump(world.num_joints(m), world.num_connectors(m));
+    if (r.kind == Reading::slept) scheduler.sleep(m, r.wake_ms, r.flags);
+    judge(m, r);
   }
 
   // wait for every controller in a turn to end it with SLEEP
@@ -508,8 +335,8 @@ struct ControllerHost::Impl {
       fds.clear(), who_fd.clear();
       double oldest = std::numeric_limits<double>::infinity();
       for (int m : awake)
-        if (slots[m].alive && slots[m].in_turn) {
-          fds.push_back({slots[m].fd, POLLIN, 0}), who_fd.push_back(m);
+        if (scheduler.in_turn(m)) {
+          fds.push_back({slots[m].link.fd(), POLLIN, 0}), who_fd.push_back(m);
           oldest = std::min(oldest, slots[m].turn_started);
         }
       if (fds.empty()) return;
@@ -526,10 +353,10 @@ struct ControllerHost::Impl {
   // (the same on a loaded machine) or, if it waits without using any, by blocked_timeout of wall
   // time; an external one, whose CPU time we cannot see, by turn_timeout of wall time
   void judge_hung(int m) {
-    Slot& s = slots[m];
-    if (!s.alive || !s.in_turn) return;
+    const Slot& s = slots[m];
+    if (!scheduler.in_turn(m)) return;
     const double wall = wall_now() - s.turn_started;
-    const char* truncated = s.in.empty() ? "" : " after a truncated frame";
+    const char* truncated = s.link.partial() ? " after a truncated frame" : "";
     if (s.pid > 0) {
       const double cpu = process_cpu_time(s.pid);
       if (cpu >= 0 && cpu - s.turn_cpu >= cfg.turn_timeout)
@@ -542,8 +369,7 @@ struct ControllerHost::Impl {
   }
 
   void apply(int m) {
-    Slot& s = slots[m];
-    for (const Command& cmd : s.commands) {
+    for (const Command& cmd : slots[m].link.take_commands()) {
       const UssrMessage& c = cmd.msg;
       switch (c.op) {
         case USSR_OP_ROTATE_TO: {
@@ -566,33 +392,16 @@ struct ControllerHost::Impl {
         default: break;
       }
     }
-    s.commands.clear();
   }
 
   // one control point at the current time: wake who is due, collect, apply in module order
   void control_point() {
-    std::vector<int> awake;
-    for (int m = 0; m < static_cast<int>(slots.size()); ++m)
-      if (due(m) && boundary_check(m)) awake.push_back(m);
+    const std::vector<int> awake = scheduler.awake(now_ms(), probes);
     if (awake.empty()) return;
     for (int m : awake) send_tick(m);
     collect_turns(awake);
     for (int m : awake)
-      if (slots[m].alive) apply(m);
-  }
-
-  // physics steps that can be taken at once: no controller can become due before them
-  int quiet_steps(double t) const {
-    const double dt = world.dt(), now = world.time();
-    double until = t;
-    for (const Slot& s : slots) {
-      if (!s.alive) continue;
-      if (s.sleep_flags & USSR_SLEEP_WAKE_ON_IDLE) return 1;  // idleness is checked every step
-      until = std::min(until, (static_cast<double>(s.wake_ms) - 0.5) / 1000.0);
-    }
-    until = std::min(until, comm.next_delivery());  // a delivery may wake someone
-    const double k = std::floor((until - now) / dt + 1e-6);
-    return k < 1 ? 1 : static_cast<int>(std::min(k, 20.0));
+      if (scheduler.alive(m)) apply(m);
   }
 
   void run_until(double t) {
@@ -603,7 +412,7 @@ struct ControllerHost::Impl {
       control_point();
       fault_check();
       // a stretch where every controller sleeps costs one World::step call, not one per step
-      const int n = quiet_steps(t - eps);
+      const int n = scheduler.quiet_steps(world.time(), world.dt(), t - eps, comm.next_delivery());
       const double t1 = wall_now();
       world.step(n);
       const double t2 = wall_now();
@@ -622,17 +431,17 @@ struct ControllerHost::Impl {
     std::uint8_t bye[3];
     UssrCursor c = ussr_cursor(bye, sizeof bye);
     const bool encoded = ussr_encode_bye(&c) == USSR_OK;
-    for (Slot& s : slots)
-      if (encoded && s.fd >= 0) write_all(s.fd, bye, c.pos, 0.1);
-    for (const Pending& p : pending) ::close(p.fd);
+    for (const Slot& s : slots)
+      if (encoded && s.link.fd() >= 0) s.link.write(bye, c.pos, 0.1);
     pending.clear();
     // give the processes a moment to leave on their own, then kill the rest
     const double deadline = wall_now() + 1.0;
-    for (Slot& s : slots) {
+    for (int m = 0; m < static_cast<int>(slots.size()); ++m) {
+      Slot& s = slots[m];
       if (s.pid > 0 && reap_process(s.pid, std::max(0.0, deadline - wall_now())).empty()) kill_process(s.pid);
       s.pid = -1;
-      if (s.fd >= 0) ::close(s.fd), s.fd = -1;
-      s.alive = false;
+      s.link.close();
+      scheduler.stop(m);
     }
     listener.close();
   }
@@ -656,29 +465,26 @@ const std::string& ControllerHost::endpoint() const { return impl_->listener.end
 
 void ControllerHost::launch(int m, const std::vector<std::string>& argv, const std::string& args) {
   USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
-  Slot& s = impl_->slots[m];
-  USSR_THROW_UNLESS(!s.expected, "module ", m, " already has a controller");
+  USSR_THROW_UNLESS(!impl_->handshake.expected(m), "module ", m, " already has a controller");
   USSR_THROW_UNLESS(!argv.empty(), "launch needs an executable");
-  s.expected = true, s.args = args, s.program = argv[0], s.token = random_token(16);
-  s.pid = spawn_process(argv, {"USSR_SOCKET=" + endpoint(), cat("USSR_MODULE=", m), "USSR_TOKEN=" + s.token});
+  Slot& s = impl_->slots[m];
+  const std::string token = random_token(16);
+  impl_->handshake.expect(m, token, args);
+  s.program = argv[0];
+  s.pid = spawn_process(argv, {"USSR_SOCKET=" + endpoint(), cat("USSR_MODULE=", m), "USSR_TOKEN=" + token});
+  impl_->handshake.launched(m);
 }
 
 void ControllerHost::expect(int m, const std::string& args, const std::string& token) {
   USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
-  Slot& s = impl_->slots[m];
-  USSR_THROW_UNLESS(!s.expected, "module ", m, " already has a controller");
+  USSR_THROW_UNLESS(!impl_->handshake.expected(m), "module ", m, " already has a controller");
   USSR_THROW_UNLESS(token.size() <= USSR_MAX_TOKEN, "a controller token has at most ", USSR_MAX_TOKEN, " bytes, got ", token.size());
-  s.expected = true, s.args = args, s.token = token;
+  impl_->handshake.expect(m, token, args);
 }
 
 bool ControllerHost::wait_hellos(double timeout) { return impl_->wait_hellos(timeout); }
 
-std::vector<int> ControllerHost::missing() const {
-  std::vector<int> out;
-  for (size_t m = 0; m < impl_->slots.size(); ++m)
-    if (impl_->slots[m].expected && !impl_->slots[m].connected) out.push_back(static_cast<int>(m));
-  return out;
-}
+std::vector<int> ControllerHost::missing() const { return impl_->handshake.missing(); }
 
 void ControllerHost::run_until(double t) { impl_->run_until(t); }
 
@@ -696,12 +502,12 @@ std::vector<HostEvent> ControllerHost::take_events() {
 
 bool ControllerHost::alive(int m) const {
   USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
-  return impl_->slots[m].alive;
+  return impl_->scheduler.alive(m);
 }
 
 bool ControllerHost::has_controller(int m) const {
   USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
-  return impl_->slots[m].expected;
+  return impl_->handshake.expected(m);
 }
 
 int ControllerHost::pid(int m) const {
@@ -711,12 +517,12 @@ int ControllerHost::pid(int m) const {
 
 std::int64_t ControllerHost::turns(int m) const {
   USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
-  return impl_->slots[m].turns;
+  return impl_->scheduler.turns(m);
 }
 
 HostTimings ControllerHost::timings() const {
   HostTimings t = impl_->timings;
-  for (const auto& s : impl_->slots) t.turns += s.turns;
+  t.turns += impl_->scheduler.total_turns();
   return t;
 }
 
