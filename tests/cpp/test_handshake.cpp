@@ -55,12 +55,12 @@ std::string refused(Handshake& h, const Bytes& in) {
 }
 }  // namespace
 
-TEST_CASE("a HELLO with the module's token is welcomed; the bytes after it belong to the first turn") {
+TEST_CASE("a HELLO with the module's token is welcomed; the bytes after it are not part of it") {
   Handshake h = three();
   CHECK(h.missing() == std::vector<int>{0, 1, 2});
   Bytes in = hello(0, "t0");
   const size_t size = in.size();
-  in.push_back(0x42);  // a frame of the first turn, already sent
+  in.push_back(0x42);  // sent too early: the host judges it at the module's first tick
   const HelloVerdict v = h.hello(in);
   CHECK(v.kind == HelloVerdict::welcome);
   CHECK(v.module == 0);

@@ -88,7 +88,6 @@ struct ControllerHost::Impl {
   std::vector<HostEvent> events;
   bool closed = false;
   HostTimings timings;
-  std::int64_t steps = 0;  // physics steps run
 
   Impl(World& w, const HostConfig& c, std::uint64_t s)
       : world(w), cfg(c), seed(s), listener(c.endpoint), comm(w, s), slots(w.num_modules()),
@@ -200,7 +199,7 @@ struct ControllerHost::Impl {
       for (int fd; (fd = listener.accept_one()) >= 0;) pending.emplace_back(fd);
       // read hellos
       for (size_t i = 0; i < pending.size();) {
-        long r = pending[i].read();
+        const long r = pending[i].read();
         const bool done = r == 0 || r == -2 || try_hello(pending[i]);  // a closed one is dropped
         if (done) pending.erase(pending.begin() + static_cast<long>(i));
         else ++i;
@@ -417,7 +416,6 @@ struct ControllerHost::Impl {
       world.step(n);
       const double t2 = wall_now();
       comm.advance();
-      steps += n;
       const double t3 = wall_now();
       timings.controllers += (t1 - t0) + (wall_now() - t3);
       timings.comm += t3 - t2;
