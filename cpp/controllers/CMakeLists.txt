@@ -19,9 +19,18 @@ function(ussr_c99 target)
   target_compile_options(${target} PRIVATE ${USSR_C_WARNINGS})
 endfunction()
 
-# the bundled controllers that are firmware too (gait is an M-TRAN's; the fault-handling test
+# the bundled controllers: every bundled/NAME.c (a new one needs no line here), and all of them are
+# firmware too but those listed as host only (gait is an M-TRAN's; the fault-handling test
 # controllers live in tests/controllers/faulty)
-set(USSR_FIRMWARE_CONTROLLERS car walker snake idle learner eight2car)
+file(GLOB bundled_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bundled/*.c)
+set(USSR_BUNDLED_CONTROLLERS "")
+foreach(source ${bundled_sources})
+  get_filename_component(name ${source} NAME_WE)
+  list(APPEND USSR_BUNDLED_CONTROLLERS ${name})
+endforeach()
+set(USSR_HOST_ONLY_CONTROLLERS gait)
+set(USSR_FIRMWARE_CONTROLLERS ${USSR_BUNDLED_CONTROLLERS})
+list(REMOVE_ITEM USSR_FIRMWARE_CONTROLLERS ${USSR_HOST_ONLY_CONTROLLERS})
 
 # under an MCU toolchain file (cmake/toolchains/), the firmware build instead
 if(CMAKE_CROSSCOMPILING)
@@ -54,8 +63,7 @@ endforeach()
 configure_file(protocol/protocol.h ${CMAKE_CURRENT_BINARY_DIR}/sdk/include/protocol.h COPYONLY)
 set(USSR_SDK_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/sdk CACHE INTERNAL "staged controller SDK")
 
-# the bundled controllers
-set(USSR_BUNDLED_CONTROLLERS car walker snake idle learner gait eight2car)
+# the bundled controllers, built for the host
 set(USSR_CONTROLLER_BIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/bin CACHE INTERNAL "bundled controllers")
 foreach(name ${USSR_BUNDLED_CONTROLLERS})
   add_executable(ussr_ctl_${name} bundled/${name}.c)
