@@ -287,6 +287,7 @@ static void test_bad_fields_have_their_own_status(void) {
     UssrHello h;
     UssrWelcome w;
     UssrString t;
+    static const uint8_t text[200];
     p.channel = 0, p.size = 0, p.data = buf;
     CHECK(ussr_encode_send(&c, &p) == USSR_E_LIMIT);
     c = ussr_cursor(buf, sizeof buf);
@@ -299,8 +300,8 @@ static void test_bad_fields_have_their_own_status(void) {
     w.family = USSR_FAMILY_ATRON, w.connectors = 9;
     c = ussr_cursor(buf, sizeof buf);
     CHECK(ussr_encode_welcome(&c, &w) == USSR_E_LIMIT);
-    /* a LOG that does not fit a frame */
-    t.size = 200, t.text = buf;
+    /* a LOG that does not fit a frame (its text apart from the output: memcpy must not overlap) */
+    t.size = 200, t.text = text;
     c = ussr_cursor(buf + 210, 90);
     CHECK(ussr_encode_log(&c, &t) == USSR_E_SPACE);
     c = ussr_cursor(buf, sizeof buf);

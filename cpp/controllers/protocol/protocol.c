@@ -46,8 +46,9 @@ void ussr_put_f32(UssrCursor* c, float v) {
   ussr_put_u32(c, bits);
 }
 
+/* no memcpy for 0 bytes: their pointer may be NULL (a HELLO without a token), undefined even then */
 void ussr_put_bytes(UssrCursor* c, const uint8_t* p, uint16_t n) {
-  if (!room(c, n, USSR_E_SPACE)) return;
+  if (!room(c, n, USSR_E_SPACE) || n == 0) return;
   memcpy(c->data + c->pos, p, n);
   c->pos = (uint16_t)(c->pos + n);
 }
@@ -80,7 +81,7 @@ float ussr_get_f32(UssrCursor* c) {
 }
 
 void ussr_get_bytes(UssrCursor* c, uint8_t* p, uint16_t n) {
-  if (!room(c, n, USSR_E_SHORT)) return;
+  if (!room(c, n, USSR_E_SHORT) || n == 0) return;
   memcpy(p, c->data + c->pos, n);
   c->pos = (uint16_t)(c->pos + n);
 }

@@ -142,6 +142,9 @@ Cluster World::Impl::make_cluster(const std::vector<int>& members) {
     PartRt& part = parts[p];
     part.offset.rot = (rot.conjugate() * part.world.rot).normalized();
     part.offset.pos = rot.conjugate() * (part.world.pos - com);
+    // off its old body first: ODE 0.16 moving an offset geom straight to another body loses (leaks) the
+    // geom's own pose, which it frees only when the geom leaves a body (AddressSanitizer's finding)
+    dGeomSetBody(part.geom, nullptr);
     dGeomSetBody(part.geom, c.body);
     const Vector3d origin = modules[part.module].spec.parts[part.index].shape.origin;
     const Vector3d gp = origin.isZero() ? part.offset.pos : Vector3d(part.offset.pos + part.offset.rot * origin);

@@ -9,6 +9,7 @@
 int main(void) {
   if (ussr_init() != USSR_OK) return 2;
   ussr_delay((uint32_t)ussr_arg_int("after_ms", 0));
+  signal(SIGSEGV, SIG_DFL); /* die of it even where a runtime catches it (AddressSanitizer does) */
   raise(SIGSEGV);
   abort(); /* not reached unless SIGSEGV is ignored */
 }
