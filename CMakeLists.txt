@@ -27,6 +27,17 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 enable_language(CXX)
 
+# USSR_SANITIZE: AddressSanitizer (with LeakSanitizer) and UBSan, compiled and linked into every host
+# target: the core, the SDK and its codec, the bundled controllers, the tests (scripts/test.sh, build/asan;
+# docs/reliability.md). Undefined behaviour is fatal, not a warning. A Python extension built so would
+# need libasan preloaded: the sanitized build is for ctest.
+set(USSR_SANITIZE_FLAGS "")
+if(USSR_SANITIZE)
+  set(USSR_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${USSR_SANITIZE_FLAGS})
+  add_link_options(${USSR_SANITIZE_FLAGS})
+endif()
+
 # dependencies of the core: ODE (double precision, Debian libode-dev), Eigen, pugixml, libpng (height
 # fields from grayscale images)
 find_package(PkgConfig REQUIRED)

@@ -9,6 +9,9 @@ cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DUSSR_BUILD_TESTS=O
 cmake --build build/cpp
 ctest --test-dir build/cpp --output-on-failure
 
+# the same tests with AddressSanitizer and UBSan (docs/reliability.md, "Sanitizers")
+sh scripts/sanitize.sh
+
 # fuzz the file readers for 10 s each from fresh corpora (docs/reliability.md, "Fuzzing"): any crash,
 # unexpected exception or hang fails the run
 rm -rf build/fuzz-ci

@@ -54,15 +54,20 @@ foreach(header protocol ussr atron learning mtran)
                    -I${USSR_SDK_BUILD_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/header_${header}.c)
 endforeach()
 
-# a user's controller with exactly the cc line of the installed SDK
+# a user's controller with exactly the cc line of the installed SDK (plus the sanitizers the SDK was
+# built with, whose runtime it needs)
 add_test(NAME sdk_user_build
-         COMMAND ${CMAKE_C_COMPILER} -std=c99 ${CMAKE_CURRENT_SOURCE_DIR}/user_controller.c
+         COMMAND ${CMAKE_C_COMPILER} -std=c99 ${USSR_SANITIZE_FLAGS} ${CMAKE_CURRENT_SOURCE_DIR}/user_controller.c
                  -I${USSR_SDK_BUILD_DIR}/include -L${USSR_SDK_BUILD_DIR}/lib -lussr_controller_host
                  -o ${CMAKE_CURRENT_BINARY_DIR}/user_controller)
 
 # the SDK, the board layers and the firmware-capable bundled controllers build as firmware with
 # each MCU toolchain file whose compiler is installed: a configure and a build of their own, which
-# also fails if a controller does not fit its part (backends/check_size.cmake)
+# also fails if a controller does not fit its part (backends/check_size.cmake). Not in a sanitized
+# build: the firmware is not (no MCU has the sanitizers' runtime), and the plain build tests the same.
+if(USSR_SANITIZE)
+  return()
+endif()
 foreach(pair "atmega128;avr-atmega128;avr-gcc" "cortex-m3;arm-cortex-m3;arm-none-eabi-gcc")
   list(GET pair 0 target)
   list(GET pair 1 toolchain)
