@@ -43,17 +43,13 @@ import zlib
 from array import array
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Optional, Union
+from typing import Callable, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _core
 from .errors import Error
 from .learning import log as learner_log
-from .learning.log import ACTION_NAMES  # noqa: F401  (the replay pages name the actions)
-
-if TYPE_CHECKING:
-    from .sim import Simulation
 
 FORMAT, VERSION = "ussr-recording", 1
 DEFAULT_FPS = 25.0  # USSR renders 25 frames per simulated second
@@ -64,6 +60,11 @@ QUAT_SCALE = 32767.0
 _ARRAYS = {"part_pos": "<f4", "part_quat": "<i2", "joint_angle": "<f4", "messages": "<i4"}
 
 PathLike = Union[str, "os.PathLike[str]"]
+
+#: A scheduler of simulated time: ``every(period, fn)`` calls ``fn()`` every `period` simulated seconds
+#: from now on, between physics steps, and returns a function that stops the calls. What the recorder
+#: needs of whatever runs the world (``Simulation.record`` adapts ``Simulation.every`` to it).
+Every = Callable[[float, Callable[[], None]], Callable[[], None]]
 
 
 class RecordingError(Error):
@@ -127,13 +128,17 @@ def _description(model: _core.Model) -> dict:
 
 
 class Recorder:
-    """Records a Simulation from now on at `fps` frames per simulated second into `path`.
+    """Records a world from now on at `fps` frames per simulated second into `path`.
 
-    Made by ``Simulation(..., record=path)`` or ``sim.record(path)``. The world itself copies the state
-    every 1/fps of simulated time, rounded to whole physics steps (4 at 25 fps and dt = 10 ms), inside
-    its step loop; every FLUSH_PERIOD of simulated time the recorder moves the copies to disk and
-    samples the packet counters. Call ``reward()`` to store a supervisor's reward; ``close()`` (done
-    by ``Simulation.close``) writes the file. Recording never changes the run.
+    Made by ``Simulation(..., record=path)`` or ``sim.record(path)`` from what it records and no more:
+    the world (and the model it was built from, ``world.model``), the controller host for the packet
+    counters (None: no controllers), `every`, a scheduler of the simulated time the world runs in, and
+    the lists the runner appends controller events and steering actions to (read when the file is
+    written). The world itself copies the state every 1/fps of simulated time, rounded to whole
+    physics steps (4 at 25 fps and dt = 10 ms), inside its step loop; every FLUSH_PERIOD of simulated
+    time the recorder moves the copies to disk and samples the packet counters. Call ``reward()`` to
+    store a supervisor's reward; ``close()`` (done by ``Simulation.close``) writes the file. Recording
+    never changes the run.
     """
 
     # simulated seconds between moves to disk and packet-counter samples: a move costs 0.1-0.4 ms,
@@ -143,10 +148,12 @@ class Recorder:
     # replay's counters move every second instead of every flush
     COUNTER_PERIOD = 1.0
 
-    def __init__(self, sim: "Simulation", path: PathLike, fps: float = DEFAULT_FPS):
-        fps = float(fps)
-        if not (fps > 0 and fps * sim.dt <= 1.0 + 1e-9):
-            raise ValueError(f"record fps must be in (0, {1.0 / sim.dt:g}] (one frame per physics step "
+    def __init__(self, world: _core.World, host: Optional[_core.ControllerHost], every: Every, path: PathLike,
+                 fps: float = DEFAULT_FPS, *, events: Sequence[_core.HostEvent] = (),
+                 steering: Sequence[dict] = ()):
+        fps, dt, model = float(fps), world.dt, world.model
+        if not (fps > 0 and fps * dt <= 1.0 + 1e-9):
+            raise ValueError(f"record fps must be in (0, {1.0 / dt:g}] (one frame per physics step "
                              f"at most), got {fps:g}")
         self.path = Path(path)
         if self.path.is_dir():
@@ -154,18 +161,18 @@ class Recorder:
         parent = self.path.parent
         if not parent.is_dir():
             raise RecordingError(f"{self.path}: directory {parent} does not exist")
-        interval = max(1, round(1.0 / (fps * sim.dt)))
-        self.fps = 1.0 / (interval * sim.dt)
-        self._sim, self._world, self._host = sim, sim.world, sim.host
-        self._start = sim.time
-        modules, shapes = _module_table(self._world)
-        self._header = {"format": FORMAT, "version": VERSION, "fps": self.fps, "dt": sim.dt, "seed": sim.seed,
+        interval = max(1, round(1.0 / (fps * dt)))
+        self.fps = 1.0 / (interval * dt)
+        self._world, self._host, self._host_events, self._steering = world, host, events, steering
+        self._start = world.time
+        modules, shapes = _module_table(world)
+        self._header = {"format": FORMAT, "version": VERSION, "fps": self.fps, "dt": dt, "seed": world.seed,
                         "start_time": self._start, "ussr_version": _core.__version__,
-                        "description": _description(sim.model),
-                        "world": {"gravity": sim.model.world.gravity, "ground": sim.model.world.ground.name},
-                        "modules": modules, "shapes": shapes, "terrain": terrain_table(sim.model)}
-        n = self._world.num_modules()
-        self._controlled = [m for m in range(n) if self._host is not None and self._host.has_controller(m)]
+                        "description": _description(model),
+                        "world": {"gravity": model.world.gravity, "ground": model.world.ground.name},
+                        "modules": modules, "shapes": shapes, "terrain": terrain_table(model)}
+        n = world.num_modules()
+        self._controlled = [m for m in range(n) if host is not None and host.has_controller(m)]
         self._counts0 = self._counts()
         self._tmp = tempfile.mkdtemp(prefix=f".{self.path.name}.", dir=parent)
         self._files = {k: open(os.path.join(self._tmp, k), "wb") for k in _ARRAYS}
@@ -173,14 +180,14 @@ class Recorder:
         self._message_times = array("d")
         self._events: dict[str, list] = {
             "initial_connections": sorted([c.module_a, c.connector_a, c.module_b, c.connector_b]
-                                          for c in self._world.connections()),
+                                          for c in world.connections()),
             "connections": [], "rewards": []}
         self._closed = False
         self._sample_messages()
-        self._world.keep_frames(interval)  # the first frame is taken now
-        cancels = [sim.every(self.FLUSH_PERIOD, self._flush)]
+        world.keep_frames(interval)  # the first frame is taken now
+        cancels = [every(self.FLUSH_PERIOD, self._flush)]
         if self._controlled:
-            cancels.append(sim.every(self.COUNTER_PERIOD, lambda s: self._sample_messages()))
+            cancels.append(every(self.COUNTER_PERIOD, self._sample_messages))
         self._cancel = lambda: [c() for c in cancels]
 
     @property
@@ -205,7 +212,7 @@ class Recorder:
         self._message_times.append(self._world.time)
         self._files["messages"].write((self._counts() - self._counts0).tobytes())
 
-    def _flush(self, sim: Optional["Simulation"] = None) -> None:
+    def _flush(self) -> None:
         """Move the frames the world kept to disk, and sample the packet counters."""
         f = self._world.take_frames()
         self._times.extend(f["time"])
@@ -223,7 +230,7 @@ class Recorder:
 
     def _controller_events(self) -> dict[str, list]:
         logs, faults, learning = [], [], []
-        for e in self._sim.events:
+        for e in self._host_events:
             if e.time < self._start - 1e-9:
                 continue
             if e.kind == _core.HostEventKind.log:
@@ -257,7 +264,7 @@ class Recorder:
                 _write_npy(z, "message_time", np.frombuffer(self._message_times, np.float64))
                 for name, dtype in _ARRAYS.items():
                     _write_npy_file(z, name, os.path.join(self._tmp, name), dtype, shapes[name])
-                steering = [e for e in self._sim.steering if e["time"] >= self._start - 1e-9]  # docs/viewing.md
+                steering = [e for e in self._steering if e["time"] >= self._start - 1e-9]  # docs/viewing.md
                 z.writestr("events.json", json.dumps({**self._events, **self._controller_events(), "steering": steering}))
             os.replace(partial, self.path)
         finally:

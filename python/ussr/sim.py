@@ -410,8 +410,18 @@ class Simulation:
         close() writes the file. One recording at a time."""
         if self.recorder is not None and not self.recorder.closed:
             raise ValueError(f"this simulation is already recording to {self.recorder.path}")
-        self.recorder = Recorder(self, path, fps)
+        self.recorder = Recorder(self.world, self.host, self._every_recording, path, fps, events=self.events,
+                                 steering=self.steering)
         return self.recorder
+
+    def _every_recording(self, period: float, fn: Callable[[], None]) -> Callable[[], None]:
+        """every() as the Recorder's scheduler (recording.Every): fn() without the Simulation, its time
+        counted as profile()'s "recording" stage."""
+        def timed(sim: "Simulation") -> None:
+            t0 = time.perf_counter()
+            fn()
+            self._wall["recording"] += time.perf_counter() - t0
+        return self.every(period, timed)
 
     # ---- steering and watching ----------------------------------------------------------
 
@@ -558,10 +568,7 @@ class Simulation:
             for p in self._periodic:
                 if p.next <= self.time + 0.5 * dt:
                     p.next += p.period
-                    t1 = time.perf_counter()
                     p.fn(self)
-                    if self.recorder is not None and p.fn == self.recorder._flush:
-                        self._wall["recording"] += time.perf_counter() - t1
             if progress is not None:
                 progress(self.time, end)
             self._wall["run"] += time.perf_counter() - t0
@@ -571,7 +578,7 @@ class Simulation:
         """Where the wall time of run() went since the start [s], by stage (PROFILE_STAGES):
         collision and solver (ODE), core (the rest of World.step: motors, connectors, clusters, poses),
         comm (the IR and radio model), controllers (turns over the socket, the controller processes'
-        own time included), recording (frames copied and written), logging (controller events taken
+        own time included), recording (frames copied and written, packet counters read), logging (controller events taken
         into Python) and python (everything else: this loop and the every() callbacks). Also 'wall',
         'simulated' [s], 'steps' and 'turns'."""
         w = self.world.timings()

@@ -97,7 +97,9 @@ def test_the_layers_import_downwards():
                       ("ussr.toolchain", "ussr.firmware"), ("ussr.firmware", "ussr.controllers"),
                       # Eq. 5 below both the trials and the Gymnasium environment, which runs no trial
                       ("ussr.reward", "ussr.learning.trial"), ("ussr.reward", "ussr.gym"),
-                      ("ussr.learning", "ussr.gym"), ("ussr.gym", "ussr.learning.trial")):
+                      ("ussr.learning", "ussr.gym"), ("ussr.gym", "ussr.learning.trial"),
+                      # the recorder takes a world, a host and a scheduler, not a Simulation
+                      ("ussr.recording", "ussr.sim")):
         for m in [m for m in graph if m == low or m.startswith(low + ".")]:
             assert reaches(graph, m, high) == [], f"{m} imports {high}"
 

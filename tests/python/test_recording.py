@@ -11,7 +11,7 @@ import pytest
 import ussr
 from conftest import run_cli
 from ussr.learning.trial import TrialSpec, run_trial
-from ussr.recording import RecordingError, load_recording
+from ussr.recording import Recorder, RecordingError, load_recording
 
 
 def test_round_trip_gives_the_state_of_the_run(tmp_path):
@@ -47,6 +47,33 @@ def test_recording_does_not_change_the_run(tmp_path):
             sim.run(3.0)
             hashes.append(sim.state_hash())
     assert hashes[0] == hashes[1]
+
+
+def test_a_recorder_needs_a_world_and_a_scheduler_not_a_simulation(tmp_path):
+    world = ussr.World(ussr.load("snake"), 1)
+    scheduled = []  # a scheduler driven by hand: [period, fn, next time]
+
+    def every(period, fn):
+        entry = [period, fn, world.time + period]
+        scheduled.append(entry)
+        return lambda: scheduled.remove(entry)
+
+    rec = Recorder(world, None, every, tmp_path / "w.rec")
+    while world.time < 12.0 - 1e-9:
+        world.step(100)
+        for entry in list(scheduled):
+            if entry[2] <= world.time + 1e-9:
+                entry[2] += entry[0]
+                entry[1]()
+    rec.close()
+    assert scheduled == []  # close() cancelled its calls
+    # the same file as a Simulation's, which schedules with every()
+    with ussr.Simulation("snake", seed=1, controllers=False, record=tmp_path / "s.rec") as sim:
+        sim.run(12.0)
+    a, b = load_recording(tmp_path / "w.rec"), load_recording(tmp_path / "s.rec")
+    assert a.header == b.header and a.events == b.events and a.frames == 301
+    for name in ("time", "part_pos", "part_quat", "joint_angle", "message_time", "messages"):
+        assert np.array_equal(getattr(a, name), getattr(b, name)), name
 
 
 def test_frame_rate_is_whole_physics_steps(tmp_path):

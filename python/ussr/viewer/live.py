@@ -31,7 +31,8 @@ from urllib.parse import parse_qs, urlsplit
 
 import numpy as np
 
-from ..recording import ACTION_NAMES, QUAT_SCALE, _module_table, terrain_table
+from ..learning.log import ACTION_NAMES
+from ..recording import QUAT_SCALE, _module_table, terrain_table
 from ..steering import ACTIONS, MAX_PUSH_DURATION, MAX_PUSH_FORCE, SteeringError, apply_action, check_action
 from .page import ViewerError, page_html
 

@@ -14,7 +14,8 @@ from typing import Optional
 
 import numpy as np
 
-from ..recording import ACTION_NAMES, QUAT_SCALE, Recording
+from ..learning.log import ACTION_NAMES
+from ..recording import QUAT_SCALE, Recording
 from ..errors import Error
 
 HERE = Path(__file__).resolve().parent
