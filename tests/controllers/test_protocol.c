@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /* Host tests of the wire protocol: exact little-endian bytes of every message, round trips, the
- * status of every kind of malformed payload, the opcode table, the sensor blocks, framing. */
+ * status of every kind of malformed payload, the opcode table, the sensor blocks, framing; and the
+ * same checks over every row of protocol.h's tables, expanded from them (a new row is tested
+ * without new test code). */
 #include <stdio.h>
 #include <string.h>
 
@@ -325,7 +327,7 @@ static void test_the_opcode_table_matches_the_codec(void) {
     CHECK(c.pos == 3u + e->payload + (e->op == USSR_OP_SEND));
     CHECK(ussr_opcode_info(e->op) == e && e->name && e->direction);
   }
-  CHECK(count == 15);
+  CHECK(count == 15); /* the protocol's 15 messages (a new one: the generic tests below cover it) */
   CHECK(ussr_opcode_info(0x7f) == 0 && ussr_opcode_info(0) == 0);
   CHECK(strcmp(ussr_opcode_info(USSR_OP_ROTATE_CONTINUOUS)->name, "ROTATE_CONTINUOUS") == 0);
   CHECK(ussr_opcode_info(USSR_OP_TICK)->direction == USSR_TO_CONTROLLER);
@@ -387,6 +389,167 @@ static void test_sensor_blocks(void) {
   CHECK(strcmp(ussr_family_name(USSR_FAMILY_MTRAN), "M-TRAN") == 0 && ussr_family_connectors(USSR_FAMILY_ATRON) == 8);
 }
 
+/* ---- every row of the tables --------------------------------------------------------------------
+ * Each payload's field list of protocol.h expands into a filler (a value for each field, from a
+ * counter: distinct bytes in the wide numbers, small ones in u8 fields so that WELCOME's family
+ * has its connectors; byte strings of up to 3 bytes) and a comparison; each message row then gets a
+ * round trip, every truncation, a byte too many and every byte string over its limit. */
+
+static const uint8_t pattern[64] = {'a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i', 'j', 'k', 'l', 'm', 'n', 'o', 'p'};
+
+/* what the filler did: the counter, the payload bytes so far, and where each byte string's size is */
+typedef struct {
+  uint16_t k, at;
+  uint8_t strings;
+  struct {
+    uint16_t at;          /* its size byte in the payload */
+    uint8_t limit, bytes; /* its limit, and the size filled in */
+  } string[4];
+} Fill;
+
+#define VALUE_U8(k) (1 + (k) % 3)
+#define VALUE_I8(k) (-1 - (k) % 3)
+#define VALUE_U16(k) (0x1234 + 0x0101 * (k))
+#define VALUE_U32(k) (0xA1B2C3D4u + 0x01010101u * (uint32_t)(k))
+#define VALUE_F32(k) (-1.5f * (float)((k) + 1))
+#define VALUE_VERSION(k) USSR_PROTOCOL_VERSION
+/* T is the path to the fields from x (and y): "u.hello.", "u." for a one-number payload, "" */
+#define FILL_F(T, kind, name, doc) \
+  x->T name = (USSR_X_CTYPE_##kind)VALUE_##kind(f->k), ++f->k, f->at = (uint16_t)(f->at + USSR_X_BYTES_##kind);
+#define FILL_A(T, kind, name, count, doc)                                                      \
+  {                                                                                            \
+    int i_;                                                                                    \
+    for (i_ = 0; i_ < (count); ++i_) x->T name[i_] = (USSR_X_CTYPE_##kind)VALUE_##kind(f->k + i_); \
+    f->k = (uint16_t)(f->k + (count)), f->at = (uint16_t)(f->at + USSR_X_BYTES_##kind * (count)); \
+  }
+#define FILL_B(T, size, name, max, doc)                                                        \
+  x->T size = (uint8_t)((max) < 3 ? (max) : 3), x->T name = pattern + f->k++;                  \
+  f->string[f->strings].at = f->at, f->string[f->strings].limit = (uint8_t)(max);              \
+  f->string[f->strings++].bytes = x->T size;                                                   \
+  f->at = (uint16_t)(f->at + 1 + x->T size);
+#define SAME_F(T, kind, name, doc) same = same && x->T name == y->T name;
+#define SAME_A(T, kind, name, count, doc) same = same && memcmp(x->T name, y->T name, sizeof x->T name) == 0;
+#define SAME_B(T, size, name, max, doc) \
+  same = same && x->T size == y->T size && memcmp(x->T name, y->T name, x->T size) == 0;
+
+#define HELPERS(Type, member, FIELDS, doc, path)                                                 \
+  static void fill_##member(UssrMessage* x, Fill* f) { FIELDS(FILL_F, FILL_A, FILL_B, path) }     \
+  static int same_##member(const UssrMessage* x, const UssrMessage* y) {                          \
+    int same = 1;                                                                                 \
+    FIELDS(SAME_F, SAME_A, SAME_B, path)                                                          \
+    return same;                                                                                  \
+  }
+#define HELPERS_P(Type, member, FIELDS, doc) HELPERS(Type, member, FIELDS, doc, u.member.)
+#define HELPERS_V(ctype, member, FIELDS, doc) HELPERS(ctype, member, FIELDS, doc, u.)
+USSR_PAYLOADS(HELPERS_P, HELPERS_V)
+
+static void fill_none(UssrMessage* x, Fill* f) { (void)x, (void)f; }
+static int same_none(const UssrMessage* x, const UssrMessage* y) { return (void)x, (void)y, 1; }
+
+/* one message row: m filled as f says */
+static void check_row(const char* name, uint8_t direction, const UssrMessage* m, const Fill* f,
+                      int (*same)(const UssrMessage*, const UssrMessage*)) {
+  uint8_t buf[USSR_MAX_FRAME + 2], again[USSR_MAX_FRAME + 2], body[USSR_MAX_FRAME + 1];
+  UssrCursor c = ussr_cursor(buf, sizeof buf), d = ussr_cursor(again, sizeof again);
+  const UssrOpcodeInfo* e = ussr_opcode_info(m->op);
+  UssrMessage back;
+  uint16_t len = 0, n, fixed = f->at;
+  uint8_t i;
+  const int before = failures;
+  for (i = 0; i < f->strings; ++i) fixed = (uint16_t)(fixed - f->string[i].bytes);
+  /* its entry in the opcode table */
+  CHECK(e && strcmp(e->name, name) == 0 && e->direction == direction);
+  CHECK(e && e->payload == fixed && e->variable == (f->strings > 0));
+  /* encoded: as long as its fields, a frame, decoded to the same message, encoded to the same bytes */
+  CHECK(ussr_encode_message(&c, m) == USSR_OK && c.pos == 3 + f->at);
+  CHECK(ussr_frame_peek(buf, c.pos, &len) == USSR_OK && len + 2u == c.pos && buf[2] == m->op);
+  memset(&back, 0xa5, sizeof back);
+  CHECK(ussr_decode_message(buf + 2, len, &back) == USSR_OK && back.op == m->op && same(m, &back));
+  CHECK(ussr_encode_message(&d, &back) == USSR_OK && d.pos == c.pos && memcmp(again, buf, c.pos) == 0);
+  /* every truncation is short, a byte more is long */
+  memcpy(body, buf + 2, len);
+  for (n = 1; n < len; ++n) CHECK(ussr_decode_message(body, n, &back) == USSR_E_SHORT);
+  body[len] = 0x5a;
+  CHECK(ussr_decode_message(body, (uint16_t)(len + 1), &back) == USSR_E_LONG);
+  /* a byte string's size over its limit: not decoded (the fields before it are), not encoded */
+  for (i = 0; i < f->strings; ++i) {
+    const uint16_t at = (uint16_t)(1 + f->string[i].at); /* its size byte, after the opcode */
+    UssrCursor o = ussr_cursor(again, sizeof again);
+    if (f->string[i].limit == 0xff) continue;
+    body[at] = (uint8_t)(f->string[i].limit + 1);
+    memcpy(&back, m, sizeof back);
+    CHECK(ussr_decode_message(body, len, &back) == USSR_E_LIMIT && back.op == m->op);
+    CHECK(ussr_encode_message(&o, &back) == USSR_E_LIMIT);
+    body[at] = buf[2 + at];
+  }
+  if (failures != before) fprintf(stderr, "  (in the row of %s)\n", name);
+}
+
+static void test_every_row_of_the_message_table(void) {
+  const UssrOpcodeInfo* e;
+  uint8_t i;
+  int rows = 0;
+#define ROW_M(NAME, name, code, direction, Type, member, check, doc) \
+  {                                                                 \
+    UssrMessage m;                                                  \
+    Fill f;                                                         \
+    memset(&m, 0, sizeof m), memset(&f, 0, sizeof f);               \
+    m.op = code;                                                    \
+    fill_##member(&m, &f);                                          \
+    check_row(#NAME, direction, &m, &f, same_##member);             \
+    ++rows;                                                         \
+  }
+#define ROW_E(NAME, name, code, direction, doc) ROW_M(NAME, name, code, direction, void, none, none, doc)
+  USSR_MESSAGES(ROW_M, ROW_E)
+  /* the opcode table has these rows and no other, in opcode order */
+  for (i = 0; (e = ussr_opcode_at(i)) != 0; ++i) CHECK(i == 0 || e->op > ussr_opcode_at((uint8_t)(i - 1))->op);
+  CHECK(i == rows);
+}
+
+/* each family's block: a round trip with and without proximity, and no other length decodes */
+#define BLOCK_FILL(NAME, name, Type, FIELDS, label, doc)                                               \
+  static void fill_##name(Type* x, Fill* f) {                                                          \
+    FIELDS(FILL_F, FILL_A, FILL_B, )                                                                   \
+    USSR_FIELDS_CONNECTORS(FILL_F, FILL_A, FILL_B, connectors.)                                        \
+  }                                                                                                    \
+  static int same_##name(const Type* x, const Type* y) {                                               \
+    int same = 1;                                                                                      \
+    FIELDS(SAME_F, SAME_A, SAME_B, )                                                                   \
+    USSR_FIELDS_CONNECTORS(SAME_F, SAME_A, SAME_B, connectors.)                                        \
+    return same && x->connectors.proximity_count == y->connectors.proximity_count &&                  \
+           memcmp(x->connectors.proximity, y->connectors.proximity, USSR_MAX_CONNECTORS) == 0;         \
+  }
+USSR_FAMILIES(BLOCK_FILL)
+
+static void test_every_family_block(void) {
+#define BLOCK_ROW(NAME, name, Type, FIELDS, label, doc)                                                  \
+  {                                                                                                      \
+    Type s, back;                                                                                        \
+    Fill f;                                                                                              \
+    uint8_t buf[USSR_MAX_SENSOR_BYTES + 2], k = USSR_##NAME##_CONNECTORS, n, proximity;                  \
+    for (proximity = 0; proximity < 2; ++proximity) {                                                    \
+      UssrCursor c = ussr_cursor(buf, sizeof buf);                                                       \
+      memset(&s, 0, sizeof s), memset(&f, 0, sizeof f);                                                  \
+      fill_##name(&s, &f);                                                                               \
+      CHECK(f.at == USSR_##NAME##_SENSOR_BYTES && ussr_sensor_bytes(USSR_FAMILY_##NAME) == f.at);        \
+      CHECK(ussr_family_connectors(USSR_FAMILY_##NAME) == k && strcmp(ussr_family_name(USSR_FAMILY_##NAME), label) == 0); \
+      s.connectors.proximity_count = proximity ? k : 0;                                                  \
+      for (n = 0; n < s.connectors.proximity_count; ++n) s.connectors.proximity[n] = (uint8_t)(200 + n); \
+      CHECK(ussr_encode_##name##_sensors(&c, &s) == USSR_OK && c.pos == f.at + s.connectors.proximity_count); \
+      memset(&back, 0xa5, sizeof back);                                                                  \
+      CHECK(ussr_decode_##name##_sensors(buf, (uint8_t)c.pos, k, &back) == USSR_OK && same_##name(&s, &back)); \
+    }                                                                                                    \
+    for (n = 0; n <= USSR_MAX_SENSOR_BYTES + 1; ++n)                                                     \
+      if (n != f.at && n != f.at + k) CHECK(ussr_decode_##name##_sensors(buf, n, k, &back) != USSR_OK); \
+    s.connectors.proximity_count = (uint8_t)(k + 1);                                                     \
+    {                                                                                                    \
+      UssrCursor c = ussr_cursor(buf, sizeof buf);                                                       \
+      CHECK(ussr_encode_##name##_sensors(&c, &s) == USSR_E_LIMIT);                                       \
+    }                                                                                                    \
+  }
+  USSR_FAMILIES(BLOCK_ROW)
+}
+
 int main(void) {
   test_layout_is_little_endian();
   test_round_trip();
@@ -397,6 +560,8 @@ int main(void) {
   test_bad_fields_have_their_own_status();
   test_the_opcode_table_matches_the_codec();
   test_sensor_blocks();
+  test_every_row_of_the_message_table();
+  test_every_family_block();
   if (failures) fprintf(stderr, "%d check(s) failed\n", failures);
   else printf("protocol: all checks passed\n");
   return failures ? 1 : 0;

@@ -127,24 +127,15 @@ const char* ussr_status_text(int8_t status) {
   }
 }
 
-/* payload: the bytes of the fixed fields, the whole payload unless variable (protocol.h) */
-static const UssrOpcodeInfo opcodes[] = {
-    {USSR_OP_HELLO, USSR_TO_SIMULATOR, 5, 1, "HELLO"},
-    {USSR_OP_WELCOME, USSR_TO_CONTROLLER, 19, 1, "WELCOME"},
-    {USSR_OP_REFUSE, USSR_TO_CONTROLLER, 1, 1, "REFUSE"},
-    {USSR_OP_TICK, USSR_TO_CONTROLLER, 6, 1, "TICK"},
-    {USSR_OP_PACKET, USSR_TO_CONTROLLER, 2, 1, "PACKET"},
-    {USSR_OP_SLEEP, USSR_TO_SIMULATOR, 5, 0, "SLEEP"},
-    {USSR_OP_ROTATE_TO, USSR_TO_SIMULATOR, 6, 0, "ROTATE_TO"},
-    {USSR_OP_ROTATE_CONTINUOUS, USSR_TO_SIMULATOR, 5, 0, "ROTATE_CONTINUOUS"},
-    {USSR_OP_STOP, USSR_TO_SIMULATOR, 1, 0, "STOP"},
-    {USSR_OP_CONNECT, USSR_TO_SIMULATOR, 1, 0, "CONNECT"},
-    {USSR_OP_DISCONNECT, USSR_TO_SIMULATOR, 1, 0, "DISCONNECT"},
-    {USSR_OP_SEND, USSR_TO_SIMULATOR, 2, 1, "SEND"},
-    {USSR_OP_LOG, USSR_TO_SIMULATOR, 1, 1, "LOG"},
-    {USSR_OP_SENSE, USSR_TO_SIMULATOR, 1, 0, "SENSE"},
-    {USSR_OP_BYE, USSR_TO_SIMULATOR | USSR_TO_CONTROLLER, 0, 0, "BYE"},
-};
+/* the opcode table: each row of USSR_MESSAGES with the fixed bytes of its payload's fields */
+#define FIXED_P(Type, member, FIELDS, doc) FIXED_##member = USSR_X_FIXED(FIELDS), VARIABLE_##member = 0 FIELDS(NO_F, NO_A, IS_B, 0),
+#define NO_F(T, kind, name, doc)
+#define NO_A(T, kind, name, count, doc)
+#define IS_B(T, size, name, max, doc) | 1
+enum { USSR_PAYLOADS(FIXED_P, FIXED_P) FIXED_none = 0 };
+#define INFO_M(NAME, name, op, direction, Type, member, check, doc) {op, direction, FIXED_##member, VARIABLE_##member, #NAME},
+#define INFO_E(NAME, name, op, direction, doc) {op, direction, 0, 0, #NAME},
+static const UssrOpcodeInfo opcodes[] = {USSR_MESSAGES(INFO_M, INFO_E)};
 
 const UssrOpcodeInfo* ussr_opcode_at(uint8_t i) {
   return i < sizeof opcodes / sizeof opcodes[0] ? &opcodes[i] : 0;
@@ -158,12 +149,12 @@ const UssrOpcodeInfo* ussr_opcode_info(uint8_t op) {
   return 0;
 }
 
-/* ---- field lists: every message's layout, once ------------------------------------------------
- * A message is a list of fields, each a kind and the offset of its member in the message's struct:
- * W1, W2, W4 an integer or float of that many bytes (little-endian; VERSION: the u16 version that
- * starts HELLO and WELCOME, checked first); STRING a u8 size then that many bytes, with the offsets
- * of the size and pointer members and the size's range. One reader and one writer walk the lists,
- * so a new field is one line here. On AVR the lists live in flash (PROGMEM), not in RAM. */
+/* ---- layouts: the field lists of protocol.h as bytes -------------------------------------------
+ * Each payload and sensor block of protocol.h's tables becomes a list of entries, each a kind and
+ * the offset of its member in the struct: 1..63 that many bytes of numbers (one, or an array),
+ * little-endian; VERSION the u16 version that starts HELLO and WELCOME, checked first; STRING a u8
+ * size then that many bytes, with the offsets of the size and pointer members and the size's
+ * maximum. One reader and one writer walk the lists. On AVR the lists live in flash (PROGMEM). */
 
 #if defined(__AVR__)
 #include <avr/pgmspace.h>
@@ -176,47 +167,36 @@ const UssrOpcodeInfo* ussr_opcode_info(uint8_t op) {
 
 #include <stddef.h>
 
-enum { END = 0, W1 = 1, W2 = 2, W4 = 4, VERSION = 5, STRING = 6 };
+enum { END = 0, VERSION = 64, STRING = 65 };
+enum { W_U8 = 1, W_I8 = 1, W_U16 = 2, W_U32 = 4, W_F32 = 4, W_VERSION = VERSION };
 
 /* A W member is copied byte for byte: every target of the SDK and the simulator (AVR, ARM
  * Cortex-M, x86-64, AArch64) stores integers and IEEE-754 floats little-endian, as the wire does,
  * so a member's bytes are its wire bytes and no shifts are needed (they cost flash on AVR). Only
- * single members are copied, never a struct: padding never reaches the wire. A big-endian target
- * would need the bytes reversed here, so the build refuses one; tests/controllers/test_protocol.c
- * checks the bytes of every message on the host. */
+ * single members (or arrays of them) are copied, never a struct: padding never reaches the wire.
+ * A big-endian target would need the bytes reversed here, so the build refuses one;
+ * tests/controllers/test_protocol.c checks the bytes of every message on the host. */
 #if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
 #error "the wire codec copies little-endian members byte for byte: reverse them for a big-endian target"
 #endif
-#define AT(type, member) (uint8_t) offsetof(type, member)
-#define STR(type, size, data, min, max) STRING, AT(type, size), AT(type, data), min, max
+#define AT(T, member) (uint8_t) offsetof(T, member)
+#define LAYOUT_F(T, kind, name, doc) W_##kind, AT(T, name),
+#define LAYOUT_A(T, kind, name, count, doc) W_##kind * (count), AT(T, name),
+#define LAYOUT_B(T, size, name, max, doc) STRING, AT(T, size), AT(T, name), max,
+/* a V payload is its one number: offset 0 */
+#define LAYOUT_V(T, kind, name, doc) W_##kind, 0,
+/* every struct's offsets fit a byte */
+#define SMALL(T, what) typedef char what##_fits_a_byte[sizeof(T) < 256 ? 1 : -1];
 
-static FIELDS hello_fields[] = {VERSION, AT(UssrHello, version), W2, AT(UssrHello, module),
-                                STR(UssrHello, token_size, token, 0, USSR_MAX_TOKEN), END};
-static FIELDS welcome_fields[] = {VERSION, AT(UssrWelcome, version), W2, AT(UssrWelcome, module),
-                                  W2, AT(UssrWelcome, module_count), W4, AT(UssrWelcome, seed),
-                                  W4, AT(UssrWelcome, time), W1, AT(UssrWelcome, family),
-                                  W1, AT(UssrWelcome, connectors), W1, AT(UssrWelcome, joints),
-                                  STR(UssrWelcome, name_size, name, 0, USSR_MAX_NAME),
-                                  STR(UssrWelcome, args_size, args, 0, USSR_MAX_ARGS), END};
-static FIELDS string_fields[] = {STR(UssrString, size, text, 0, 0xff), END};
-static FIELDS tick_fields[] = {W4, AT(UssrTick, time), W1, AT(UssrTick, packets),
-                               STR(UssrTick, sensor_size, sensors, 0, 0xff), END};
-static FIELDS packet_fields[] = {W1, AT(UssrPacket, channel), STR(UssrPacket, size, data, 0, USSR_MAX_PACKET), END};
-static FIELDS send_fields[] = {W1, AT(UssrPacket, channel), STR(UssrPacket, size, data, 1, USSR_MAX_PACKET), END};
-static FIELDS sleep_fields[] = {W4, AT(UssrSleep, wake), W1, AT(UssrSleep, flags), END};
-static FIELDS rotate_to_fields[] = {W1, AT(UssrRotateTo, joint), W4, AT(UssrRotateTo, angle),
-                                    W1, AT(UssrRotateTo, dir), END};
-static FIELDS rotate_continuous_fields[] = {W1, AT(UssrRotateContinuous, joint), W4, AT(UssrRotateContinuous, speed), END};
-static FIELDS u8_fields[] = {W1, 0, END};
+#define PAYLOAD_P(Type, member, FIELDS_, doc) \
+  static FIELDS payload_##member[] = {FIELDS_(LAYOUT_F, LAYOUT_A, LAYOUT_B, Type) END}; SMALL(Type, member)
+#define PAYLOAD_V(ctype, member, FIELDS_, doc) static FIELDS payload_##member[] = {FIELDS_(LAYOUT_V, LAYOUT_A, LAYOUT_B, 0) END};
+USSR_PAYLOADS(PAYLOAD_P, PAYLOAD_V)
 static FIELDS no_fields[] = {END};
-static FIELDS atron_fields[] = {W4, AT(UssrAtronSensors, angle), W4, AT(UssrAtronSensors, speed),
-                                W1, AT(UssrAtronSensors, flags), END};
-static FIELDS mtran_fields[] = {W4, AT(UssrMtranSensors, angle[0]), W4, AT(UssrMtranSensors, angle[1]),
-                                W4, AT(UssrMtranSensors, speed[0]), W4, AT(UssrMtranSensors, speed[1]),
-                                W1, AT(UssrMtranSensors, flags), END};
-static FIELDS connector_fields[] = {W1, AT(UssrConnectorSensors, connected), W1, AT(UssrConnectorSensors, latch),
-                                    W1, AT(UssrConnectorSensors, nearby), W1, AT(UssrConnectorSensors, tilt[0]),
-                                    W1, AT(UssrConnectorSensors, tilt[1]), W1, AT(UssrConnectorSensors, tilt[2]), END};
+#define BLOCK(NAME, name, Type, FIELDS_, label, doc) \
+  static FIELDS block_##name[] = {FIELDS_(LAYOUT_F, LAYOUT_A, LAYOUT_B, Type) END}; SMALL(Type, name)
+USSR_FAMILIES(BLOCK)
+static FIELDS block_connectors[] = {USSR_FIELDS_CONNECTORS(LAYOUT_F, LAYOUT_A, LAYOUT_B, UssrConnectorSensors) END};
 
 /* mark the cursor with an error unless it has one */
 static void fail(UssrCursor* c, int8_t status) {
@@ -233,7 +213,7 @@ static int8_t walk(UssrCursor* c, const uint8_t* f, void* m, uint8_t out) {
   while ((kind = ROM(f)) != END && c->status == USSR_OK) {
     uint8_t* at = b + ROM(f + 1);
     if (kind == STRING) {
-      const uint8_t min = ROM(f + 3), max = ROM(f + 4);
+      const uint8_t max = ROM(f + 3);
       uint8_t* ptr = b + ROM(f + 2);
       const uint8_t* data;
       if (out) {
@@ -246,10 +226,10 @@ static int8_t walk(UssrCursor* c, const uint8_t* f, void* m, uint8_t out) {
       }
       /* the size in its range, then its bytes: copied out, or skipped (they stay in the payload) */
       if (c->status != USSR_OK) break;
-      if (*at < min || *at > max) fail(c, USSR_E_LIMIT);
+      if (*at > max) fail(c, USSR_E_LIMIT);
       else if (out) ussr_put_bytes(c, data, *at);
       else if (room(c, *at, USSR_E_SHORT)) c->pos = (uint16_t)(c->pos + *at);
-      f += 5;
+      f += 4;
     } else {
       /* a member's bytes are its wire bytes (see the byte order check above) */
       const uint8_t w = kind == VERSION ? 2 : kind;
@@ -270,6 +250,28 @@ static void put_fields(UssrCursor* c, const uint8_t* f, const void* m) { walk(c,
 /* read the fields of list f into the struct at m */
 static int8_t get_fields(UssrCursor* c, const uint8_t* f, void* m) { return walk(c, f, m, 0); }
 
+/* ---- messages ----------------------------------------------------------------------------------
+ * The check column of USSR_MESSAGES names a rule beyond a message's field list: check_<check>,
+ * given the message and the status of its fields (USSR_OK before encoding), returns the message's
+ * status. check_none, the rule of most messages, is inlined away. */
+
+static int8_t check_none(const void* m, int8_t status) {
+  (void)m;
+  return status;
+}
+
+/* WELCOME: a known family has at most its connectors, any family at most USSR_MAX_CONNECTORS */
+static int8_t check_welcome(const void* p, int8_t status) {
+  const UssrWelcome* m = (const UssrWelcome*)p;
+  const uint8_t most = ussr_family_connectors(m->family);
+  return status == USSR_OK && m->connectors > (most ? most : USSR_MAX_CONNECTORS) ? USSR_E_LIMIT : status;
+}
+
+/* SEND: at least one byte (a size of 0 was read unless the payload ended before it) */
+static int8_t check_send(const void* p, int8_t status) {
+  return status != USSR_E_SHORT && ((const UssrPacket*)p)->size == 0 ? USSR_E_LIMIT : status;
+}
+
 /* a whole frame: opcode, then the fields */
 static int8_t encode(UssrCursor* c, uint8_t op, const uint8_t* f, const void* m) {
   uint16_t start = ussr_frame_begin(c, (UssrOpcode)op);
@@ -285,58 +287,24 @@ static int8_t decode(const uint8_t* f, const uint8_t* p, uint16_t n, void* m) {
   return c.pos == c.size ? USSR_OK : USSR_E_LONG;
 }
 
-/* ---- messages ----------------------------------------------------------------------------- */
+/* ussr_encode_<name> and ussr_decode_<name> of every row: nothing is written if the check fails */
+#define CODEC_M(NAME, name, op, direction, Type, member, check, doc)  \
+  int8_t ussr_encode_##name(UssrCursor* c, const Type* m) {          \
+    const int8_t s = check_##check(m, USSR_OK);                      \
+    if (s == USSR_OK) return encode(c, op, payload_##member, m);     \
+    fail(c, s);                                                      \
+    return c->status;                                                \
+  }                                                                  \
+  int8_t ussr_decode_##name(const uint8_t* p, uint16_t n, Type* m) { \
+    return check_##check(m, decode(payload_##member, p, n, m));      \
+  }
+#define CODEC_E(NAME, name, op, direction, doc)                                       \
+  int8_t ussr_encode_##name(UssrCursor* c) { return encode(c, op, no_fields, 0); }     \
+  int8_t ussr_decode_##name(const uint8_t* p, uint16_t n) { return decode(no_fields, p, n, 0); }
+USSR_MESSAGES(CODEC_M, CODEC_E)
 
-int8_t ussr_encode_hello(UssrCursor* c, const UssrHello* m) { return encode(c, USSR_OP_HELLO, hello_fields, m); }
-int8_t ussr_decode_hello(const uint8_t* p, uint16_t n, UssrHello* m) { return decode(hello_fields, p, n, m); }
-
-/* a known family has at most its connectors, any family at most USSR_MAX_CONNECTORS */
-static uint8_t connectors_fit(const UssrWelcome* m) {
-  uint8_t most = ussr_family_connectors(m->family);
-  return m->connectors <= (most ? most : USSR_MAX_CONNECTORS);
-}
-
-int8_t ussr_encode_welcome(UssrCursor* c, const UssrWelcome* m) {
-  if (!connectors_fit(m)) fail(c, USSR_E_LIMIT);
-  return encode(c, USSR_OP_WELCOME, welcome_fields, m);
-}
-
-int8_t ussr_decode_welcome(const uint8_t* p, uint16_t n, UssrWelcome* m) {
-  int8_t s = decode(welcome_fields, p, n, m);
-  return s == USSR_OK && !connectors_fit(m) ? USSR_E_LIMIT : s;
-}
-
-int8_t ussr_encode_refuse(UssrCursor* c, const UssrString* m) { return encode(c, USSR_OP_REFUSE, string_fields, m); }
-int8_t ussr_decode_refuse(const uint8_t* p, uint16_t n, UssrString* m) { return decode(string_fields, p, n, m); }
-int8_t ussr_encode_tick(UssrCursor* c, const UssrTick* m) { return encode(c, USSR_OP_TICK, tick_fields, m); }
-int8_t ussr_decode_tick(const uint8_t* p, uint16_t n, UssrTick* m) { return decode(tick_fields, p, n, m); }
-int8_t ussr_encode_packet(UssrCursor* c, const UssrPacket* m) { return encode(c, USSR_OP_PACKET, packet_fields, m); }
-int8_t ussr_decode_packet(const uint8_t* p, uint16_t n, UssrPacket* m) { return decode(packet_fields, p, n, m); }
-int8_t ussr_encode_sleep(UssrCursor* c, const UssrSleep* m) { return encode(c, USSR_OP_SLEEP, sleep_fields, m); }
-int8_t ussr_decode_sleep(const uint8_t* p, uint16_t n, UssrSleep* m) { return decode(sleep_fields, p, n, m); }
-
-int8_t ussr_encode_rotate_to(UssrCursor* c, const UssrRotateTo* m) {
-  return encode(c, USSR_OP_ROTATE_TO, rotate_to_fields, m);
-}
-int8_t ussr_decode_rotate_to(const uint8_t* p, uint16_t n, UssrRotateTo* m) {
-  return decode(rotate_to_fields, p, n, m);
-}
-int8_t ussr_encode_rotate_continuous(UssrCursor* c, const UssrRotateContinuous* m) {
-  return encode(c, USSR_OP_ROTATE_CONTINUOUS, rotate_continuous_fields, m);
-}
-int8_t ussr_decode_rotate_continuous(const uint8_t* p, uint16_t n, UssrRotateContinuous* m) {
-  return decode(rotate_continuous_fields, p, n, m);
-}
-
-int8_t ussr_encode_u8(UssrCursor* c, UssrOpcode op, uint8_t v) { return encode(c, op, u8_fields, &v); }
-int8_t ussr_decode_u8(const uint8_t* p, uint16_t n, uint8_t* v) { return decode(u8_fields, p, n, v); }
-
-int8_t ussr_encode_send(UssrCursor* c, const UssrPacket* m) { return encode(c, USSR_OP_SEND, send_fields, m); }
-int8_t ussr_decode_send(const uint8_t* p, uint16_t n, UssrPacket* m) { return decode(send_fields, p, n, m); }
-int8_t ussr_encode_log(UssrCursor* c, const UssrString* m) { return encode(c, USSR_OP_LOG, string_fields, m); }
-int8_t ussr_decode_log(const uint8_t* p, uint16_t n, UssrString* m) { return decode(string_fields, p, n, m); }
-int8_t ussr_encode_bye(UssrCursor* c) { return encode(c, USSR_OP_BYE, no_fields, 0); }
-int8_t ussr_decode_bye(const uint8_t* p, uint16_t n) { return decode(no_fields, p, n, 0); }
+int8_t ussr_encode_u8(UssrCursor* c, UssrOpcode op, uint8_t v) { return encode(c, op, payload_value, &v); }
+int8_t ussr_decode_u8(const uint8_t* p, uint16_t n, uint8_t* v) { return decode(payload_value, p, n, v); }
 
 /* ---- any message -------------------------------------------------------------------------- */
 
@@ -347,42 +315,22 @@ int8_t ussr_decode_message(const uint8_t* frame, uint16_t length, UssrMessage* m
   n = (uint16_t)(length - 1);
   m->op = frame[0];
   switch (m->op) {
-    case USSR_OP_HELLO: return ussr_decode_hello(p, n, &m->u.hello);
-    case USSR_OP_WELCOME: return ussr_decode_welcome(p, n, &m->u.welcome);
-    case USSR_OP_REFUSE: return ussr_decode_refuse(p, n, &m->u.text);
-    case USSR_OP_TICK: return ussr_decode_tick(p, n, &m->u.tick);
-    case USSR_OP_PACKET: return ussr_decode_packet(p, n, &m->u.packet);
-    case USSR_OP_SLEEP: return ussr_decode_sleep(p, n, &m->u.sleep);
-    case USSR_OP_ROTATE_TO: return ussr_decode_rotate_to(p, n, &m->u.rotate_to);
-    case USSR_OP_ROTATE_CONTINUOUS: return ussr_decode_rotate_continuous(p, n, &m->u.rotate_continuous);
-    case USSR_OP_STOP:
-    case USSR_OP_CONNECT:
-    case USSR_OP_DISCONNECT:
-    case USSR_OP_SENSE: return ussr_decode_u8(p, n, &m->u.value);
-    case USSR_OP_SEND: return ussr_decode_send(p, n, &m->u.packet);
-    case USSR_OP_LOG: return ussr_decode_log(p, n, &m->u.text);
-    case USSR_OP_BYE: return ussr_decode_bye(p, n);
+#define DECODE_M(NAME, name, op, direction, Type, member, check, doc) \
+  case op: return ussr_decode_##name(p, n, &m->u.member);
+#define DECODE_E(NAME, name, op, direction, doc) \
+  case op: return ussr_decode_##name(p, n);
+    USSR_MESSAGES(DECODE_M, DECODE_E)
     default: return USSR_E_OPCODE;
   }
 }
 
 int8_t ussr_encode_message(UssrCursor* c, const UssrMessage* m) {
   switch (m->op) {
-    case USSR_OP_HELLO: return ussr_encode_hello(c, &m->u.hello);
-    case USSR_OP_WELCOME: return ussr_encode_welcome(c, &m->u.welcome);
-    case USSR_OP_REFUSE: return ussr_encode_refuse(c, &m->u.text);
-    case USSR_OP_TICK: return ussr_encode_tick(c, &m->u.tick);
-    case USSR_OP_PACKET: return ussr_encode_packet(c, &m->u.packet);
-    case USSR_OP_SLEEP: return ussr_encode_sleep(c, &m->u.sleep);
-    case USSR_OP_ROTATE_TO: return ussr_encode_rotate_to(c, &m->u.rotate_to);
-    case USSR_OP_ROTATE_CONTINUOUS: return ussr_encode_rotate_continuous(c, &m->u.rotate_continuous);
-    case USSR_OP_STOP:
-    case USSR_OP_CONNECT:
-    case USSR_OP_DISCONNECT:
-    case USSR_OP_SENSE: return ussr_encode_u8(c, (UssrOpcode)m->op, m->u.value);
-    case USSR_OP_SEND: return ussr_encode_send(c, &m->u.packet);
-    case USSR_OP_LOG: return ussr_encode_log(c, &m->u.text);
-    case USSR_OP_BYE: return ussr_encode_bye(c);
+#define ENCODE_M(NAME, name, op, direction, Type, member, check, doc) \
+  case op: return ussr_encode_##name(c, &m->u.member);
+#define ENCODE_E(NAME, name, op, direction, doc) \
+  case op: return ussr_encode_##name(c);
+    USSR_MESSAGES(ENCODE_M, ENCODE_E)
     default: return USSR_E_OPCODE;
   }
 }
@@ -390,22 +338,31 @@ int8_t ussr_encode_message(UssrCursor* c, const UssrMessage* m) {
 /* ---- sensor blocks ------------------------------------------------------------------------ */
 
 uint8_t ussr_sensor_bytes(uint8_t family) {
-  return family == USSR_FAMILY_ATRON ? USSR_ATRON_SENSOR_BYTES : family == USSR_FAMILY_MTRAN ? USSR_MTRAN_SENSOR_BYTES : 0;
+#define SENSOR_BYTES(NAME, name, Type, FIELDS_, label, doc) \
+  if (family == USSR_FAMILY_##NAME) return USSR_##NAME##_SENSOR_BYTES;
+  USSR_FAMILIES(SENSOR_BYTES)
+  return 0;
 }
 
 uint8_t ussr_family_connectors(uint8_t family) {
-  return family == USSR_FAMILY_ATRON ? USSR_ATRON_CONNECTORS : family == USSR_FAMILY_MTRAN ? USSR_MTRAN_CONNECTORS : 0;
+#define CONNECTORS(NAME, name, Type, FIELDS_, label, doc) \
+  if (family == USSR_FAMILY_##NAME) return USSR_##NAME##_CONNECTORS;
+  USSR_FAMILIES(CONNECTORS)
+  return 0;
 }
 
 const char* ussr_family_name(uint8_t family) {
-  return family == USSR_FAMILY_ATRON ? "ATRON" : family == USSR_FAMILY_MTRAN ? "M-TRAN" : "unknown family";
+#define NAME_OF(NAME, name, Type, FIELDS_, label, doc) \
+  if (family == USSR_FAMILY_##NAME) return label;
+  USSR_FAMILIES(NAME_OF)
+  return "unknown family";
 }
 
-/* the fields of each block must add up to its size (C99 static assertions) */
-typedef char ussr_atron_block_check[4 + 4 + 1 + USSR_CONNECTOR_SENSOR_BYTES == USSR_ATRON_SENSOR_BYTES ? 1 : -1];
-typedef char ussr_mtran_block_check[4 * USSR_MTRAN_JOINTS * 2 + 1 + USSR_CONNECTOR_SENSOR_BYTES == USSR_MTRAN_SENSOR_BYTES ? 1 : -1];
-typedef char ussr_largest_block_check[USSR_MTRAN_SENSOR_BYTES + USSR_MTRAN_CONNECTORS == USSR_MAX_SENSOR_BYTES &&
-                                      USSR_ATRON_SENSOR_BYTES + USSR_ATRON_CONNECTORS <= USSR_MAX_SENSOR_BYTES ? 1 : -1];
+/* every family's connectors fit the masks, and USSR_MAX_SENSOR_BYTES is the largest block */
+#define FITS(NAME, name, Type, FIELDS_, label, doc)                                                  \
+  typedef char name##_connectors_fit[USSR_##NAME##_CONNECTORS <= USSR_MAX_CONNECTORS ? 1 : -1];      \
+  typedef char name##_block_fits[USSR_##NAME##_SENSOR_BYTES + USSR_##NAME##_CONNECTORS <= USSR_MAX_SENSOR_BYTES ? 1 : -1];
+USSR_FAMILIES(FITS)
 
 int8_t ussr_check_sensors(uint8_t family, uint8_t connectors, uint8_t n) {
   uint8_t base = ussr_sensor_bytes(family);
@@ -415,21 +372,14 @@ int8_t ussr_check_sensors(uint8_t family, uint8_t connectors, uint8_t n) {
   return n < full ? USSR_E_SHORT : USSR_E_LONG;
 }
 
-/* a block: the family's joint fields f from m, then the connector part */
+/* a block: the family's fields f from m, then the connector part and its proximity (the hand-written
+ * part of a block: its count is the module's connectors, and only a block that long has it) */
 static int8_t encode_block(UssrCursor* c, const uint8_t* f, const void* m, const UssrConnectorSensors* k, uint8_t family) {
   put_fields(c, f, m);
-  put_fields(c, connector_fields, k);
+  put_fields(c, block_connectors, k);
   if (k->proximity_count > ussr_family_connectors(family)) fail(c, USSR_E_LIMIT);
   else ussr_put_bytes(c, k->proximity, k->proximity_count);
   return c->status;
-}
-
-int8_t ussr_encode_atron_sensors(UssrCursor* c, const UssrAtronSensors* s) {
-  return encode_block(c, atron_fields, s, &s->connectors, USSR_FAMILY_ATRON);
-}
-
-int8_t ussr_encode_mtran_sensors(UssrCursor* c, const UssrMtranSensors* s) {
-  return encode_block(c, mtran_fields, s, &s->connectors, USSR_FAMILY_MTRAN);
 }
 
 int8_t ussr_decode_connector_sensors(const uint8_t* p, uint8_t n, uint8_t family, uint8_t connectors,
@@ -441,14 +391,14 @@ int8_t ussr_decode_connector_sensors(const uint8_t* p, uint8_t n, uint8_t family
   /* the connector part ends the block's base; proximity bytes follow if the block is longer */
   c = ussr_cursor((uint8_t*)p, n);
   c.pos = (uint16_t)(base - USSR_CONNECTOR_SENSOR_BYTES);
-  get_fields(&c, connector_fields, s);
+  get_fields(&c, block_connectors, s);
   s->proximity_count = n > base ? connectors : 0;
   ussr_get_bytes(&c, s->proximity, s->proximity_count);
   for (i = s->proximity_count; i < USSR_MAX_CONNECTORS; ++i) s->proximity[i] = 0;
   return c.status;
 }
 
-/* a block: the connector part (which checks the length), then the family's joint fields f */
+/* a block: the connector part (which checks the length), then the family's fields f */
 static int8_t decode_block(const uint8_t* f, const uint8_t* p, uint8_t n, uint8_t family, uint8_t connectors, void* m,
                            UssrConnectorSensors* k) {
   UssrCursor c = ussr_cursor((uint8_t*)p, n);
@@ -456,10 +406,12 @@ static int8_t decode_block(const uint8_t* f, const uint8_t* p, uint8_t n, uint8_
   return st != USSR_OK ? st : get_fields(&c, f, m);
 }
 
-int8_t ussr_decode_atron_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, UssrAtronSensors* s) {
-  return decode_block(atron_fields, p, n, USSR_FAMILY_ATRON, connectors, s, &s->connectors);
-}
-
-int8_t ussr_decode_mtran_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, UssrMtranSensors* s) {
-  return decode_block(mtran_fields, p, n, USSR_FAMILY_MTRAN, connectors, s, &s->connectors);
-}
+/* ussr_encode_<name>_sensors and ussr_decode_<name>_sensors of every family */
+#define BLOCK_CODEC(NAME, name, Type, FIELDS_, label, doc)                                              \
+  int8_t ussr_encode_##name##_sensors(UssrCursor* c, const Type* s) {                                  \
+    return encode_block(c, block_##name, s, &s->connectors, USSR_FAMILY_##NAME);                        \
+  }                                                                                                     \
+  int8_t ussr_decode_##name##_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, Type* s) {       \
+    return decode_block(block_##name, p, n, USSR_FAMILY_##NAME, connectors, s, &s->connectors);         \
+  }
+USSR_FAMILIES(BLOCK_CODEC)

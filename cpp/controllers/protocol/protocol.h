@@ -1,8 +1,14 @@
 /* SPDX-License-Identifier: MIT */
-/* The controller wire protocol: every opcode, the direction it travels, and its portable C99 codec
- * (one encode and one decode function per message). Shared by the controller SDK, the simulator,
- * the board layers and the tests; nothing else is shared, and nothing else encodes a frame.
- * Frames are [u16 length][u8 opcode][payload], little-endian, length counting opcode + payload. */
+/* The controller wire protocol: every message, the direction it travels, and its portable C99 codec.
+ * Shared by the controller SDK, the simulator, the board layers and the tests; nothing else is
+ * shared, and nothing else encodes a frame. Frames are [u16 length][u8 opcode][payload],
+ * little-endian, length counting opcode + payload.
+ *
+ * Every message is one row of the message table (USSR_MESSAGES below) and its payload one field
+ * list (USSR_PAYLOADS); the sensor blocks of TICK are the field lists of USSR_FAMILIES. The opcode
+ * enum, the opcode table, the structs, the encode and decode functions (protocol.c), the Python
+ * module ussr._core.protocol (cpp/bindings/protocol.cpp) and the tests of every row
+ * (tests/controllers/test_protocol.c) are all expanded from these tables. */
 #ifndef USSR_PROTOCOL_H
 #define USSR_PROTOCOL_H
 
@@ -26,42 +32,6 @@ extern "C" {
 #define USSR_CHANNEL_RADIO 0xFF    /* channel number of the radio broadcast (IR channels = connectors) */
 #define USSR_MAX_CONNECTORS 8      /* most connectors of any family (one bit each in the masks) */
 
-/* ---- opcodes (C = controller, S = simulator) -----------------------------------------------
- * Session: C connects and sends HELLO; S answers WELCOME (or REFUSE and closes). Then turns:
- * S sends TICK followed by the TICK's count of PACKET frames; C answers with up to
- * USSR_MAX_TURN_FRAMES command frames ended by exactly one SLEEP, and sends nothing more until
- * its next TICK (the simulator judges stray bytes at that TICK, a fixed point of simulated time). Commands take effect at the next physics step;
- * the TICK's sensors are those of the last step. S sends BYE when the run ends; C may send BYE
- * instead of SLEEP to leave (its module goes limp). */
-
-typedef enum {
-  USSR_OP_HELLO = 0x01,            /* C->S: u16 version, u16 module id (or USSR_ANY_MODULE), u8 token
-                                      length (0..USSR_MAX_TOKEN), token: the secret the simulator gave
-                                      the module's controller (USSR_TOKEN), so no other process can
-                                      claim the module */
-  USSR_OP_WELCOME = 0x02,          /* S->C: u16 version, u16 module id, u16 module count, u32 seed,
-                                      u32 time [ms], u8 family, u8 connectors, u8 joints,
-                                      u8 name length, name, u8 args length, args */
-  USSR_OP_REFUSE = 0x03,           /* S->C: u8 reason length, reason text; the simulator then closes */
-  USSR_OP_TICK = 0x10,             /* S->C: u32 time [ms], u8 packets that follow, u8 sensor length,
-                                      sensor block of the family (below) */
-  USSR_OP_PACKET = 0x11,           /* S->C: u8 channel, u8 size (0..USSR_MAX_PACKET), size bytes (an
-                                      inbound message) */
-  USSR_OP_SLEEP = 0x20,            /* C->S: u32 wake time [ms] (<= now: next step), u8 flags
-                                      (USSR_SLEEP_*); ends the controller's turn */
-  USSR_OP_ROTATE_TO = 0x21,        /* C->S: u8 joint, f32 angle [rad, any finite value, wrapped],
-                                      i8 direction (0 shortest, 1 +, -1 -) */
-  USSR_OP_ROTATE_CONTINUOUS = 0x22,/* C->S: u8 joint, f32 speed [fraction of max, -1..1] */
-  USSR_OP_STOP = 0x23,             /* C->S: u8 joint; stop and hold */
-  USSR_OP_CONNECT = 0x24,          /* C->S: u8 connector */
-  USSR_OP_DISCONNECT = 0x25,       /* C->S: u8 connector */
-  USSR_OP_SEND = 0x26,             /* C->S: u8 channel (connector, or USSR_CHANNEL_RADIO), u8 size
-                                      (1..USSR_MAX_PACKET), bytes */
-  USSR_OP_LOG = 0x27,              /* C->S: u8 length, text */
-  USSR_OP_SENSE = 0x28,            /* C->S: u8 optional sensors to include in TICK (USSR_SENSE_*) */
-  USSR_OP_BYE = 0x30               /* both: the sender is leaving; no payload */
-} UssrOpcode;
-
 /* SLEEP flags */
 #define USSR_SLEEP_WAKE_ON_PACKET 0x01  /* wake before the deadline when a packet arrives */
 #define USSR_SLEEP_WAKE_ON_IDLE 0x02    /* wake before the deadline once no joint turns and no latch moves */
@@ -69,33 +39,183 @@ typedef enum {
 /* SENSE bits */
 #define USSR_SENSE_PROXIMITY 0x01       /* append one proximity byte per connector to the sensor block */
 
-/* module families (WELCOME) */
+/* module families (WELCOME), their connectors and joints */
 #define USSR_FAMILY_ATRON 1
 #define USSR_FAMILY_MTRAN 2
-
-/* ATRON sensor block of TICK, in this order:
- *   f32 angle [rad, (-pi, pi]], f32 speed [rad/s], u8 flags (USSR_ATRON_ROTATING),
- *   then the connector part (below). */
-#define USSR_ATRON_SENSOR_BYTES 15      /* the block without proximity [bytes] */
 #define USSR_ATRON_CONNECTORS 8         /* an ATRON's connectors */
-#define USSR_ATRON_ROTATING 0x01
-
-/* M-TRAN sensor block of TICK, in this order:
- *   f32 angle of joint 0, f32 angle of joint 1 [rad, -pi/2..pi/2], f32 speed of joint 0,
- *   f32 speed of joint 1 [rad/s], u8 flags (USSR_MTRAN_ROTATING_0, USSR_MTRAN_ROTATING_1),
- *   then the connector part (below), whose tilt is the link's. */
-#define USSR_MTRAN_SENSOR_BYTES 23      /* the block without proximity [bytes] */
+#define USSR_ATRON_ROTATING 0x01        /* the joint is moving under a command */
 #define USSR_MTRAN_CONNECTORS 6         /* an M-TRAN's connectors */
 #define USSR_MTRAN_JOINTS 2             /* an M-TRAN's joints */
 #define USSR_MTRAN_ROTATING_0 0x01      /* joint 0 (north block) is moving under a command */
 #define USSR_MTRAN_ROTATING_1 0x02      /* joint 1 (south block) is moving under a command */
 
-/* The connector part that ends every family's sensor block: u8 connected mask, u8 latch-moving
- * mask (connecting or disconnecting), u8 nearby mask (connected, or a compatible connector within
- * reach), i8 tilt x, i8 tilt y, i8 tilt z [deg], then, if USSR_SENSE_PROXIMITY is on, u8
- * proximity per connector (0 nothing .. 255 touching). */
-#define USSR_CONNECTOR_SENSOR_BYTES 6   /* the connector part without proximity [bytes] */
-#define USSR_MAX_SENSOR_BYTES 29        /* the largest block of any family, with proximity [bytes] */
+/* ---- the message table ------------------------------------------------------------------------
+ * Session: C (the controller) connects and sends HELLO; S (the simulator) answers WELCOME (or
+ * REFUSE and closes). Then turns: S sends TICK followed by the TICK's count of PACKET frames; C
+ * answers with up to USSR_MAX_TURN_FRAMES command frames ended by exactly one SLEEP, and sends
+ * nothing more until its next TICK (the simulator judges stray bytes at that TICK, a fixed point of
+ * simulated time). Commands take effect at the next physics step; the TICK's sensors are those of
+ * the last step. S sends BYE when the run ends; C may send BYE instead of SLEEP to leave (its
+ * module goes limp).
+ *
+ * A field list FIELDS(F, A, B, T) names a payload's fields in wire order, each one of
+ *   F(T, kind, name, doc)          a number of a kind: U8, I8, U16, U32, F32 (IEEE-754), or VERSION
+ *                                  (a u16, the sender's USSR_PROTOCOL_VERSION: a decoder reads
+ *                                  nothing after another version, USSR_E_OTHER_VERSION, since the
+ *                                  rest of another version's payload may be laid out differently)
+ *   A(T, kind, name, count, doc)   count numbers of a kind (a member name[count])
+ *   B(T, size, name, max, doc)     a u8 size (0..max, else USSR_E_LIMIT), then that many bytes
+ *                                  (members uint8_t size and const uint8_t* name, not NUL-terminated;
+ *                                  decoded, name points into the payload)
+ * T is whatever an expansion needs (the struct, a prefix); doc is for people and the bindings. */
+
+#define USSR_FIELDS_HELLO(F, A, B, T)                                                                \
+  F(T, VERSION, version, "the sender's USSR_PROTOCOL_VERSION")                                      \
+  F(T, U16, module, "module id asked for, or USSR_ANY_MODULE")                                      \
+  B(T, token_size, token, USSR_MAX_TOKEN, "the module's secret (USSR_TOKEN): no other process can claim it")
+
+#define USSR_FIELDS_WELCOME(F, A, B, T)                                                              \
+  F(T, VERSION, version, "the sender's USSR_PROTOCOL_VERSION")                                      \
+  F(T, U16, module, "this module's index")                                                          \
+  F(T, U16, module_count, "modules in the simulation")                                              \
+  F(T, U32, seed, "the controller's random seed")                                                   \
+  F(T, U32, time, "simulated time [ms]")                                                            \
+  F(T, U8, family, "USSR_FAMILY_*")                                                                 \
+  F(T, U8, connectors, "connector count (<= the family's, <= USSR_MAX_CONNECTORS)")                 \
+  F(T, U8, joints, "joint count")                                                                   \
+  B(T, name_size, name, USSR_MAX_NAME, "module name")                                               \
+  B(T, args_size, args, USSR_MAX_ARGS, "controller arguments")
+
+#define USSR_FIELDS_STRING(F, A, B, T) B(T, size, text, 0xff, "the text")
+
+#define USSR_FIELDS_TICK(F, A, B, T)                                                                 \
+  F(T, U32, time, "simulated time [ms]")                                                            \
+  F(T, U8, packets, "PACKET frames that follow")                                                    \
+  B(T, sensor_size, sensors, 0xff, "the family's sensor block (USSR_FAMILIES)")
+
+#define USSR_FIELDS_PACKET(F, A, B, T)                                                               \
+  F(T, U8, channel, "IR channel (connector) or USSR_CHANNEL_RADIO")                                 \
+  B(T, size, data, USSR_MAX_PACKET, "the packet's bytes")
+
+#define USSR_FIELDS_SLEEP(F, A, B, T)                                                                \
+  F(T, U32, wake, "wake time [ms] (<= now: the next step)")                                         \
+  F(T, U8, flags, "USSR_SLEEP_*")
+
+#define USSR_FIELDS_ROTATE_TO(F, A, B, T)                                                            \
+  F(T, U8, joint, "joint index")                                                                    \
+  F(T, F32, angle, "target [rad, any finite value, wrapped]")                                       \
+  F(T, I8, dir, "0 shortest, 1 positive, -1 negative")
+
+#define USSR_FIELDS_ROTATE_CONTINUOUS(F, A, B, T)                                                    \
+  F(T, U8, joint, "joint index")                                                                    \
+  F(T, F32, speed, "[fraction of the maximum, -1..1]")
+
+#define USSR_FIELDS_VALUE(F, A, B, T) F(T, U8, value, "a joint (STOP), a connector (CONNECT, DISCONNECT) or USSR_SENSE_* bits (SENSE)")
+
+/* The payloads: P(Type, member, FIELDS, doc) is the struct Type of the fields FIELDS, called
+ * member in UssrMessage's union; V(ctype, member, FIELDS, doc) a payload of one number, a ctype
+ * member of the union (FIELDS has one F of that type). */
+#define USSR_PAYLOADS(P, V)                                                                          \
+  P(UssrHello, hello, USSR_FIELDS_HELLO, "HELLO: the controller's first frame")                     \
+  P(UssrWelcome, welcome, USSR_FIELDS_WELCOME, "WELCOME: the module's facts")                       \
+  P(UssrString, text, USSR_FIELDS_STRING, "REFUSE (why the session was refused), LOG (a log line)") \
+  P(UssrTick, tick, USSR_FIELDS_TICK, "TICK: the start of a controller's turn")                     \
+  P(UssrPacket, packet, USSR_FIELDS_PACKET, "PACKET (inbound) and SEND (outbound)")                 \
+  P(UssrSleep, sleep, USSR_FIELDS_SLEEP, "SLEEP: the end of a controller's turn")                   \
+  P(UssrRotateTo, rotate_to, USSR_FIELDS_ROTATE_TO, "ROTATE_TO: move a joint to an angle")          \
+  P(UssrRotateContinuous, rotate_continuous, USSR_FIELDS_ROTATE_CONTINUOUS, "ROTATE_CONTINUOUS: turn a joint at a speed") \
+  V(uint8_t, value, USSR_FIELDS_VALUE, "STOP, CONNECT, DISCONNECT, SENSE: one u8")
+
+/* The messages, in opcode order: M(NAME, name, op, direction, Type, member, check, doc) is
+ * USSR_OP_NAME = op, sent to direction (USSR_TO_SIMULATOR: by the controller, USSR_TO_CONTROLLER:
+ * by the simulator), with the payload Type (member of UssrMessage's union), encoded by
+ * ussr_encode_<name>(cursor, const Type*) and decoded by ussr_decode_<name>(payload, n, Type*);
+ * check is none, or the rule check_<check> of protocol.c beyond the field list (the message's
+ * status from the message and the status of its fields). E(NAME, name, op, direction, doc) is a message without payload,
+ * ussr_encode_<name>(cursor) and ussr_decode_<name>(payload, n). */
+#define USSR_MESSAGES(M, E)                                                                          \
+  M(HELLO, hello, 0x01, USSR_TO_SIMULATOR, UssrHello, hello, none, "the controller's first frame")     \
+  M(WELCOME, welcome, 0x02, USSR_TO_CONTROLLER, UssrWelcome, welcome, welcome, "the module's facts") \
+  M(REFUSE, refuse, 0x03, USSR_TO_CONTROLLER, UssrString, text, none, "why the session was refused; the simulator then closes") \
+  M(TICK, tick, 0x10, USSR_TO_CONTROLLER, UssrTick, tick, none, "the start of a turn: time, the PACKETs that follow, the sensors") \
+  M(PACKET, packet, 0x11, USSR_TO_CONTROLLER, UssrPacket, packet, none, "an inbound message (0..USSR_MAX_PACKET bytes)") \
+  M(SLEEP, sleep, 0x20, USSR_TO_SIMULATOR, UssrSleep, sleep, none, "ends the controller's turn")       \
+  M(ROTATE_TO, rotate_to, 0x21, USSR_TO_SIMULATOR, UssrRotateTo, rotate_to, none, "move a joint to an angle") \
+  M(ROTATE_CONTINUOUS, rotate_continuous, 0x22, USSR_TO_SIMULATOR, UssrRotateContinuous, rotate_continuous, none, \
+    "turn a joint at a speed")                                                                      \
+  M(STOP, stop, 0x23, USSR_TO_SIMULATOR, uint8_t, value, none, "stop a joint and hold it")             \
+  M(CONNECT, connect, 0x24, USSR_TO_SIMULATOR, uint8_t, value, none, "start latching a connector")     \
+  M(DISCONNECT, disconnect, 0x25, USSR_TO_SIMULATOR, uint8_t, value, none, "start unlatching a connector") \
+  M(SEND, send, 0x26, USSR_TO_SIMULATOR, UssrPacket, packet, send, "an outbound message (1..USSR_MAX_PACKET bytes)") \
+  M(LOG, log, 0x27, USSR_TO_SIMULATOR, UssrString, text, none, "a line of the controller's log")       \
+  M(SENSE, sense, 0x28, USSR_TO_SIMULATOR, uint8_t, value, none, "the optional sensors to include in TICK") \
+  E(BYE, bye, 0x30, USSR_TO_SIMULATOR | USSR_TO_CONTROLLER, "the sender is leaving")
+
+/* The sensor block of TICK: the family's fields, then the connector part every family shares, then,
+ * if USSR_SENSE_PROXIMITY is on, one proximity byte per connector (0 nothing .. 255 touching).
+ * X(NAME, name, Type, FIELDS, label, doc): the family USSR_FAMILY_NAME (USSR_NAME_CONNECTORS
+ * connectors), its block Type (with the connector part as its member connectors), encoded by
+ * ussr_encode_<name>_sensors and decoded by ussr_decode_<name>_sensors. */
+#define USSR_FIELDS_CONNECTORS(F, A, B, T)                                                           \
+  F(T, U8, connected, "bit c: connector c connected")                                               \
+  F(T, U8, latch, "bit c: latch c connecting or disconnecting")                                     \
+  F(T, U8, nearby, "bit c: connected, or a compatible connector within reach of c")                 \
+  A(T, I8, tilt, 3, "tilt x, y, z [deg] (an M-TRAN's: its link's)")
+
+#define USSR_FIELDS_ATRON(F, A, B, T)                                                                \
+  F(T, F32, angle, "joint angle [rad, (-pi, pi]]")                                                  \
+  F(T, F32, speed, "joint speed [rad/s]")                                                           \
+  F(T, U8, flags, "USSR_ATRON_ROTATING")
+
+#define USSR_FIELDS_MTRAN(F, A, B, T)                                                                \
+  A(T, F32, angle, USSR_MTRAN_JOINTS, "joint angles [rad, -pi/2..pi/2]")                            \
+  A(T, F32, speed, USSR_MTRAN_JOINTS, "joint speeds [rad/s]")                                       \
+  F(T, U8, flags, "USSR_MTRAN_ROTATING_0, USSR_MTRAN_ROTATING_1")
+
+#define USSR_FAMILIES(X)                                                                             \
+  X(ATRON, atron, UssrAtronSensors, USSR_FIELDS_ATRON, "ATRON", "an ATRON's sensor block")          \
+  X(MTRAN, mtran, UssrMtranSensors, USSR_FIELDS_MTRAN, "M-TRAN", "an M-TRAN's sensor block")
+
+/* ---- what the tables expand to (the USSR_X_* helpers are the table's, not an API) ---------------- */
+
+/* the C type and the wire bytes of each kind */
+#define USSR_X_CTYPE_U8 uint8_t
+#define USSR_X_CTYPE_I8 int8_t
+#define USSR_X_CTYPE_U16 uint16_t
+#define USSR_X_CTYPE_U32 uint32_t
+#define USSR_X_CTYPE_F32 float
+#define USSR_X_CTYPE_VERSION uint16_t
+#define USSR_X_BYTES_U8 1
+#define USSR_X_BYTES_I8 1
+#define USSR_X_BYTES_U16 2
+#define USSR_X_BYTES_U32 4
+#define USSR_X_BYTES_F32 4
+#define USSR_X_BYTES_VERSION 2
+/* FIELDS(USSR_X_SIZE_F, USSR_X_SIZE_A, USSR_X_SIZE_B, 0): "+ n" for each field's fixed bytes */
+#define USSR_X_SIZE_F(T, kind, name, doc) +USSR_X_BYTES_##kind
+#define USSR_X_SIZE_A(T, kind, name, count, doc) +USSR_X_BYTES_##kind * (count)
+#define USSR_X_SIZE_B(T, size, name, max, doc) +1
+#define USSR_X_FIXED(FIELDS) (0 FIELDS(USSR_X_SIZE_F, USSR_X_SIZE_A, USSR_X_SIZE_B, 0))
+#define USSR_X_MAX(a, b) ((a) > (b) ? (a) : (b))
+/* a field as a struct member */
+#define USSR_X_MEMBER_F(T, kind, name, doc) USSR_X_CTYPE_##kind name;
+#define USSR_X_MEMBER_A(T, kind, name, count, doc) USSR_X_CTYPE_##kind name[count];
+#define USSR_X_MEMBER_B(T, size, name, max, doc) uint8_t size; const uint8_t* name;
+#define USSR_X_MEMBERS(FIELDS) FIELDS(USSR_X_MEMBER_F, USSR_X_MEMBER_A, USSR_X_MEMBER_B, 0)
+
+/* the sensor block sizes, without proximity [bytes]: 6, 15 and 23; the largest with it: 29 */
+#define USSR_CONNECTOR_SENSOR_BYTES USSR_X_FIXED(USSR_FIELDS_CONNECTORS)
+#define USSR_ATRON_SENSOR_BYTES (USSR_X_FIXED(USSR_FIELDS_ATRON) + USSR_CONNECTOR_SENSOR_BYTES)
+#define USSR_MTRAN_SENSOR_BYTES (USSR_X_FIXED(USSR_FIELDS_MTRAN) + USSR_CONNECTOR_SENSOR_BYTES)
+#define USSR_MAX_SENSOR_BYTES \
+  USSR_X_MAX(USSR_ATRON_SENSOR_BYTES + USSR_ATRON_CONNECTORS, USSR_MTRAN_SENSOR_BYTES + USSR_MTRAN_CONNECTORS)
+
+/** The opcodes: USSR_OP_<NAME> of each row of USSR_MESSAGES. */
+#define USSR_X_ENUM_M(NAME, name, op, direction, Type, member, check, doc) USSR_OP_##NAME = op,
+#define USSR_X_ENUM_E(NAME, name, op, direction, doc) USSR_OP_##NAME = op,
+typedef enum { USSR_MESSAGES(USSR_X_ENUM_M, USSR_X_ENUM_E) } UssrOpcode;
+#undef USSR_X_ENUM_M
+#undef USSR_X_ENUM_E
 
 /* ---- status codes ------------------------------------------------------------------------ */
 
@@ -167,7 +287,7 @@ int8_t ussr_frame_peek(const uint8_t* data, uint16_t n, uint16_t* length);
 #define USSR_TO_SIMULATOR 0x01   /* direction bit: the controller sends it */
 #define USSR_TO_CONTROLLER 0x02  /* direction bit: the simulator sends it */
 
-/** What the protocol says about one opcode. */
+/** What the protocol says about one opcode (a row of USSR_MESSAGES). */
 typedef struct {
   uint8_t op;         /* USSR_OP_* */
   uint8_t direction;  /* USSR_TO_SIMULATOR and/or USSR_TO_CONTROLLER */
@@ -178,145 +298,53 @@ typedef struct {
 
 /** The table entry of opcode op, or NULL if the protocol has no such opcode. */
 const UssrOpcodeInfo* ussr_opcode_info(uint8_t op);
-/** The i-th entry of the opcode table (0 .. count - 1), or NULL past its end. */
+/** The i-th entry of the opcode table (0 .. count - 1, in opcode order), or NULL past its end. */
 const UssrOpcodeInfo* ussr_opcode_at(uint8_t i);
 
 /* ---- messages ------------------------------------------------------------------------------
- * Each message has ussr_encode_<name>(cursor, message), which appends the whole frame (length,
- * opcode, payload) at the cursor and returns USSR_OK, USSR_E_SPACE, USSR_E_LIMIT (a length field
- * over its limit: nothing malformed is ever written) or USSR_E_FRAME; and ussr_decode_<name>(payload,
- * n, message), which reads a frame's payload (the n bytes after the opcode) and returns USSR_OK,
- * USSR_E_SHORT, USSR_E_LONG, USSR_E_LIMIT or USSR_E_OTHER_VERSION. Decoded byte strings point into
- * the payload (no copy, no malloc); fields read before an error keep their values. */
+ * Each row of USSR_MESSAGES has ussr_encode_<name>(cursor, message), which appends the whole frame
+ * (length, opcode, payload) at the cursor and returns USSR_OK, USSR_E_SPACE, USSR_E_LIMIT (a length
+ * field over its limit, or the message's check: nothing malformed is ever written) or
+ * USSR_E_FRAME; and ussr_decode_<name>(payload, n, message), which reads a frame's payload (the n
+ * bytes after the opcode) and returns USSR_OK, USSR_E_SHORT, USSR_E_LONG, USSR_E_LIMIT or
+ * USSR_E_OTHER_VERSION. Decoded byte strings point into the payload (no copy, no malloc); fields
+ * read before an error keep their values. The checks beyond the field lists: WELCOME's connectors
+ * at most its family's (any family's: USSR_MAX_CONNECTORS), a SEND of at least one byte. */
 
-/** HELLO: the controller's first frame. */
-typedef struct {
-  uint16_t version;       /* the sender's USSR_PROTOCOL_VERSION */
-  uint16_t module;        /* module id asked for, or USSR_ANY_MODULE */
-  uint8_t token_size;     /* token bytes (0..USSR_MAX_TOKEN) */
-  const uint8_t* token;   /* the module's secret (USSR_TOKEN) */
-} UssrHello;
+/* the payload structs: typedef struct { <FIELDS as members> } Type; for each P row */
+#define USSR_X_STRUCT_P(Type, member, FIELDS, doc) typedef struct { USSR_X_MEMBERS(FIELDS) } Type;
+#define USSR_X_STRUCT_V(ctype, member, FIELDS, doc)
+USSR_PAYLOADS(USSR_X_STRUCT_P, USSR_X_STRUCT_V)
+#undef USSR_X_STRUCT_P
+#undef USSR_X_STRUCT_V
 
-/** WELCOME: the module's facts. */
-typedef struct {
-  uint16_t version;       /* the sender's USSR_PROTOCOL_VERSION */
-  uint16_t module;        /* this module's index */
-  uint16_t module_count;  /* modules in the simulation */
-  uint32_t seed;          /* the controller's random seed */
-  uint32_t time;          /* simulated time [ms] */
-  uint8_t family;         /* USSR_FAMILY_* */
-  uint8_t connectors;     /* connector count (<= the family's, <= USSR_MAX_CONNECTORS) */
-  uint8_t joints;         /* joint count */
-  uint8_t name_size;      /* module name bytes (0..USSR_MAX_NAME) */
-  const uint8_t* name;    /* module name, not NUL-terminated */
-  uint8_t args_size;      /* argument bytes (0..USSR_MAX_ARGS) */
-  const uint8_t* args;    /* controller arguments, not NUL-terminated */
-} UssrWelcome;
+/* the encoders and decoders of every row */
+#define USSR_X_PROTO_M(NAME, name, op, direction, Type, member, check, doc) \
+  int8_t ussr_encode_##name(UssrCursor* c, const Type* m);                 \
+  int8_t ussr_decode_##name(const uint8_t* p, uint16_t n, Type* m);
+#define USSR_X_PROTO_E(NAME, name, op, direction, doc) \
+  int8_t ussr_encode_##name(UssrCursor* c);            \
+  int8_t ussr_decode_##name(const uint8_t* p, uint16_t n);
+USSR_MESSAGES(USSR_X_PROTO_M, USSR_X_PROTO_E)
+#undef USSR_X_PROTO_M
+#undef USSR_X_PROTO_E
 
-/** REFUSE (why the session was refused) and LOG (a line of the controller's log): a text. */
-typedef struct {
-  uint8_t size;           /* text bytes */
-  const uint8_t* text;    /* not NUL-terminated */
-} UssrString;
-
-/** TICK: the start of a controller's turn. */
-typedef struct {
-  uint32_t time;          /* simulated time [ms] */
-  uint8_t packets;        /* PACKET frames that follow */
-  uint8_t sensor_size;    /* sensor block bytes */
-  const uint8_t* sensors; /* the family's sensor block (ussr_decode_atron_sensors, ...) */
-} UssrTick;
-
-/** PACKET (inbound, 0..USSR_MAX_PACKET bytes) and SEND (outbound, 1..USSR_MAX_PACKET bytes). */
-typedef struct {
-  uint8_t channel;        /* IR channel (connector) or USSR_CHANNEL_RADIO */
-  uint8_t size;           /* payload bytes */
-  const uint8_t* data;    /* the payload */
-} UssrPacket;
-
-/** SLEEP: the end of a controller's turn. */
-typedef struct {
-  uint32_t wake;          /* wake time [ms] (<= now: the next step) */
-  uint8_t flags;          /* USSR_SLEEP_* */
-} UssrSleep;
-
-/** ROTATE_TO: move a joint to an angle. */
-typedef struct {
-  uint8_t joint;          /* joint index */
-  float angle;            /* target [rad] */
-  int8_t dir;             /* 0 shortest, 1 positive, -1 negative */
-} UssrRotateTo;
-
-/** ROTATE_CONTINUOUS: turn a joint at a speed. */
-typedef struct {
-  uint8_t joint;          /* joint index */
-  float speed;            /* [fraction of the maximum, -1..1] */
-} UssrRotateContinuous;
-
-/** Append a HELLO frame. */
-int8_t ussr_encode_hello(UssrCursor* c, const UssrHello* m);
-/** Decode a HELLO payload (the version first: another one is USSR_E_OTHER_VERSION). */
-int8_t ussr_decode_hello(const uint8_t* p, uint16_t n, UssrHello* m);
-/** Append a WELCOME frame. */
-int8_t ussr_encode_welcome(UssrCursor* c, const UssrWelcome* m);
-/** Decode a WELCOME payload (the version first: another one is USSR_E_OTHER_VERSION). */
-int8_t ussr_decode_welcome(const uint8_t* p, uint16_t n, UssrWelcome* m);
-/** Append a REFUSE frame. */
-int8_t ussr_encode_refuse(UssrCursor* c, const UssrString* m);
-/** Decode a REFUSE payload. */
-int8_t ussr_decode_refuse(const uint8_t* p, uint16_t n, UssrString* m);
-/** Append a TICK frame (its sensor block already encoded). */
-int8_t ussr_encode_tick(UssrCursor* c, const UssrTick* m);
-/** Decode a TICK payload (the sensor block stays raw: its family decodes it). */
-int8_t ussr_decode_tick(const uint8_t* p, uint16_t n, UssrTick* m);
-/** Append a PACKET frame. */
-int8_t ussr_encode_packet(UssrCursor* c, const UssrPacket* m);
-/** Decode a PACKET payload. */
-int8_t ussr_decode_packet(const uint8_t* p, uint16_t n, UssrPacket* m);
-/** Append a SLEEP frame. */
-int8_t ussr_encode_sleep(UssrCursor* c, const UssrSleep* m);
-/** Decode a SLEEP payload. */
-int8_t ussr_decode_sleep(const uint8_t* p, uint16_t n, UssrSleep* m);
-/** Append a ROTATE_TO frame. */
-int8_t ussr_encode_rotate_to(UssrCursor* c, const UssrRotateTo* m);
-/** Decode a ROTATE_TO payload. */
-int8_t ussr_decode_rotate_to(const uint8_t* p, uint16_t n, UssrRotateTo* m);
-/** Append a ROTATE_CONTINUOUS frame. */
-int8_t ussr_encode_rotate_continuous(UssrCursor* c, const UssrRotateContinuous* m);
-/** Decode a ROTATE_CONTINUOUS payload. */
-int8_t ussr_decode_rotate_continuous(const uint8_t* p, uint16_t n, UssrRotateContinuous* m);
 /** Append a frame whose payload is one u8: op is STOP (joint), CONNECT, DISCONNECT (connector) or
- *  SENSE (USSR_SENSE_* bits). */
+ *  SENSE (USSR_SENSE_* bits); the same as ussr_encode_stop, ..., with the opcode as an argument. */
 int8_t ussr_encode_u8(UssrCursor* c, UssrOpcode op, uint8_t v);
 /** Decode a payload of one u8 (STOP, CONNECT, DISCONNECT, SENSE). */
 int8_t ussr_decode_u8(const uint8_t* p, uint16_t n, uint8_t* v);
-/** Append a SEND frame. */
-int8_t ussr_encode_send(UssrCursor* c, const UssrPacket* m);
-/** Decode a SEND payload. */
-int8_t ussr_decode_send(const uint8_t* p, uint16_t n, UssrPacket* m);
-/** Append a LOG frame. */
-int8_t ussr_encode_log(UssrCursor* c, const UssrString* m);
-/** Decode a LOG payload. */
-int8_t ussr_decode_log(const uint8_t* p, uint16_t n, UssrString* m);
-/** Append a BYE frame. */
-int8_t ussr_encode_bye(UssrCursor* c);
-/** Decode a BYE payload (it has none). */
-int8_t ussr_decode_bye(const uint8_t* p, uint16_t n);
 
 /** Any message, tagged with its opcode (what a reader of any frame gets). */
 typedef struct {
-  uint8_t op;                                 /* USSR_OP_*: which member is set */
+  uint8_t op; /* USSR_OP_*: which member is set (the member column of USSR_MESSAGES; none for BYE) */
+#define USSR_X_UNION_P(Type, member, FIELDS, doc) Type member;
+#define USSR_X_UNION_V(ctype, member, FIELDS, doc) ctype member;
   union {
-    UssrHello hello;                          /* HELLO */
-    UssrWelcome welcome;                      /* WELCOME */
-    UssrString text;                          /* REFUSE, LOG */
-    UssrTick tick;                            /* TICK */
-    UssrPacket packet;                        /* PACKET, SEND */
-    UssrSleep sleep;                          /* SLEEP */
-    UssrRotateTo rotate_to;                   /* ROTATE_TO */
-    UssrRotateContinuous rotate_continuous;   /* ROTATE_CONTINUOUS */
-    uint8_t value;                            /* STOP, CONNECT, DISCONNECT (index), SENSE (bits) */
-  } u;                                        /* nothing for BYE */
+    USSR_PAYLOADS(USSR_X_UNION_P, USSR_X_UNION_V)
+  } u;
+#undef USSR_X_UNION_P
+#undef USSR_X_UNION_V
 } UssrMessage;
 
 /** Decode one frame's opcode and payload (length bytes, as ussr_frame_peek gives) into m; as the
@@ -327,31 +355,27 @@ int8_t ussr_encode_message(UssrCursor* c, const UssrMessage* m);
 
 /* ---- sensor blocks (the bytes of TICK's sensor block, no frame) ----------------------------- */
 
-/** The connector part of every family's sensor block. */
+/** The connector part of every family's sensor block (USSR_FIELDS_CONNECTORS), and its proximity. */
 typedef struct {
-  uint8_t connected;                        /* bit c: connector c connected */
-  uint8_t latch;                            /* bit c: latch c connecting or disconnecting */
-  uint8_t nearby;                           /* bit c: a compatible connector within reach of c */
-  int8_t tilt[3];                           /* tilt x, y, z [deg] */
+  USSR_X_MEMBERS(USSR_FIELDS_CONNECTORS)
   uint8_t proximity_count;                  /* proximity bytes: 0 (not sensed) or the connectors */
   uint8_t proximity[USSR_MAX_CONNECTORS];   /* per connector, 0 nothing .. 255 touching */
 } UssrConnectorSensors;
 
-/** An ATRON's sensor block. */
-typedef struct {
-  float angle;                              /* joint angle [rad, (-pi, pi]] */
-  float speed;                              /* joint speed [rad/s] */
-  uint8_t flags;                            /* USSR_ATRON_ROTATING */
-  UssrConnectorSensors connectors;          /* connector masks, tilt, proximity */
-} UssrAtronSensors;
-
-/** An M-TRAN's sensor block. */
-typedef struct {
-  float angle[USSR_MTRAN_JOINTS];           /* joint angles [rad, -pi/2..pi/2] */
-  float speed[USSR_MTRAN_JOINTS];           /* joint speeds [rad/s] */
-  uint8_t flags;                            /* USSR_MTRAN_ROTATING_0, USSR_MTRAN_ROTATING_1 */
-  UssrConnectorSensors connectors;          /* connector masks, tilt of the link, proximity */
-} UssrMtranSensors;
+/* each family's block: its fields, then connectors; and its encoder and decoder */
+#define USSR_X_BLOCK(NAME, name, Type, FIELDS, label, doc)                                     \
+  typedef struct {                                                                              \
+    USSR_X_MEMBERS(FIELDS)                                                                      \
+    UssrConnectorSensors connectors;                                                            \
+  } Type;                                                                                       \
+  int8_t ussr_encode_##name##_sensors(UssrCursor* c, const Type* s);                            \
+  int8_t ussr_decode_##name##_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, Type* s);
+USSR_FAMILIES(USSR_X_BLOCK)
+#undef USSR_X_BLOCK
+/* ussr_encode_<name>_sensors appends the block (proximity_count bytes of proximity after the
+ * connector part; more than the family's connectors is USSR_E_LIMIT); ussr_decode_<name>_sensors
+ * decodes a block of n bytes for a module with this many connectors (checked as by
+ * ussr_check_sensors). */
 
 /** The sensor block bytes of a family without proximity (0 for an unknown family). */
 uint8_t ussr_sensor_bytes(uint8_t family);
@@ -367,14 +391,6 @@ int8_t ussr_decode_connector_sensors(const uint8_t* p, uint8_t n, uint8_t family
  *  the base plus one proximity byte per connector); returns USSR_OK, USSR_E_SHORT, USSR_E_LONG or
  *  USSR_E_LIMIT (an unknown family, or more connectors than it has). */
 int8_t ussr_check_sensors(uint8_t family, uint8_t connectors, uint8_t n);
-/** Append an ATRON sensor block (proximity_count bytes of proximity after the connector part). */
-int8_t ussr_encode_atron_sensors(UssrCursor* c, const UssrAtronSensors* s);
-/** Decode an ATRON sensor block of n bytes for a module with this many connectors. */
-int8_t ussr_decode_atron_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, UssrAtronSensors* s);
-/** Append an M-TRAN sensor block. */
-int8_t ussr_encode_mtran_sensors(UssrCursor* c, const UssrMtranSensors* s);
-/** Decode an M-TRAN sensor block of n bytes for a module with this many connectors. */
-int8_t ussr_decode_mtran_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, UssrMtranSensors* s);
 
 #ifdef __cplusplus
 }
