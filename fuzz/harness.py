@@ -114,29 +114,11 @@ def recording(data: bytes) -> None:
 
 # the wire codec (cpp/controllers/protocol, bound as _core.protocol): each decoded message encoded back
 P = _core.protocol
-ENCODE = {
-    P.OP_HELLO: lambda f: P.encode_hello(f["module"], f["token"], f["version"]),
-    P.OP_WELCOME: lambda f: P.encode_welcome(f["module"], f["module_count"], f["seed"], f["time"], f["family"],
-                                             f["connectors"], f["joints"], f["name"], f["args"], f["version"]),
-    P.OP_REFUSE: lambda f: P.encode_refuse(f["text"]),
-    P.OP_TICK: lambda f: P.encode_tick(f["time"], f["packets"], f["sensors"]),
-    P.OP_PACKET: lambda f: P.encode_packet(f["channel"], f["data"]),
-    P.OP_SLEEP: lambda f: P.encode_sleep(f["wake"], f["flags"]),
-    P.OP_ROTATE_TO: lambda f: P.encode_rotate_to(f["joint"], f["angle"], f["dir"]),
-    P.OP_ROTATE_CONTINUOUS: lambda f: P.encode_rotate_continuous(f["joint"], f["speed"]),
-    **{op: (lambda f, op=op: P.encode_u8(op, f["value"])) for op in (P.OP_STOP, P.OP_CONNECT, P.OP_DISCONNECT,
-                                                                      P.OP_SENSE)},
-    P.OP_SEND: lambda f: P.encode_send(f["channel"], f["data"]),
-    P.OP_LOG: lambda f: P.encode_log(f["text"]),
-    P.OP_BYE: lambda f: P.encode_bye(),
-}
-SENSORS = {  # family: (decode, encode from the decoded fields)
-    P.FAMILY_ATRON: (P.decode_atron_sensors, lambda s: P.encode_atron_sensors(
-        s["angle"], s["speed"], s["flags"], s["connected"], s["latch"], s["nearby"], list(s["tilt"]), s["proximity"])),
-    P.FAMILY_MTRAN: (P.decode_mtran_sensors, lambda s: P.encode_mtran_sensors(
-        list(s["angle"]), list(s["speed"]), s["flags"], s["connected"], s["latch"], s["nearby"], list(s["tilt"]),
-        s["proximity"])),
-}
+# every message's encoder and every family's block codec, from the codec's own tables: a decoded
+# message's fields are its encoder's arguments
+ENCODE = {e["op"]: getattr(P, "encode_" + e["name"].lower()) for e in P.OPCODES}
+SENSORS = {f["family"]: (getattr(P, f"decode_{f['name'].lower()}_sensors"), getattr(P, f"encode_{f['name'].lower()}_sensors"))
+           for f in P.FAMILIES}  # family: (decode, encode)
 
 
 def _same(a, b) -> bool:
@@ -191,7 +173,7 @@ def _frame(body: bytes, connectors: int) -> None:
     if status != P.OK:
         return
     frame = struct.pack("<H", len(body)) + body
-    _round_trip(f"frame {op:#x}", frame, fields, ENCODE[op](fields), lambda b: P.decode_message(b[2:])[2])
+    _round_trip(f"frame {op:#x}", frame, fields, ENCODE[op](**fields), lambda b: P.decode_message(b[2:])[2])
     if op == P.OP_TICK:
         _sensors(fields["sensors"], connectors)
 
@@ -201,7 +183,7 @@ def _sensors(block: bytes, connectors: int) -> None:
         status, s = decode(block, connectors)
         _feature(0xee, family, connectors, status)
         if status == P.OK:
-            _round_trip(f"sensor block of family {family}", block, s, encode(s),
+            _round_trip(f"sensor block of family {family}", block, s, encode(**s),
                         lambda b, d=decode: d(b, connectors)[1])
 
 

@@ -82,8 +82,8 @@ def _wire_seeds(folder: Path) -> None:
         "simulator-mtran": bytes([6]) + P.encode_welcome(0, 1, 7, 250, P.FAMILY_MTRAN, 6, 2, b"m0", b"")
         + P.encode_tick(250, 0, mtran) + P.encode_refuse(b"no module is waiting"),
         "controller": bytes([8]) + P.encode_hello(P.ANY_MODULE, b"0123456789abcdef") + P.encode_sleep(100, 3)
-        + P.encode_rotate_to(0, 1.5707964, -1) + P.encode_rotate_continuous(1, -0.5) + P.encode_u8(P.OP_STOP, 0)
-        + P.encode_u8(P.OP_CONNECT, 2) + P.encode_u8(P.OP_DISCONNECT, 4) + P.encode_u8(P.OP_SENSE, 1)
+        + P.encode_rotate_to(0, 1.5707964, -1) + P.encode_rotate_continuous(1, -0.5) + P.encode_stop(0)
+        + P.encode_connect(2) + P.encode_disconnect(4) + P.encode_sense(1)
         + P.encode_send(P.CHANNEL_RADIO, b"hop=3") + P.encode_log(b"learner: q=0.5") + P.encode_bye(),
     }
     for name, data in seeds.items():

@@ -1,13 +1,24 @@
 // SPDX-License-Identifier: MIT
 // ussr._core.protocol: the wire codec of cpp/controllers/protocol (the one the host, the SDK and the
-// test fake use), for the Python wire tests and the fuzz harnesses. Names are the C names without
-// their ussr_ prefix. Encoders return a whole frame (ValueError if the message cannot be encoded);
-// decoders take a payload, or a frame's opcode and payload, and return (status, fields), fields
-// None unless the status is OK. The opcodes (OP_*) and statuses come from the codec's own tables.
+// test fake use), for the Python controllers (ussr.controller), the wire tests and the fuzz
+// harnesses. Everything per message is expanded from protocol.h's tables, nothing is written here
+// per message: for each row of USSR_MESSAGES, OP_<NAME>, encode_<name>(...) (a whole frame;
+// ValueError if the message cannot be encoded) and decode_<name>(payload, partial=False) ->
+// (status, fields); for each family of USSR_FAMILIES, encode_<name>_sensors(...) and
+// decode_<name>_sensors(block, connectors). An encoder's arguments are the message's fields in wire
+// order, a byte string without its size, the version last; each may be given by position or by
+// name and is 0 (b"", a version: ours) if left out, as in a zeroed C struct. fields is a dict of
+// the same names (a byte string as bytes, an array as a tuple), None unless the status is OK; with
+// partial=True it is the fields as the C decoder left them after an error too (those read before
+// it; a byte string cut at the payload's end, and its declared size under the C size member's name).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,132 +30,332 @@ namespace {
 
 using Bytes = std::vector<std::uint8_t>;
 
-// a Python bytes-like value as bytes, at most max long (the u8 length fields of the wire)
-Bytes raw(const py::bytes& b, const char* what, size_t max = 255) {
-  std::string s = b;
-  if (s.size() > max) throw py::value_error(std::string(what) + " of " + std::to_string(s.size()) + " bytes is too long");
+// the kinds of protocol.h's field lists, and the proximity bytes of a sensor block (a count and a
+// fixed array)
+enum class Kind { U8, I8, U16, U32, F32, VERSION, BYTES, PROXIMITY };
+
+// one field of a field list, at an offset in its struct
+struct Field {
+  const char* name;
+  Kind kind;
+  std::size_t offset;       // the member (a byte string's pointer, proximity's array)
+  int count;                // numbers in it (an array's length; 1 for one)
+  std::size_t size_offset;  // a byte string's size member (proximity's count)
+  int max;                  // a byte string's limit
+  const char* size_name;    // a byte string's size member
+  const char* doc;
+};
+
+using Fields = std::vector<Field>;
+
+#define FIELD_F(T, kind, name, doc) Field{#name, Kind::kind, offsetof(T, name), 1, 0, 0, nullptr, doc},
+#define FIELD_A(T, kind, name, count, doc) Field{#name, Kind::kind, offsetof(T, name), count, 0, 0, nullptr, doc},
+#define FIELD_B(T, size, name, max, doc) Field{#name, Kind::BYTES, offsetof(T, name), 1, offsetof(T, size), max, #size, doc},
+#define FIELD_V(T, kind, name, doc) Field{#name, Kind::kind, 0, 1, 0, 0, nullptr, doc},  // the number itself
+
+// every payload's fields, as fields_<member>
+#define PAYLOAD_P(Type, member, FIELDS, doc) const Fields fields_##member = {FIELDS(FIELD_F, FIELD_A, FIELD_B, Type)};
+#define PAYLOAD_V(ctype, member, FIELDS, doc) const Fields fields_##member = {FIELDS(FIELD_V, FIELD_A, FIELD_B, 0)};
+USSR_PAYLOADS(PAYLOAD_P, PAYLOAD_V)
+const Fields fields_none;
+
+// the fields of list f moved by base bytes (the connector part inside a family's block)
+Fields at(Fields f, std::size_t base) {
+  for (Field& x : f) x.offset += base, x.size_offset += base;
+  return f;
+}
+
+// the connector part of a sensor block at offset base: its fields, then proximity
+Fields connector_fields(std::size_t base) {
+  Fields f = at({USSR_FIELDS_CONNECTORS(FIELD_F, FIELD_A, FIELD_B, UssrConnectorSensors)}, base);
+  f.push_back(Field{"proximity", Kind::PROXIMITY, base + offsetof(UssrConnectorSensors, proximity), 1,
+                    base + offsetof(UssrConnectorSensors, proximity_count), USSR_MAX_CONNECTORS, "proximity_count",
+                    "one byte per connector, 0 nothing .. 255 touching (only if SENSE asked for it)"});
+  return f;
+}
+
+// a message of USSR_MESSAGES: its row and its C encoder and decoder over a payload at void*
+struct Message {
+  const char* NAME;
+  const char* name;
+  std::uint8_t op, direction;
+  const char* doc;
+  const Fields* fields;
+  int8_t (*encode)(UssrCursor*, const void*);
+  int8_t (*decode)(const std::uint8_t*, std::uint16_t, void*);
+};
+
+#define MESSAGE_M(NAME, name, op, direction, Type, member, check, doc)                                              \
+  Message{#NAME, #name, op, direction, doc, &fields_##member,                                                       \
+          [](UssrCursor* c, const void* m) { return ussr_encode_##name(c, static_cast<const Type*>(m)); },          \
+          [](const std::uint8_t* p, std::uint16_t n, void* m) { return ussr_decode_##name(p, n, static_cast<Type*>(m)); }},
+#define MESSAGE_E(NAME, name, op, direction, doc)                                            \
+  Message{#NAME, #name, op, direction, doc, &fields_none,                                    \
+          [](UssrCursor* c, const void*) { return ussr_encode_##name(c); },                  \
+          [](const std::uint8_t* p, std::uint16_t n, void*) { return ussr_decode_##name(p, n); }},
+const std::vector<Message> messages = {USSR_MESSAGES(MESSAGE_M, MESSAGE_E)};
+
+// a family of USSR_FAMILIES: its block's fields (its own, then the connector part) and codec
+struct Family {
+  const char* NAME;
+  const char* name;
+  std::uint8_t family;
+  const char* label;
+  const char* doc;
+  Fields fields;
+  int8_t (*encode)(UssrCursor*, const void*);
+  int8_t (*decode)(const std::uint8_t*, std::uint8_t, std::uint8_t, void*);
+};
+
+Fields block_fields(Fields own, std::size_t connectors) {
+  for (const Field& f : connector_fields(connectors)) own.push_back(f);
+  return own;
+}
+
+#define FAMILY(NAME, name, Type, FIELDS, label, doc)                                                               \
+  Family{#NAME, #name, USSR_FAMILY_##NAME, label, doc,                                                             \
+         block_fields({FIELDS(FIELD_F, FIELD_A, FIELD_B, Type)}, offsetof(Type, connectors)),                      \
+         [](UssrCursor* c, const void* s) { return ussr_encode_##name##_sensors(c, static_cast<const Type*>(s)); }, \
+         [](const std::uint8_t* p, std::uint8_t n, std::uint8_t k, void* s) {                                      \
+           return ussr_decode_##name##_sensors(p, n, k, static_cast<Type*>(s));                                   \
+         }},
+
+// storage for any payload or block, zeroed (every union member starts at its beginning)
+union Storage {
+  UssrMessage message;
+#define STORAGE(NAME, name, Type, FIELDS, label, doc) Type name;
+  USSR_FAMILIES(STORAGE)
+#undef STORAGE
+};
+
+// ---- Python values to fields ------------------------------------------------------------------
+
+// the encoder's parameters: the fields in wire order, the version last
+std::vector<const Field*> parameters(const Fields& f) {
+  std::vector<const Field*> out;
+  for (const Field& x : f)
+    if (x.kind != Kind::VERSION) out.push_back(&x);
+  for (const Field& x : f)
+    if (x.kind == Kind::VERSION) out.push_back(&x);
+  return out;
+}
+
+std::string type_name(const py::handle& v) { return py::str(py::type::handle_of(v).attr("__name__")); }
+
+const char* type_of(Kind k) {
+  switch (k) {
+    case Kind::U8: return "a u8";
+    case Kind::I8: return "an i8";
+    case Kind::U16: return "a u16";
+    case Kind::U32: return "a u32";
+    case Kind::F32: return "an f32";
+    case Kind::VERSION: return "a u16 version";
+    default: return "bytes";
+  }
+}
+
+// one number of kind k from v into the member at p
+void put_number(const char* name, Kind k, const py::handle& v, std::uint8_t* p) {
+  if (k == Kind::F32) {
+    if (!PyFloat_Check(v.ptr()) && !PyLong_Check(v.ptr()))
+      throw py::type_error(std::string(name) + " is a number, not " + type_name(v));
+    const float x = static_cast<float>(v.cast<double>());
+    std::memcpy(p, &x, sizeof x);
+    return;
+  }
+  if (!PyLong_Check(v.ptr()))
+    throw py::type_error(std::string(name) + " is an integer, not " + type_name(v));
+  long long lo = 0, hi = 0;
+  switch (k) {
+    case Kind::U8: hi = 0xff; break;
+    case Kind::I8: lo = -128, hi = 127; break;
+    case Kind::U16:
+    case Kind::VERSION: hi = 0xffff; break;
+    default: hi = 0xffffffffLL; break;
+  }
+  int overflow = 0;
+  const long long x = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
+  if (overflow || x < lo || x > hi)
+    throw py::value_error(std::string(name) + " is " + type_of(k) + " (" + std::to_string(lo) + ".." + std::to_string(hi) +
+                          "), not " + std::string(py::str(v)));
+  if (k == Kind::U8 || k == Kind::I8) {
+    const auto b = static_cast<std::uint8_t>(x);
+    std::memcpy(p, &b, 1);
+  } else if (k == Kind::U16 || k == Kind::VERSION) {
+    const auto w = static_cast<std::uint16_t>(x);
+    std::memcpy(p, &w, 2);
+  } else {
+    const auto w = static_cast<std::uint32_t>(x);
+    std::memcpy(p, &w, 4);
+  }
+}
+
+std::size_t width(Kind k) { return k == Kind::U8 || k == Kind::I8 ? 1 : k == Kind::U16 || k == Kind::VERSION ? 2 : 4; }
+
+// bytes-like v as bytes, at most max long (the u8 size fields of the wire)
+std::string raw(const char* name, const py::handle& v, std::size_t max) {
+  if (!PyBytes_Check(v.ptr()) && !PyByteArray_Check(v.ptr()))
+    throw py::type_error(std::string(name) + " is bytes, not " + type_name(v));
+  std::string s = PyBytes_Check(v.ptr()) ? std::string(py::reinterpret_borrow<py::bytes>(v))
+                                         : std::string(PyByteArray_AsString(v.ptr()), PyByteArray_Size(v.ptr()));
+  if (s.size() > max) throw py::value_error(std::string(name) + " of " + std::to_string(s.size()) + " bytes is too long");
+  return s;
+}
+
+// field f from v (None: its default) into the struct at base; a byte string's bytes are kept in keep
+void put_field(const Field& f, const py::handle& v, std::uint8_t* base, std::vector<std::string>& keep) {
+  static const std::uint8_t empty[1] = {0};
+  std::uint8_t* p = base + f.offset;
+  if (f.kind == Kind::BYTES || f.kind == Kind::PROXIMITY) {
+    const std::string s = v.is_none() ? std::string() : raw(f.name, v, f.kind == Kind::BYTES ? 255 : USSR_MAX_CONNECTORS);
+    const auto n = static_cast<std::uint8_t>(s.size());
+    std::memcpy(base + f.size_offset, &n, 1);
+    if (f.kind == Kind::PROXIMITY) {
+      std::memcpy(p, s.data(), s.size());
+      return;
+    }
+    keep.push_back(s);
+    const std::uint8_t* data = keep.back().empty() ? empty : reinterpret_cast<const std::uint8_t*>(keep.back().data());
+    std::memcpy(p, &data, sizeof data);
+    return;
+  }
+  if (v.is_none()) {
+    if (f.kind == Kind::VERSION) {
+      const std::uint16_t ours = USSR_PROTOCOL_VERSION;
+      std::memcpy(p, &ours, 2);
+    }
+    return;  // zero
+  }
+  if (f.count == 1) return put_number(f.name, f.kind, v, p);
+  if (!PySequence_Check(v.ptr()) || PyBytes_Check(v.ptr()) || PyUnicode_Check(v.ptr()))
+    throw py::type_error(std::string(f.name) + " is a sequence of " + std::to_string(f.count) + " numbers");
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
+  if (static_cast<int>(seq.size()) != f.count)
+    throw py::value_error(std::string(f.name) + " has " + std::to_string(f.count) + " values, not " + std::to_string(seq.size()));
+  for (int i = 0; i < f.count; ++i) put_number(f.name, f.kind, seq[i], p + i * width(f.kind));
+}
+
+// the parameters of an encoder from (args, kwargs) into the struct at base
+void put_arguments(const char* function, const std::vector<const Field*>& params, const py::args& args,
+                   const py::kwargs& kwargs, std::uint8_t* base, std::vector<std::string>& keep) {
+  if (args.size() > params.size())
+    throw py::type_error(std::string(function) + "() takes at most " + std::to_string(params.size()) + " arguments (" +
+                         std::to_string(args.size()) + " given)");
+  for (const auto& kv : kwargs) {
+    const std::string key = py::str(kv.first);
+    bool known = false;
+    for (std::size_t i = 0; i < params.size(); ++i)
+      if (key == params[i]->name) {
+        if (i < args.size()) throw py::type_error(std::string(function) + "() got multiple values for argument '" + key + "'");
+        known = true;
+      }
+    if (!known) throw py::type_error(std::string(function) + "() got an unexpected keyword argument '" + key + "'");
+  }
+  keep.reserve(params.size());  // (the kept strings must not move)
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const char* name = params[i]->name;
+    py::object v = i < args.size() ? py::reinterpret_borrow<py::object>(args[i])
+                   : kwargs.contains(name) ? py::reinterpret_borrow<py::object>(kwargs[name])
+                                           : py::object(py::none());
+    put_field(*params[i], v, base, keep);
+  }
+}
+
+// ---- fields to Python values ------------------------------------------------------------------
+
+py::object number(Kind k, const std::uint8_t* p) {
+  switch (k) {
+    case Kind::U8: return py::int_(p[0]);
+    case Kind::I8: return py::int_(static_cast<std::int8_t>(p[0]));
+    case Kind::U16:
+    case Kind::VERSION: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return py::int_(v);
+    }
+    case Kind::U32: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return py::int_(v);
+    }
+    default: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return py::float_(v);
+    }
+  }
+}
+
+// the fields of the struct at base as a dict; byte strings point into [begin, end)
+py::dict as_dict(const Fields& fields, const std::uint8_t* base, const std::uint8_t* begin, const std::uint8_t* end,
+                 bool partial) {
+  py::dict d;
+  for (const Field& f : fields) {
+    const std::uint8_t* p = base + f.offset;
+    if (f.kind == Kind::BYTES || f.kind == Kind::PROXIMITY) {
+      const std::uint8_t n = base[f.size_offset];
+      const std::uint8_t* data = p;
+      if (f.kind == Kind::BYTES) std::memcpy(&data, p, sizeof data);
+      std::size_t have = n;
+      if (f.kind == Kind::BYTES) {  // (after an error, a size may count bytes past the payload's end)
+        const bool inside = data && begin && data >= begin && data <= end;
+        have = inside ? std::min<std::size_t>(n, static_cast<std::size_t>(end - data)) : 0;
+      }
+      d[f.name] = py::bytes(reinterpret_cast<const char*>(data), have);
+      if (partial) d[f.size_name] = n;
+    } else if (f.count == 1) {
+      d[f.name] = number(f.kind, p);
+    } else {
+      py::tuple t(f.count);
+      for (int i = 0; i < f.count; ++i) t[i] = number(f.kind, p + i * width(f.kind));
+      d[f.name] = t;
+    }
+  }
+  return d;
+}
+
+// a Python bytes-like payload, copied (the decoders' byte strings point into it)
+Bytes payload_of(const py::handle& v, const char* what, std::size_t max) {
+  const std::string s = raw(what, v, max);
   return Bytes(s.begin(), s.end());
 }
 
-py::bytes out(const UssrCursor& c, int8_t st, const char* what) {
-  if (st != USSR_OK) throw py::value_error(std::string("cannot encode ") + what + ": " + ussr_status_text(st));
+py::bytes encoded(const UssrCursor& c, int8_t st, const std::string& what) {
+  if (st != USSR_OK) throw py::value_error("cannot encode " + what + ": " + ussr_status_text(st));
   return py::bytes(reinterpret_cast<const char*>(c.data), c.pos);
 }
 
-// encode one frame with enc(cursor)
-template <class F>
-py::bytes frame(const char* what, F enc) {
-  std::uint8_t buf[USSR_MAX_FRAME + 2];
-  UssrCursor c = ussr_cursor(buf, sizeof buf);
-  const int8_t st = enc(&c);
-  return out(c, st, what);
-}
-
-py::bytes str(const std::uint8_t* p, std::uint8_t n) { return py::bytes(reinterpret_cast<const char*>(p), n); }
-
-py::object fields(const UssrHello& m) {
-  return py::dict(py::arg("version") = m.version, py::arg("module") = m.module, py::arg("token") = str(m.token, m.token_size));
-}
-
-py::object fields(const UssrWelcome& m) {
-  return py::dict(py::arg("version") = m.version, py::arg("module") = m.module, py::arg("module_count") = m.module_count,
-                  py::arg("seed") = m.seed, py::arg("time") = m.time, py::arg("family") = m.family,
-                  py::arg("connectors") = m.connectors, py::arg("joints") = m.joints,
-                  py::arg("name") = str(m.name, m.name_size), py::arg("args") = str(m.args, m.args_size));
-}
-
-py::object fields(const UssrString& m) { return py::dict(py::arg("text") = str(m.text, m.size)); }
-
-py::object fields(const UssrTick& m) {
-  return py::dict(py::arg("time") = m.time, py::arg("packets") = m.packets, py::arg("sensors") = str(m.sensors, m.sensor_size));
-}
-
-py::object fields(const UssrPacket& m) { return py::dict(py::arg("channel") = m.channel, py::arg("data") = str(m.data, m.size)); }
-
-py::object fields(const UssrSleep& m) { return py::dict(py::arg("wake") = m.wake, py::arg("flags") = m.flags); }
-
-py::object fields(const UssrRotateTo& m) {
-  return py::dict(py::arg("joint") = m.joint, py::arg("angle") = m.angle, py::arg("dir") = m.dir);
-}
-
-py::object fields(const UssrRotateContinuous& m) { return py::dict(py::arg("joint") = m.joint, py::arg("speed") = m.speed); }
-
-py::object fields(const UssrConnectorSensors& k) {
-  return py::dict(py::arg("connected") = k.connected, py::arg("latch") = k.latch, py::arg("nearby") = k.nearby,
-                  py::arg("tilt") = py::make_tuple(k.tilt[0], k.tilt[1], k.tilt[2]),
-                  py::arg("proximity") = str(k.proximity, k.proximity_count));
-}
-
-py::object fields(const UssrAtronSensors& s) {
-  py::dict d(py::arg("angle") = s.angle, py::arg("speed") = s.speed, py::arg("flags") = s.flags);
-  d.attr("update")(fields(s.connectors));
-  return d;
-}
-
-py::object fields(const UssrMtranSensors& s) {
-  py::dict d(py::arg("angle") = py::make_tuple(s.angle[0], s.angle[1]),
-             py::arg("speed") = py::make_tuple(s.speed[0], s.speed[1]), py::arg("flags") = s.flags);
-  d.attr("update")(fields(s.connectors));
-  return d;
-}
-
-// (status, fields or None) of a decode into a fresh T
-template <class T, class F>
-py::tuple decoded(F dec) {
-  T m{};
-  const int8_t st = dec(&m);
-  return py::make_tuple(st, st == USSR_OK ? fields(m) : py::object(py::none()));
-}
-
-// a payload as the decoders see it
-struct Payload {
-  Bytes b;
-  explicit Payload(const py::bytes& p) : b(raw(p, "a payload", 65535)) {}
-  const std::uint8_t* p() const { return b.data(); }
-  std::uint16_t n() const { return static_cast<std::uint16_t>(b.size()); }
-};
-
-// the fields of a decoded message of any opcode
-py::object message_fields(const UssrMessage& m) {
-  switch (m.op) {
-    case USSR_OP_HELLO: return fields(m.u.hello);
-    case USSR_OP_WELCOME: return fields(m.u.welcome);
-    case USSR_OP_REFUSE:
-    case USSR_OP_LOG: return fields(m.u.text);
-    case USSR_OP_TICK: return fields(m.u.tick);
-    case USSR_OP_PACKET:
-    case USSR_OP_SEND: return fields(m.u.packet);
-    case USSR_OP_SLEEP: return fields(m.u.sleep);
-    case USSR_OP_ROTATE_TO: return fields(m.u.rotate_to);
-    case USSR_OP_ROTATE_CONTINUOUS: return fields(m.u.rotate_continuous);
-    case USSR_OP_STOP:
-    case USSR_OP_CONNECT:
-    case USSR_OP_DISCONNECT:
-    case USSR_OP_SENSE: return py::dict(py::arg("value") = m.u.value);
-    default: return py::dict();  // BYE
+std::string signature(const char* function, const std::vector<const Field*>& params) {
+  std::string s = std::string(function) + "(";
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const Field& f = *params[i];
+    s += (i ? ", " : "") + std::string(f.name) + "=";
+    if (f.kind == Kind::VERSION) s += "VERSION";
+    else if (f.kind == Kind::BYTES || f.kind == Kind::PROXIMITY) s += "b''";
+    else if (f.count == 1) s += "0";
+    else for (int k = 0; k < f.count; ++k) s += k ? ", 0" : "(0";
+    if (f.count > 1) s += ")";
   }
+  return s + ") -> bytes";
 }
 
-UssrConnectorSensors connector_part(std::uint8_t connected, std::uint8_t latch, std::uint8_t nearby,
-                                    const std::vector<int>& tilt, const py::bytes& proximity) {
-  UssrConnectorSensors k{};
-  if (tilt.size() != 3) throw py::value_error("tilt has 3 values (x, y, z) [deg]");
-  for (int i = 0; i < 3; ++i) {
-    if (tilt[i] < -128 || tilt[i] > 127) throw py::value_error("a tilt is an i8 [deg]");
-    k.tilt[i] = static_cast<std::int8_t>(tilt[i]);
-  }
-  const Bytes p = raw(proximity, "proximity", USSR_MAX_CONNECTORS);
-  k.connected = connected, k.latch = latch, k.nearby = nearby;
-  k.proximity_count = static_cast<std::uint8_t>(p.size());
-  std::copy(p.begin(), p.end(), k.proximity);
-  return k;
+std::string field_docs(const Fields& fields) {
+  std::string s;
+  for (const Field& f : fields)
+    s += std::string("\n  ") + f.name + " (" + (f.count > 1 ? std::to_string(f.count) + " x " : "") + type_of(f.kind) +
+         "): " + f.doc;
+  return s;
 }
 
-py::bytes block(const char* what, int8_t (*enc)(UssrCursor*, const void*), const void* s) {
-  std::uint8_t buf[USSR_MAX_SENSOR_BYTES];
-  UssrCursor c = ussr_cursor(buf, sizeof buf);
-  const int8_t st = enc(&c, s);
-  return out(c, st, what);
+std::string lower(std::string s) {
+  for (char& ch : s) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+  return s;
+}
+
+py::tuple names(const Fields& fields) {
+  py::list l;
+  for (const Field& f : fields) l.append(f.name);
+  return py::tuple(l);
 }
 
 }  // namespace
@@ -165,16 +376,14 @@ void bind_protocol(py::module_& parent) {
   m.attr("CHANNEL_RADIO") = USSR_CHANNEL_RADIO;
   m.attr("MAX_CONNECTORS") = USSR_MAX_CONNECTORS;
   m.attr("MAX_SENSOR_BYTES") = USSR_MAX_SENSOR_BYTES;
+  m.attr("CONNECTOR_SENSOR_BYTES") = USSR_CONNECTOR_SENSOR_BYTES;
   m.attr("SLEEP_WAKE_ON_PACKET") = USSR_SLEEP_WAKE_ON_PACKET;
   m.attr("SLEEP_WAKE_ON_IDLE") = USSR_SLEEP_WAKE_ON_IDLE;
   m.attr("SENSE_PROXIMITY") = USSR_SENSE_PROXIMITY;
-  m.attr("FAMILY_ATRON") = USSR_FAMILY_ATRON;
-  m.attr("FAMILY_MTRAN") = USSR_FAMILY_MTRAN;
-  m.attr("ATRON_SENSOR_BYTES") = USSR_ATRON_SENSOR_BYTES;
-  m.attr("MTRAN_SENSOR_BYTES") = USSR_MTRAN_SENSOR_BYTES;
   m.attr("ATRON_ROTATING") = USSR_ATRON_ROTATING;
   m.attr("MTRAN_ROTATING_0") = USSR_MTRAN_ROTATING_0;
   m.attr("MTRAN_ROTATING_1") = USSR_MTRAN_ROTATING_1;
+  m.attr("MTRAN_JOINTS") = USSR_MTRAN_JOINTS;
   m.attr("TO_SIMULATOR") = USSR_TO_SIMULATOR;
   m.attr("TO_CONTROLLER") = USSR_TO_CONTROLLER;
   const std::pair<const char*, int> statuses[] = {
@@ -182,191 +391,117 @@ void bind_protocol(py::module_& parent) {
       {"E_LONG", USSR_E_LONG}, {"E_LIMIT", USSR_E_LIMIT}, {"E_OPCODE", USSR_E_OPCODE},
       {"E_OTHER_VERSION", USSR_E_OTHER_VERSION}};
   for (const auto& s : statuses) m.attr(s.first) = s.second;
-  // the opcode table: OP_<NAME> for each entry, and opcodes() with what the table says
-  py::list table;
-  for (std::uint8_t i = 0; const UssrOpcodeInfo* e = ussr_opcode_at(i); ++i) {
-    m.attr((std::string("OP_") + e->name).c_str()) = e->op;
-    table.append(py::dict(py::arg("op") = e->op, py::arg("name") = e->name, py::arg("direction") = e->direction,
-                          py::arg("payload") = e->payload, py::arg("variable") = bool(e->variable)));
-  }
-  m.attr("OPCODES") = py::tuple(table);
   m.def("status_text", &ussr_status_text, py::arg("status"), "A one-line description of a status code.");
   m.def("sensor_bytes", &ussr_sensor_bytes, py::arg("family"), "A family's sensor block bytes without proximity.");
   m.def("family_connectors", &ussr_family_connectors, py::arg("family"), "The most connectors of a family.");
+  m.def("family_name", &ussr_family_name, py::arg("family"), "A family's name (\"ATRON\", \"M-TRAN\", \"unknown family\").");
   m.def("check_sensors", &ussr_check_sensors, py::arg("family"), py::arg("connectors"), py::arg("n"),
         "Whether a sensor block of n bytes fits the family with this many connectors (a status).");
 
   // ---- frames --------------------------------------------------------------------------------
   m.def("frame_peek", [](const py::bytes& data) {
-    const Payload d(data);
+    const Bytes d = payload_of(data, "data", 65535);
     std::uint16_t length = 0;
-    const int8_t st = ussr_frame_peek(d.p(), d.n(), &length);
+    const int8_t st = ussr_frame_peek(d.data(), static_cast<std::uint16_t>(d.size()), &length);
     return py::make_tuple(st, length);
   }, py::arg("data"), "The frame at the start of data: (status, length of opcode + payload).");
-  m.def("decode_message", [](const py::bytes& frame) {
-    const Payload f(frame);
-    UssrMessage msg{};
-    const int8_t st = ussr_decode_message(f.p(), f.n(), &msg);
-    return py::make_tuple(st, msg.op, st == USSR_OK ? message_fields(msg) : py::object(py::none()));
-  }, py::arg("frame"), "Decode a frame's opcode and payload: (status, opcode, fields or None).");
 
-  // ---- messages ------------------------------------------------------------------------------
-  m.def("encode_hello", [](std::uint16_t module, const py::bytes& token, std::uint16_t version) {
-    const Bytes t = raw(token, "token");
-    UssrHello h{static_cast<std::uint16_t>(version), static_cast<std::uint16_t>(module),
-                static_cast<std::uint8_t>(t.size()), t.data()};
-    return frame("HELLO", [&](UssrCursor* c) { return ussr_encode_hello(c, &h); });
-  }, py::arg("module"), py::arg("token"), py::arg("version") = USSR_PROTOCOL_VERSION);
-  m.def("decode_hello", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrHello>([&](UssrHello* h) { return ussr_decode_hello(d.p(), d.n(), h); });
-  }, py::arg("payload"));
-  m.def("encode_welcome", [](std::uint16_t module, std::uint16_t module_count, std::uint32_t seed, std::uint32_t time, std::uint8_t family,
-                             std::uint8_t connectors, std::uint8_t joints, const py::bytes& name, const py::bytes& args, std::uint16_t version) {
-    const Bytes n = raw(name, "name"), a = raw(args, "args");
-    UssrWelcome w{};
-    w.version = static_cast<std::uint16_t>(version), w.module = static_cast<std::uint16_t>(module);
-    w.module_count = static_cast<std::uint16_t>(module_count), w.seed = seed, w.time = time;
-    w.family = static_cast<std::uint8_t>(family), w.connectors = static_cast<std::uint8_t>(connectors);
-    w.joints = static_cast<std::uint8_t>(joints);
-    w.name_size = static_cast<std::uint8_t>(n.size()), w.name = n.data();
-    w.args_size = static_cast<std::uint8_t>(a.size()), w.args = a.data();
-    return frame("WELCOME", [&](UssrCursor* c) { return ussr_encode_welcome(c, &w); });
-  }, py::arg("module"), py::arg("module_count"), py::arg("seed"), py::arg("time"), py::arg("family"),
-     py::arg("connectors"), py::arg("joints"), py::arg("name"), py::arg("args"), py::arg("version") = USSR_PROTOCOL_VERSION);
-  m.def("decode_welcome", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrWelcome>([&](UssrWelcome* w) { return ussr_decode_welcome(d.p(), d.n(), w); });
-  }, py::arg("payload"));
-  m.def("encode_refuse", [](const py::bytes& text) {
-    const Bytes t = raw(text, "reason");
-    UssrString s{static_cast<std::uint8_t>(t.size()), t.data()};
-    return frame("REFUSE", [&](UssrCursor* c) { return ussr_encode_refuse(c, &s); });
-  }, py::arg("text"));
-  m.def("decode_refuse", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrString>([&](UssrString* s) { return ussr_decode_refuse(d.p(), d.n(), s); });
-  }, py::arg("payload"));
-  m.def("encode_tick", [](std::uint32_t time, std::uint8_t packets, const py::bytes& sensors) {
-    const Bytes b = raw(sensors, "sensor block");
-    UssrTick t{time, static_cast<std::uint8_t>(packets), static_cast<std::uint8_t>(b.size()), b.data()};
-    return frame("TICK", [&](UssrCursor* c) { return ussr_encode_tick(c, &t); });
-  }, py::arg("time"), py::arg("packets"), py::arg("sensors"));
-  m.def("decode_tick", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrTick>([&](UssrTick* t) { return ussr_decode_tick(d.p(), d.n(), t); });
-  }, py::arg("payload"));
-  m.def("encode_packet", [](std::uint8_t channel, const py::bytes& data) {
-    const Bytes b = raw(data, "packet");
-    UssrPacket k{static_cast<std::uint8_t>(channel), static_cast<std::uint8_t>(b.size()), b.data()};
-    return frame("PACKET", [&](UssrCursor* c) { return ussr_encode_packet(c, &k); });
-  }, py::arg("channel"), py::arg("data"));
-  m.def("decode_packet", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrPacket>([&](UssrPacket* k) { return ussr_decode_packet(d.p(), d.n(), k); });
-  }, py::arg("payload"));
-  m.def("encode_sleep", [](std::uint32_t wake, std::uint8_t flags) {
-    UssrSleep s{wake, static_cast<std::uint8_t>(flags)};
-    return frame("SLEEP", [&](UssrCursor* c) { return ussr_encode_sleep(c, &s); });
-  }, py::arg("wake"), py::arg("flags") = 0);
-  m.def("decode_sleep", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrSleep>([&](UssrSleep* s) { return ussr_decode_sleep(d.p(), d.n(), s); });
-  }, py::arg("payload"));
-  m.def("encode_rotate_to", [](std::uint8_t joint, float angle, std::int8_t dir) {
-    UssrRotateTo r{static_cast<std::uint8_t>(joint), angle, static_cast<std::int8_t>(dir)};
-    return frame("ROTATE_TO", [&](UssrCursor* c) { return ussr_encode_rotate_to(c, &r); });
-  }, py::arg("joint"), py::arg("angle"), py::arg("dir") = 0);
-  m.def("decode_rotate_to", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrRotateTo>([&](UssrRotateTo* r) { return ussr_decode_rotate_to(d.p(), d.n(), r); });
-  }, py::arg("payload"));
-  m.def("encode_rotate_continuous", [](std::uint8_t joint, float speed) {
-    UssrRotateContinuous r{static_cast<std::uint8_t>(joint), speed};
-    return frame("ROTATE_CONTINUOUS", [&](UssrCursor* c) { return ussr_encode_rotate_continuous(c, &r); });
-  }, py::arg("joint"), py::arg("speed"));
-  m.def("decode_rotate_continuous", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrRotateContinuous>([&](UssrRotateContinuous* r) { return ussr_decode_rotate_continuous(d.p(), d.n(), r); });
-  }, py::arg("payload"));
-  m.def("encode_u8", [](std::uint8_t op, std::uint8_t value) {
-    if (op != USSR_OP_STOP && op != USSR_OP_CONNECT && op != USSR_OP_DISCONNECT && op != USSR_OP_SENSE)
-      throw py::value_error("encode_u8 takes STOP, CONNECT, DISCONNECT or SENSE");
-    return frame("a u8 frame", [&](UssrCursor* c) {
-      return ussr_encode_u8(c, static_cast<UssrOpcode>(op), static_cast<std::uint8_t>(value));
-    });
-  }, py::arg("op"), py::arg("value"), "STOP (joint), CONNECT, DISCONNECT (connector) or SENSE (bits).");
-  m.def("decode_u8", [](const py::bytes& p) {
-    const Payload d(p);
-    std::uint8_t v = 0;
-    const int8_t st = ussr_decode_u8(d.p(), d.n(), &v);
-    return py::make_tuple(st, st == USSR_OK ? py::object(py::dict(py::arg("value") = v)) : py::object(py::none()));
-  }, py::arg("payload"));
-  m.def("encode_send", [](std::uint8_t channel, const py::bytes& data) {
-    const Bytes b = raw(data, "packet");
-    UssrPacket k{static_cast<std::uint8_t>(channel), static_cast<std::uint8_t>(b.size()), b.data()};
-    return frame("SEND", [&](UssrCursor* c) { return ussr_encode_send(c, &k); });
-  }, py::arg("channel"), py::arg("data"));
-  m.def("decode_send", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrPacket>([&](UssrPacket* k) { return ussr_decode_send(d.p(), d.n(), k); });
-  }, py::arg("payload"));
-  m.def("encode_log", [](const py::bytes& text) {
-    const Bytes t = raw(text, "log text");
-    UssrString s{static_cast<std::uint8_t>(t.size()), t.data()};
-    return frame("LOG", [&](UssrCursor* c) { return ussr_encode_log(c, &s); });
-  }, py::arg("text"));
-  m.def("decode_log", [](const py::bytes& p) {
-    const Payload d(p);
-    return decoded<UssrString>([&](UssrString* s) { return ussr_decode_log(d.p(), d.n(), s); });
-  }, py::arg("payload"));
-  m.def("encode_bye", [] { return frame("BYE", [](UssrCursor* c) { return ussr_encode_bye(c); }); });
-  m.def("decode_bye", [](const py::bytes& p) {
-    const Payload d(p);
-    const int8_t st = ussr_decode_bye(d.p(), d.n());
-    return py::make_tuple(st, st == USSR_OK ? py::object(py::dict()) : py::object(py::none()));
-  }, py::arg("payload"));
+  // ---- messages: every row of USSR_MESSAGES ----------------------------------------------------
+  py::list table;
+  for (const Message& msg : messages) {
+    const Message* d = &msg;
+    const std::string encoder = std::string("encode_") + d->name, decoder = std::string("decode_") + d->name;
+    const std::vector<const Field*> params = parameters(*d->fields);
+    const std::string where = std::string(d->NAME) + " (0x" + "0123456789abcdef"[d->op >> 4] + "0123456789abcdef"[d->op & 15] +
+                              ", " + (d->direction == USSR_TO_SIMULATOR ? "controller to simulator"
+                                      : d->direction == USSR_TO_CONTROLLER ? "simulator to controller" : "both ways") +
+                              "): " + d->doc + "." + field_docs(*d->fields);
+    m.attr((std::string("OP_") + d->NAME).c_str()) = d->op;
+    m.def(encoder.c_str(), [d, params, encoder](const py::args& args, const py::kwargs& kwargs) {
+      Storage s;
+      std::memset(&s, 0, sizeof s);
+      std::vector<std::string> keep;
+      put_arguments(encoder.c_str(), params, args, kwargs, reinterpret_cast<std::uint8_t*>(&s.message.u), keep);
+      std::uint8_t buf[USSR_MAX_FRAME + 2];
+      UssrCursor c = ussr_cursor(buf, sizeof buf);
+      const int8_t st = d->encode(&c, &s.message.u);
+      return encoded(c, st, d->NAME);
+    }, (signature(encoder.c_str(), params) + "\n\nThe frame of " + where).c_str());
+    m.def(decoder.c_str(), [d](const py::bytes& payload, bool partial) -> py::tuple {
+      const Bytes b = payload_of(payload, "a payload", 65535);
+      Storage s;
+      std::memset(&s, 0, sizeof s);
+      const int8_t st = d->decode(b.data(), static_cast<std::uint16_t>(b.size()), &s.message.u);
+      if (st != USSR_OK && !partial) return py::make_tuple(st, py::object(py::none()));
+      return py::make_tuple(st, py::object(as_dict(*d->fields, reinterpret_cast<const std::uint8_t*>(&s.message.u), b.data(),
+                                                    b.data() + b.size(), partial)));
+    }, py::arg("payload"), py::arg("partial") = false,
+       ("Decode the payload of " + where + "\n\n(status, fields or None).").c_str());
+    table.append(py::dict(py::arg("op") = d->op, py::arg("name") = d->NAME, py::arg("direction") = d->direction,
+                          py::arg("payload") = ussr_opcode_info(d->op)->payload,
+                          py::arg("variable") = bool(ussr_opcode_info(d->op)->variable),
+                          py::arg("fields") = names(*d->fields), py::arg("doc") = d->doc));
+  }
+  // (the C table has these rows and no other)
+  int rows = 0;
+  while (ussr_opcode_at(static_cast<std::uint8_t>(rows))) ++rows;
+  if (rows != static_cast<int>(messages.size())) throw std::logic_error("protocol.h's tables disagree");
+  m.attr("OPCODES") = py::tuple(table);
+  m.def("decode_message", [](const py::bytes& frame, bool partial) -> py::tuple {
+    const Bytes f = payload_of(frame, "a frame", 65535);
+    UssrMessage msg;
+    std::memset(&msg, 0, sizeof msg);
+    const int8_t st = ussr_decode_message(f.data(), static_cast<std::uint16_t>(f.size()), &msg);
+    for (const Message& d : messages)
+      if (d.op == msg.op && !f.empty() && (st == USSR_OK || partial))
+        return py::make_tuple(st, msg.op, py::object(as_dict(*d.fields, reinterpret_cast<const std::uint8_t*>(&msg.u), f.data() + 1,
+                                                              f.data() + f.size(), partial)));
+    return py::make_tuple(st, msg.op, py::object(py::none()));
+  }, py::arg("frame"), py::arg("partial") = false,
+     "Decode a frame's opcode and payload: (status, opcode, fields or None), fields as decode_<name> gives them.");
 
-  // ---- sensor blocks -------------------------------------------------------------------------
-  m.def("encode_atron_sensors", [](float angle, float speed, std::uint8_t flags, std::uint8_t connected, std::uint8_t latch, std::uint8_t nearby,
-                                   const std::vector<int>& tilt, const py::bytes& proximity) {
-    UssrAtronSensors s{angle, speed, static_cast<std::uint8_t>(flags),
-                       connector_part(static_cast<std::uint8_t>(connected), static_cast<std::uint8_t>(latch),
-                                      static_cast<std::uint8_t>(nearby), tilt, proximity)};
-    return block("an ATRON sensor block", [](UssrCursor* c, const void* v) {
-      return ussr_encode_atron_sensors(c, static_cast<const UssrAtronSensors*>(v));
-    }, &s);
-  }, py::arg("angle"), py::arg("speed"), py::arg("flags") = 0, py::arg("connected") = 0, py::arg("latch") = 0,
-     py::arg("nearby") = 0, py::arg("tilt") = std::vector<int>{0, 0, 0}, py::arg("proximity") = py::bytes());
-  m.def("decode_atron_sensors", [](const py::bytes& p, std::uint8_t connectors) {
-    const Bytes b = raw(p, "a sensor block");
-    return decoded<UssrAtronSensors>([&](UssrAtronSensors* s) {
-      return ussr_decode_atron_sensors(b.data(), static_cast<std::uint8_t>(b.size()), static_cast<std::uint8_t>(connectors), s);
-    });
-  }, py::arg("block"), py::arg("connectors"));
-  m.def("encode_mtran_sensors", [](const std::vector<float>& angle, const std::vector<float>& speed, std::uint8_t flags,
-                                   std::uint8_t connected, std::uint8_t latch, std::uint8_t nearby, const std::vector<int>& tilt,
-                                   const py::bytes& proximity) {
-    if (angle.size() != 2 || speed.size() != 2) throw py::value_error("an M-TRAN has 2 joint angles and speeds");
-    UssrMtranSensors s{{angle[0], angle[1]}, {speed[0], speed[1]}, static_cast<std::uint8_t>(flags),
-                       connector_part(static_cast<std::uint8_t>(connected), static_cast<std::uint8_t>(latch),
-                                      static_cast<std::uint8_t>(nearby), tilt, proximity)};
-    return block("an M-TRAN sensor block", [](UssrCursor* c, const void* v) {
-      return ussr_encode_mtran_sensors(c, static_cast<const UssrMtranSensors*>(v));
-    }, &s);
-  }, py::arg("angle"), py::arg("speed"), py::arg("flags") = 0, py::arg("connected") = 0, py::arg("latch") = 0,
-     py::arg("nearby") = 0, py::arg("tilt") = std::vector<int>{0, 0, 0}, py::arg("proximity") = py::bytes());
-  m.def("decode_mtran_sensors", [](const py::bytes& p, std::uint8_t connectors) {
-    const Bytes b = raw(p, "a sensor block");
-    return decoded<UssrMtranSensors>([&](UssrMtranSensors* s) {
-      return ussr_decode_mtran_sensors(b.data(), static_cast<std::uint8_t>(b.size()), static_cast<std::uint8_t>(connectors), s);
-    });
-  }, py::arg("block"), py::arg("connectors"));
-  m.def("decode_connector_sensors", [](const py::bytes& p, std::uint8_t family, std::uint8_t connectors) {
-    const Bytes b = raw(p, "a sensor block");
-    return decoded<UssrConnectorSensors>([&](UssrConnectorSensors* s) {
-      return ussr_decode_connector_sensors(b.data(), static_cast<std::uint8_t>(b.size()), static_cast<std::uint8_t>(family),
-                                           static_cast<std::uint8_t>(connectors), s);
-    });
-  }, py::arg("block"), py::arg("family"), py::arg("connectors"));
+  // ---- sensor blocks: every family of USSR_FAMILIES --------------------------------------------
+  static const std::vector<Family> families = {USSR_FAMILIES(FAMILY)};
+  py::list fams;
+  for (const Family& fam : families) {
+    const Family* d = &fam;
+    const std::string encoder = std::string("encode_") + d->name + "_sensors";
+    const std::vector<const Field*> params = parameters(d->fields);
+    const std::string what = std::string(d->doc) + " (family " + std::to_string(d->family) + ", " + d->label + ")";
+    m.attr((std::string("FAMILY_") + d->NAME).c_str()) = d->family;
+    m.attr((std::string(d->NAME) + "_SENSOR_BYTES").c_str()) = ussr_sensor_bytes(d->family);
+    m.attr((std::string(d->NAME) + "_CONNECTORS").c_str()) = ussr_family_connectors(d->family);
+    m.def(encoder.c_str(), [d, params, encoder](const py::args& args, const py::kwargs& kwargs) {
+      Storage s;
+      std::memset(&s, 0, sizeof s);
+      std::vector<std::string> keep;
+      put_arguments(encoder.c_str(), params, args, kwargs, reinterpret_cast<std::uint8_t*>(&s), keep);
+      std::uint8_t buf[USSR_MAX_SENSOR_BYTES];
+      UssrCursor c = ussr_cursor(buf, sizeof buf);
+      const int8_t st = d->encode(&c, &s);
+      return encoded(c, st, std::string("the ") + d->label + " sensor block");
+    }, (signature(encoder.c_str(), params) + "\n\nThe bytes of " + what + "." + field_docs(d->fields)).c_str());
+    m.def((std::string("decode_") + d->name + "_sensors").c_str(), [d](const py::bytes& block, std::uint8_t connectors) -> py::tuple {
+      const Bytes b = payload_of(block, "a sensor block", 255);
+      Storage s;
+      std::memset(&s, 0, sizeof s);
+      const int8_t st = d->decode(b.data(), static_cast<std::uint8_t>(b.size()), connectors, &s);
+      if (st != USSR_OK) return py::make_tuple(st, py::object(py::none()));
+      return py::make_tuple(st, py::object(as_dict(d->fields, reinterpret_cast<const std::uint8_t*>(&s), nullptr, nullptr, false)));
+    }, py::arg("block"), py::arg("connectors"), ("Decode " + what + " of a module with this many connectors: (status, fields or None).").c_str());
+    fams.append(py::dict(py::arg("family") = d->family, py::arg("name") = d->NAME, py::arg("label") = d->label,
+                         py::arg("connectors") = ussr_family_connectors(d->family),
+                         py::arg("sensor_bytes") = ussr_sensor_bytes(d->family), py::arg("fields") = names(d->fields)));
+  }
+  m.attr("FAMILIES") = py::tuple(fams);
+  m.def("decode_connector_sensors", [](const py::bytes& block, std::uint8_t family, std::uint8_t connectors) -> py::tuple {
+    static const Fields fields = connector_fields(0);
+    const Bytes b = payload_of(block, "a sensor block", 255);
+    UssrConnectorSensors k;
+    std::memset(&k, 0, sizeof k);
+    const int8_t st = ussr_decode_connector_sensors(b.data(), static_cast<std::uint8_t>(b.size()), family, connectors, &k);
+    if (st != USSR_OK) return py::make_tuple(st, py::object(py::none()));
+    return py::make_tuple(st, py::object(as_dict(fields, reinterpret_cast<const std::uint8_t*>(&k), nullptr, nullptr, false)));
+  }, py::arg("block"), py::arg("family"), py::arg("connectors"),
+     "Decode only the connector part of a family's sensor block: (status, fields or None).");
 }
