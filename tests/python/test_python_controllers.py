@@ -210,20 +210,21 @@ def test_the_controller_command_of_a_py_file_is_this_interpreter_and_the_file(tm
         controller_command("nope.py", tmp_path)
 
 
-def test_the_package_needs_only_the_standard_library():
-    """ussr.controller imports nothing of ussr's C extension: it runs in a bare interpreter."""
+def test_the_package_needs_only_the_codec_of_the_core():
+    """ussr.controller imports nothing of ussr but its C extension, for the wire codec (ussr._core.protocol:
+    the format has one copy, protocol.h): not the simulation layer, not numpy."""
     pkg = Path(ussr.__file__).parent / "controller"
     code = ("import sys, importlib.util, types\n"
             f"root = types.ModuleType('ussr'); root.__path__ = [{str(pkg.parent)!r}]\n"
             "sys.modules['ussr'] = root\n"
             "import ussr.controller as u\n"
             "assert not [m for m in sys.modules if m.split('.')[0] == 'ussr' and m.split('.')[1:2] "
-            "not in ([], ['controller'])]\n"
+            "not in ([], ['controller'], ['_core'])]\n"
             "assert 'numpy' not in sys.modules\n"
-            "print(u.init.__module__)\n")
+            "print(u.init.__module__, u.session.P.__name__)\n")
     out = subprocess.run([sys.executable, "-I", "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "ussr.controller.session"
+    assert out.stdout.split() == ["ussr.controller.session", "ussr._core.protocol"]
 
 
 def test_without_a_simulator_the_controller_says_why(tmp_path):
@@ -384,7 +385,24 @@ def test_refuse_version_and_protocol_errors_end_as_in_c(tmp_path):
     from ussr.controllers import bundled_controllers
     from wire import REFUSE, frame
     c_cmd, py_cmd = [str(bundled_controllers()["car"])], [sys.executable, str(EXAMPLES / "car.py")]
+    import struct
+
+    from wire import P, WELCOME, atron_block
+    facts = struct.pack("<HHHIIBBB", 2, 3, 5, 99, 0, 1, 8, 1)  # a WELCOME's fixed fields: an ATRON
+
+    def welcome(facts=facts, name=b"m3", args=b"", extra=b""):  # (raw: the codec would refuse the bad ones)
+        return frame(WELCOME, facts + bytes((len(name),)) + name + bytes((len(args),)) + args + extra)
+
+    tick = P.encode_tick(0, 1, atron_block(0.0, 0, 0, 0))
     cases = [(frame(REFUSE, b"\x04nope"), 2, "ussr: the simulator refused the session: nope"),
+             (welcome(name=b"n" * 32), 3, "ussr: protocol error: WELCOME name of 32 bytes is too long"),
+             (welcome(args=b"a" * 128), 3, "ussr: protocol error: WELCOME argument string of 128 bytes is too long"),
+             (welcome(facts[:-2] + b"\x09\x01"), 3, "ussr: protocol error: WELCOME gives an ATRON 9 connectors"),
+             (welcome(extra=b"\x00"), 3, "WELCOME frame with a payload of 22 bytes does not match its fields"),
+             (welcome() + tick + frame(0x11, b"\x02\x81" + bytes(129)), 3,
+              "ussr: protocol error: PACKET of 129 bytes is above USSR_MAX_PACKET"),
+             (welcome() + tick + frame(0x11, b"\x02\x03ab"), 3,
+              "ussr: protocol error: PACKET frame with a payload of 4 bytes does not match its fields"),
              (b"\x00\x00", 3, "ussr: protocol error: frame length 0 from the simulator is not in 1..192"),
              (frame(0x10, b"\x00" * 6), 3, "ussr: protocol error: unexpected opcode 0x10 (TICK) from the "
                                            "simulator, expected WELCOME or REFUSE")]

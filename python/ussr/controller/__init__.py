@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""Module controllers in Python: the C SDK's calls over the same wire protocol, in pure Python.
+"""Module controllers in Python: the C SDK's calls over the same wire protocol.
 
 A controller is a script run as its own process, one per module (``controller="my_ctrl.py key=value"``)::
 
@@ -12,7 +12,8 @@ A controller is a script run as its own process, one per module (``controller="m
 
 It is lockstep and deterministic like a C controller: the same calls put the same bytes on the wire, and the
 random numbers and argument parsing are the C SDK's. Calls return the C status codes (``OK``, ``WOKEN``,
-``E_ARG``, ...). Only the standard library is used (nothing of ussr's C extension).
+``E_ARG``, ...). Its frames are encoded and decoded by the protocol's one codec (``ussr._core.protocol``);
+nothing else of ussr is used.
 """
 
 from . import atron, mtran  # noqa: F401  (registers the family sensor parsers)

@@ -6,14 +6,13 @@ arithmetic, so the wire carries the bits the C SDK sends."""
 
 from __future__ import annotations
 
-import struct
-
 from . import session as _s
+from .session import P
 from .contacts import Contacts
 from .session import S, f32
 
-CONNECTORS = _s.ATRON_CONNECTORS
-ROTATING = 0x01
+CONNECTORS = P.ATRON_CONNECTORS
+ROTATING = P.ATRON_ROTATING
 
 PI_F = f32(3.14159265)
 TWO_PI_F = f32(6.28318531)
@@ -32,12 +31,11 @@ class _State:
         self.flags = 0
         self.contacts.reset()
 
-    def parse(self, c, length: int) -> None:
-        _s.check_sensor_length(length, _s.ATRON_SENSOR_BYTES, "an ATRON")
-        self.angle = c.f32()
-        self.speed = c.f32()
-        self.flags = c.u8()
-        self.contacts.decode(c, length, _s.ATRON_SENSOR_BYTES)
+    def parse(self, block: bytes) -> None:
+        """The tick's sensor block (the session has checked its length)."""
+        m = P.decode_atron_sensors(block, S.connectors)[1]
+        self.angle, self.speed, self.flags = m["angle"], m["speed"], m["flags"]
+        self.contacts.update(m)
 
 
 _a = _State()
@@ -78,7 +76,7 @@ def rotate_to_rad(rad: float, dir: int = 0) -> int:
         rad = f32(rad - TWO_PI_F)
     if rad <= -PI_F:
         rad = f32(rad + TWO_PI_F)
-    return _s.out_motion(_s.OP_ROTATE_TO, struct.pack("<Bfb", 0, rad, _sign(dir)))
+    return _s.out_motion(P.encode_rotate_to, 0, rad, _sign(dir))
 
 
 def rotate_to_deg_dir(deg: int, dir: int) -> int:
@@ -132,7 +130,7 @@ def rotate_continuous(speed: float) -> int:
     speed = f32(speed)
     if not (-1.0 <= speed <= 1.0):
         return _s.E_ARG
-    return _s.out_motion(_s.OP_ROTATE_CONTINUOUS, struct.pack("<Bf", 0, speed))
+    return _s.out_motion(P.encode_rotate_continuous, 0, speed)
 
 
 def stop() -> int:
@@ -140,26 +138,26 @@ def stop() -> int:
     st = _ready()
     if st != _s.OK:
         return st
-    return _s.out_motion(_s.OP_STOP, b"\x00")
+    return _s.out_motion(P.encode_stop, 0)
 
 
-def _latch(op: int, c: int) -> int:
+def _latch(encode, c: int) -> int:
     st = _ready()
     if st != _s.OK:
         return st
     if not (0 <= c < S.connectors) or not is_male(c):
         return _s.E_ARG
-    return _s.out_motion(op, bytes((c,)))
+    return _s.out_motion(encode, c)
 
 
 def connect(c: int) -> int:
     """Start latching male connector c onto a nearby female one (takes seconds); E_ARG if c is odd or >= 8."""
-    return _latch(_s.OP_CONNECT, c)
+    return _latch(P.encode_connect, c)
 
 
 def disconnect(c: int) -> int:
     """Start unlatching male connector c (takes seconds); E_ARG if c is odd or >= 8."""
-    return _latch(_s.OP_DISCONNECT, c)
+    return _latch(P.encode_disconnect, c)
 
 
 # ---- centre joint: state (last tick) ----------------------------------------------------------

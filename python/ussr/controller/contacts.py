@@ -17,15 +17,11 @@ class Contacts:
         self.tilt = [0, 0, 0]
         self.proximity = [0] * _s.MAX_CONNECTORS
 
-    def decode(self, c, length: int, base: int) -> None:
-        n = _s.S.connectors
-        self.connected, self.latch, self.nearby = c.u8(), c.u8(), c.u8()
-        self.tilt = [c.i8(), c.i8(), c.i8()]
-        for i in range(min(n, _s.MAX_CONNECTORS)):
-            self.proximity[i] = c.u8() if length > base else 0
-        # a connected partner counts as a receiver even if the simulator calls it not nearby
-        _s.S.reach = self.nearby | self.connected
-        _s.S.reach_known = True
+    def update(self, m: dict) -> None:
+        """The connector part of a decoded sensor block (masks, tilt, proximity: zeros unless sensed)."""
+        self.connected, self.latch, self.nearby = m["connected"], m["latch"], m["nearby"]
+        self.tilt = list(m["tilt"])
+        self.proximity = list(m["proximity"]) + [0] * (_s.MAX_CONNECTORS - len(m["proximity"]))
 
     def bit(self, mask: int, c: int, count: int) -> bool:
         return bool(0 <= c < _s.S.connectors and c < count and (mask >> c) & 1)
@@ -33,6 +29,6 @@ class Contacts:
     def read_proximity(self, c: int, count: int, ready: int) -> int:
         # turn the sensor on once; readings come with the next tick
         if not self.sense & _s.SENSE_PROXIMITY and ready == _s.OK:
-            if _s.out(_s.OP_SENSE, bytes((self.sense | _s.SENSE_PROXIMITY,))) == _s.OK:
+            if _s.out(_s.P.encode_sense, self.sense | _s.SENSE_PROXIMITY) == _s.OK:
                 self.sense |= _s.SENSE_PROXIMITY
         return self.proximity[c] if 0 <= c < _s.S.connectors and c < count and c < _s.MAX_CONNECTORS else 0

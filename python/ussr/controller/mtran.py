@@ -6,16 +6,15 @@ E_CLOSED."""
 
 from __future__ import annotations
 
-import struct
-
 from . import session as _s
+from .session import P
 from .contacts import Contacts
 from .session import S, f32
 
-CONNECTORS = _s.MTRAN_CONNECTORS
-JOINTS = 2
+CONNECTORS = P.MTRAN_CONNECTORS
+JOINTS = P.MTRAN_JOINTS
 LIMIT_DEG = 90
-ROTATING_0, ROTATING_1 = 0x01, 0x02
+ROTATING_0, ROTATING_1 = P.MTRAN_ROTATING_0, P.MTRAN_ROTATING_1
 
 HALF_PI_F = f32(1.57079633)
 DEG_PER_RAD = f32(57.2957795)
@@ -34,12 +33,11 @@ class _State:
         self.flags = 0
         self.contacts.reset()
 
-    def parse(self, c, length: int) -> None:
-        _s.check_sensor_length(length, _s.MTRAN_SENSOR_BYTES, "an M-TRAN")
-        self.angle = [c.f32(), c.f32()]
-        self.speed = [c.f32(), c.f32()]
-        self.flags = c.u8()
-        self.contacts.decode(c, length, _s.MTRAN_SENSOR_BYTES)
+    def parse(self, block: bytes) -> None:
+        """The tick's sensor block (the session has checked its length)."""
+        m = P.decode_mtran_sensors(block, S.connectors)[1]
+        self.angle, self.speed, self.flags = list(m["angle"]), list(m["speed"]), m["flags"]
+        self.contacts.update(m)
 
 
 _m = _State()
@@ -60,7 +58,7 @@ def rotate_to_rad(j: int, rad: float) -> int:
     rad = f32(rad)
     if not 0 <= j < JOINTS or not (-_LIMIT <= rad <= _LIMIT):
         return _s.E_ARG
-    return _s.out_motion(_s.OP_ROTATE_TO, struct.pack("<Bfb", j, rad, 0))
+    return _s.out_motion(P.encode_rotate_to, j, rad, 0)
 
 
 def rotate_to_deg(j: int, deg: int) -> int:
@@ -88,7 +86,7 @@ def rotate_continuous(j: int, speed: float) -> int:
     speed = f32(speed)
     if not 0 <= j < JOINTS or not (-1.0 <= speed <= 1.0):
         return _s.E_ARG
-    return _s.out_motion(_s.OP_ROTATE_CONTINUOUS, struct.pack("<Bf", j, speed))
+    return _s.out_motion(P.encode_rotate_continuous, j, speed)
 
 
 def stop(j: int) -> int:
@@ -97,24 +95,24 @@ def stop(j: int) -> int:
         return st
     if not 0 <= j < JOINTS:
         return _s.E_ARG
-    return _s.out_motion(_s.OP_STOP, bytes((j,)))
+    return _s.out_motion(P.encode_stop, j)
 
 
-def _latch(op: int, c: int) -> int:
+def _latch(encode, c: int) -> int:
     st = _ready()
     if st != _s.OK:
         return st
     if not (0 <= c < S.connectors) or not is_male(c):
         return _s.E_ARG
-    return _s.out_motion(op, bytes((c,)))
+    return _s.out_motion(encode, c)
 
 
 def connect(c: int) -> int:
-    return _latch(_s.OP_CONNECT, c)
+    return _latch(P.encode_connect, c)
 
 
 def disconnect(c: int) -> int:
-    return _latch(_s.OP_DISCONNECT, c)
+    return _latch(P.encode_disconnect, c)
 
 
 def angle_rad(j: int) -> float:

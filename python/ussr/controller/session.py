@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: MIT
-"""The session with the simulator, in pure Python: the wire protocol (cpp/controllers/protocol/protocol.h),
-HELLO/WELCOME, turns (TICK, PACKET, SLEEP), time, random numbers, arguments, sending and the message
-handler. A line-by-line mirror of the C SDK (cpp/controllers/src/session.c, args.c, random.c and the socket
-transport), so a Python controller puts the same bytes on the wire as the C one. Standard library only."""
+"""The session with the simulator, in Python: HELLO/WELCOME, turns (TICK, PACKET, SLEEP), time, random
+numbers, arguments, sending and the message handler. A line-by-line mirror of the C SDK
+(cpp/controllers/src/session.c, args.c, random.c and the socket transport), so a Python controller puts the
+same bytes on the wire as the C one. Every frame is encoded and decoded by the protocol's one codec
+(cpp/controllers/protocol, bound as ussr._core.protocol): the format has no copy here."""
 
 from __future__ import annotations
 
@@ -13,35 +14,34 @@ import struct
 import sys
 import traceback
 
-# ---- protocol.h ------------------------------------------------------------------------------
+from .._core import protocol as P
 
-PROTOCOL_VERSION = 2
-MAX_FRAME = 192
-MAX_PACKET = 128
-MAX_NAME = 31
-MAX_ARGS = 127
-MAX_LOG = 160
-ANY_MODULE = 0xFFFF
-MAX_TOKEN = 32
-CHANNEL_RADIO = 0xFF
+# ---- protocol.h (its values, from the codec) ---------------------------------------------------
 
-OP_HELLO, OP_WELCOME, OP_REFUSE = 0x01, 0x02, 0x03
-OP_TICK, OP_PACKET = 0x10, 0x11
-OP_SLEEP, OP_ROTATE_TO, OP_ROTATE_CONTINUOUS, OP_STOP = 0x20, 0x21, 0x22, 0x23
-OP_CONNECT, OP_DISCONNECT, OP_SEND, OP_LOG, OP_SENSE = 0x24, 0x25, 0x26, 0x27, 0x28
-OP_BYE = 0x30
+PROTOCOL_VERSION = P.VERSION
+MAX_FRAME = P.MAX_FRAME
+MAX_PACKET = P.MAX_PACKET
+MAX_NAME = P.MAX_NAME
+MAX_ARGS = P.MAX_ARGS
+MAX_LOG = P.MAX_LOG
+ANY_MODULE = P.ANY_MODULE
+MAX_TOKEN = P.MAX_TOKEN
+CHANNEL_RADIO = P.CHANNEL_RADIO
 
-SLEEP_WAKE_ON_PACKET = 0x01
-SLEEP_WAKE_ON_IDLE = 0x02
-SENSE_PROXIMITY = 0x01
+OP_HELLO, OP_WELCOME, OP_REFUSE, OP_TICK, OP_PACKET = P.OP_HELLO, P.OP_WELCOME, P.OP_REFUSE, P.OP_TICK, P.OP_PACKET
+OP_SLEEP, OP_ROTATE_TO, OP_ROTATE_CONTINUOUS, OP_STOP = P.OP_SLEEP, P.OP_ROTATE_TO, P.OP_ROTATE_CONTINUOUS, P.OP_STOP
+OP_CONNECT, OP_DISCONNECT, OP_SEND, OP_LOG, OP_SENSE = P.OP_CONNECT, P.OP_DISCONNECT, P.OP_SEND, P.OP_LOG, P.OP_SENSE
+OP_BYE = P.OP_BYE
 
-FAMILY_ATRON = 1
-FAMILY_MTRAN = 2
-ATRON_SENSOR_BYTES = 15
-MTRAN_SENSOR_BYTES = 23
-ATRON_CONNECTORS = 8
-MTRAN_CONNECTORS = 6
-MAX_CONNECTORS = 8
+SLEEP_WAKE_ON_PACKET = P.SLEEP_WAKE_ON_PACKET
+SLEEP_WAKE_ON_IDLE = P.SLEEP_WAKE_ON_IDLE
+SENSE_PROXIMITY = P.SENSE_PROXIMITY
+
+FAMILY_ATRON = P.FAMILY_ATRON
+FAMILY_MTRAN = P.FAMILY_MTRAN
+ATRON_CONNECTORS = P.ATRON_CONNECTORS
+MTRAN_CONNECTORS = P.MTRAN_CONNECTORS
+MAX_CONNECTORS = P.MAX_CONNECTORS
 
 # ---- ussr.h status codes -----------------------------------------------------------------------
 
@@ -116,7 +116,8 @@ def _fail(text: str) -> "NoReturn":  # noqa: F821
     _exit(EXIT_PROTOCOL, "protocol error: " + text)
 
 
-_OP_NAMES = {OP_WELCOME: "WELCOME", OP_REFUSE: "REFUSE", OP_TICK: "TICK", OP_PACKET: "PACKET"}
+#: the names of the opcodes the simulator sends (the protocol's table)
+_OP_NAMES = {e["op"]: e["name"] for e in P.OPCODES if e["direction"] & P.TO_CONTROLLER}
 
 
 def _fail_opcode(op: int, expected: str) -> "NoReturn":  # noqa: F821
@@ -295,93 +296,68 @@ def _read(n: int) -> bytes:
 # ---- frames ------------------------------------------------------------------------------------
 
 
-class _Reader:
-    """A cursor over a payload: reads past the end give 0 and mark it short (ussr_get_*)."""
-
-    __slots__ = ("data", "pos", "short")
-
-    def __init__(self, data: bytes) -> None:
-        self.data, self.pos, self.short = data, 0, False
-
-    def take(self, fmt: str, n: int):
-        if self.short or self.pos + n > len(self.data):
-            self.short = True
-            return 0
-        v = struct.unpack_from(fmt, self.data, self.pos)[0]
-        self.pos += n
-        return v
-
-    def u8(self) -> int:
-        return self.take("<B", 1)
-
-    def i8(self) -> int:
-        return self.take("<b", 1)
-
-    def u16(self) -> int:
-        return self.take("<H", 2)
-
-    def u32(self) -> int:
-        return self.take("<I", 4)
-
-    def f32(self) -> float:
-        return self.take("<f", 4)
-
-    def skip(self, n: int) -> bytes:
-        if self.short or self.pos + n > len(self.data):
-            self.short = True
-            return b""
-        b = self.data[self.pos:self.pos + n]
-        self.pos += n
-        return b
-
-
-def _check_length(c: _Reader, op: int) -> None:
-    if not c.short and c.pos == len(c.data):
-        return
-    _fail(f"{_OP_NAMES[op]} frame with a payload of {len(c.data)} bytes does not match its fields")
+def _check_length(status: int, op: int, n: int) -> None:
+    """A decoder's status: anything but OK means the payload of n bytes does not match the fields."""
+    if status != P.OK:
+        _fail(f"{_OP_NAMES.get(op, '')} frame with a payload of {n} bytes does not match its fields")
 
 
 def _read_frame() -> tuple:
-    """One frame: its opcode and a reader over its payload; BYE ends the program here."""
+    """One frame: its opcode and payload; BYE ends the program here."""
     head = _read(2)
     length = head[0] | head[1] << 8
     if length == 0 or length > MAX_FRAME:
         _fail(f"frame length {length} from the simulator is not in 1..{MAX_FRAME}")
     frame = _read(length)
     if frame[0] == OP_BYE:
-        if length != 1:
+        if P.decode_bye(frame[1:])[0] != P.OK:
             _fail("BYE frame with a payload")
         _exit(EXIT_OK)
-    return frame[0], _Reader(frame[1:])
+    return frame[0], frame[1:]
 
 
 def _read_packet() -> tuple:
-    op, c = _read_frame()
+    op, payload = _read_frame()
     if op != OP_PACKET:
         _fail_opcode(op, "PACKET")
-    channel, size = c.u8(), c.u8()
-    if size > MAX_PACKET:
-        _fail(f"PACKET of {size} bytes is above USSR_MAX_PACKET")
-    data = c.skip(size)
-    _check_length(c, op)
-    return channel, data
+    st, m = P.decode_packet(payload, partial=True)
+    if st == P.E_LIMIT:
+        _fail(f"PACKET of {m['size']} bytes is above USSR_MAX_PACKET")
+    _check_length(st, op, len(payload))
+    return m["channel"], m["data"]
+
+
+def _take_sensors(block: bytes) -> None:
+    """The sensor block of a tick, decoded by the family's module; its connector part tells which IR
+    channels have a receiver."""
+    s = S
+    base = P.sensor_bytes(s.family)
+    if not base:  # a family this SDK does not know has nothing to decode
+        return
+    st, k = P.decode_connector_sensors(block, s.family, s.connectors)
+    if st != P.OK:
+        _fail(f"TICK sensor block of {len(block)} bytes, expected {base} or {base + s.connectors} for an "
+              f"{P.family_name(s.family)}")
+    # a connected partner counts as a receiver even if the simulator calls it not nearby
+    s.reach = k["nearby"] | k["connected"]
+    s.reach_known = True
+    fam = _families.get(s.family)
+    if fam is not None:
+        fam[1](block)
 
 
 def _await_tick() -> None:
-    op, c = _read_frame()
+    op, payload = _read_frame()
     if op != OP_TICK:
         _fail_opcode(op, "TICK")
-    S.time = c.u32()
-    packets, length = c.u8(), c.u8()
-    block = _Reader(c.skip(length))
-    _check_length(c, op)
-    fam = _families.get(S.family)
-    if fam is not None:
-        fam[1](block, length)
+    st, m = P.decode_tick(payload)
+    _check_length(st, op, len(payload))
+    S.time = m["time"]
+    _take_sensors(m["sensors"])
     S.motion = False
     # read the tick's packets, then hand them to the handler in order, whose commands join the turn (all
     # read first, so an exception the controller catches leaves no frame of this tick behind)
-    inbound = [_read_packet() for _ in range(packets)]
+    inbound = [_read_packet() for _ in range(m["packets"])]
     for channel, data in inbound:
         if S.handler is not None:
             S.in_handler = True
@@ -391,44 +367,52 @@ def _await_tick() -> None:
                 S.in_handler = False
 
 
-def frame(op: int, payload: bytes = b"") -> bytes:
-    """A whole frame: u16 length (opcode + payload), opcode, payload."""
-    return struct.pack("<HB", len(payload) + 1, op) + payload
-
-
-def out(op: int, payload: bytes = b"") -> int:
-    """Queue a command frame for this turn (ussr_out_end): OK, or E_SIZE / E_CLOSED."""
+def out(encode, *fields) -> int:
+    """Queue the command frame encode(*fields) (a codec encoder) for this turn (ussr_out_end): OK, or
+    E_SIZE (it does not encode) / E_CLOSED."""
     if not S.open:
         return E_CLOSED
-    if len(payload) + 1 > MAX_FRAME:
+    try:
+        S.wbuf += encode(*fields)
+    except ValueError:
         return E_SIZE
-    S.wbuf += frame(op, payload)
     return OK
 
 
-def out_motion(op: int, payload: bytes) -> int:
-    st = out(op, payload)
+def out_motion(encode, *fields) -> int:
+    st = out(encode, *fields)
     if st == OK:
         S.motion = True
     return st
 
 
-def check_sensor_length(length: int, base: int, family: str) -> None:
-    n = S.connectors
-    if length == base or length == base + n:
-        return
-    _fail(f"TICK sensor block of {length} bytes, expected {base} or {base + n} for {family}")
-
-
 # ---- session -------------------------------------------------------------------------------------
 
 
-def _get_string(c: _Reader, limit: int, what: str) -> str:
-    n = c.u8()
-    if n > limit:
-        _fail(f"WELCOME {what} of {n} bytes is too long")
-    b = c.skip(n)
-    return b.decode("utf-8", "replace") if not c.short else ""
+def _fail_long(what: str, n: int) -> "NoReturn":  # noqa: F821
+    _fail(f"WELCOME {what} of {n} bytes is too long")
+
+
+def _welcome(m: dict, status: int, n: int) -> None:
+    """The session facts, once the version is known to match."""
+    s = S
+    if status == P.E_LIMIT:
+        if m["name_size"] > MAX_NAME:
+            _fail_long("name", m["name_size"])
+        if m["args_size"] > MAX_ARGS:
+            _fail_long("argument string", m["args_size"])
+        # the strings fit, so the connectors are more than the family has
+        _fail(f"WELCOME gives an {P.family_name(m['family'])} {m['connectors']} connectors")
+    _check_length(status, OP_WELCOME, n)
+    s.module_id = m["module"]
+    s.module_count = m["module_count"]
+    s.time = m["time"]
+    s.family = m["family"]
+    s.connectors = m["connectors"]
+    s.joints = m["joints"]
+    s.name = m["name"].decode("utf-8", "replace")
+    s.args = m["args"].decode("utf-8", "replace")
+    random_seed(m["seed"])
 
 
 def init() -> int:
@@ -441,38 +425,23 @@ def init() -> int:
         state.reset()
     want = _open()
     token = _token()
-    s.wbuf += frame(OP_HELLO, struct.pack("<HHB", PROTOCOL_VERSION, want, len(token)) + token)
+    s.wbuf += P.encode_hello(want, token)
     _flush()
-    op, c = _read_frame()
+    op, payload = _read_frame()
     if op == OP_REFUSE:
-        n = c.u8()
-        reason = c.skip(n)
-        _check_length(c, OP_REFUSE)
-        _note("the simulator refused the session: " + reason.decode("utf-8", "replace"))
+        st, m = P.decode_refuse(payload)
+        _check_length(st, OP_REFUSE, len(payload))
+        _note("the simulator refused the session: " + m["text"].decode("utf-8", "replace"))
         return E_REFUSED
     if op != OP_WELCOME:
         _fail_opcode(op, "WELCOME or REFUSE")
-    version = c.u16()
-    if version != PROTOCOL_VERSION:
-        _note(f"the simulator speaks protocol version {version}, this controller {PROTOCOL_VERSION}")
-        s.wbuf += frame(OP_BYE)
+    st, m = P.decode_welcome(payload, partial=True)
+    if st == P.E_OTHER_VERSION:
+        _note(f"the simulator speaks protocol version {m['version']}, this controller {PROTOCOL_VERSION}")
+        s.wbuf += P.encode_bye()
         _flush()
         return E_VERSION
-    s.module_id = c.u16()
-    s.module_count = c.u16()
-    seed = c.u32()
-    s.time = c.u32()
-    s.family = c.u8()
-    s.connectors = c.u8()
-    s.joints = c.u8()
-    s.name = _get_string(c, MAX_NAME, "name")
-    s.args = _get_string(c, MAX_ARGS, "argument string")
-    _check_length(c, OP_WELCOME)
-    if ((s.family == FAMILY_ATRON and s.connectors > ATRON_CONNECTORS) or
-            (s.family == FAMILY_MTRAN and s.connectors > MTRAN_CONNECTORS)):
-        kind = "an ATRON" if s.family == FAMILY_ATRON else "an M-TRAN"
-        _fail(f"WELCOME gives {kind} {s.connectors} connectors")
-    random_seed(seed)
+    _welcome(m, st, len(payload))
     s.open = True
     _await_tick()
     return OK
@@ -481,7 +450,7 @@ def init() -> int:
 def bye() -> "NoReturn":  # noqa: F821
     """Leave the simulation now (BYE; the module goes limp); does not return."""
     if S.open:
-        S.wbuf += frame(OP_BYE)
+        S.wbuf += P.encode_bye()
         S.open = False
     _exit(EXIT_OK)
 
@@ -504,7 +473,7 @@ def wake_flags() -> int:
 
 
 def turn_end(wake: int, flags: int) -> None:
-    S.wbuf += frame(OP_SLEEP, struct.pack("<IB", wake, flags))
+    S.wbuf += P.encode_sleep(wake, flags)
     _flush()
     _await_tick()
 
@@ -607,7 +576,7 @@ def send(channel: int, data) -> int:
         return E_SIZE
     if channel != CHANNEL_RADIO and s.reach_known and channel < 8 and not (s.reach >> channel) & 1:
         return E_NO_NEIGHBOUR
-    return out(OP_SEND, bytes((channel, len(data))) + data)
+    return out(P.encode_send, channel, data)
 
 
 def set_message_handler(handler) -> None:
@@ -624,7 +593,7 @@ def log(text) -> int:
     b = b[:MAX_LOG]
     if not S.open:
         return E_CLOSED
-    return out(OP_LOG, bytes((len(b),)) + b)
+    return out(P.encode_log, b)
 
 
 def log_int(label: str, value: int) -> int:
@@ -697,15 +666,14 @@ def _excepthook(kind, value, tb) -> None:
         # in a turn: drop its commands (a crashed C controller's are lost too), log the exception and end
         # the turn, so the log is applied; then leave at the next tick
         s.wbuf.clear()
-        s.wbuf += frame(OP_LOG, bytes((len(b),)) + b)
-        s.wbuf += frame(OP_SLEEP, struct.pack("<IB", s.time, 0))
+        s.wbuf += P.encode_log(b)
+        s.wbuf += P.encode_sleep(s.time, 0)
         _flush()
-        op, c = _read_frame()  # the next tick (its packets are not handled any more)
+        op, payload = _read_frame()  # the next tick (its packets are not handled any more)
         if op == OP_TICK:
-            c.u32()
-            for _ in range(c.u8()):
+            for _ in range(P.decode_tick(payload, partial=True)[1]["packets"]):
                 _read_frame()
-        s.wbuf += frame(OP_BYE)
+        s.wbuf += P.encode_bye()
     _exit(EXIT_EXCEPTION)
 
 
