@@ -49,14 +49,21 @@ def main() -> None:
             hashes[d].add(h)
             turns[d] = n
     med = {d: statistics.median(v) for d, v in samples.items()}
-    print(f"quadruped, 8 modules, {args.seconds:g} s simulated x {args.repeats} repeats (median), "
-          f"{platform.node()} {platform.machine()} python {platform.python_version()}")
+    print(
+        f"quadruped, 8 modules, {args.seconds:g} s simulated x {args.repeats} repeats (median), "
+        f"{platform.node()} {platform.machine()} python {platform.python_version()}"
+    )
     print(f"{'drive':<34} {'us/step':>9} {'ratio':>7} {'turns':>8}  state hash")
-    labels = {"behaviour": "no controllers (built-in spin)", "sleeping": "8 controllers sleeping 5 s",
-              "awake": "8 controllers waking every 10 ms"}
+    labels = {
+        "behaviour": "no controllers (built-in spin)",
+        "sleeping": "8 controllers sleeping 5 s",
+        "awake": "8 controllers waking every 10 ms",
+    }
     for d in DRIVES:
-        print(f"{labels[d]:<34} {med[d]:9.1f} {med[d] / med['behaviour']:7.3f} {turns[d]:8d}  "
-              f"{','.join(sorted(hashes[d]))}")
+        print(
+            f"{labels[d]:<34} {med[d]:9.1f} {med[d] / med['behaviour']:7.3f} {turns[d]:8d}  "
+            f"{','.join(sorted(hashes[d]))}"
+        )
     same = len(set().union(*hashes.values())) == 1
     print(f"same trajectory in all runs: {'yes' if same else 'NO'}")
 

@@ -75,13 +75,14 @@ def vector(robot: str, steps: int, workers: int) -> tuple:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robot", default="two-wheeler")
-    ap.add_argument("--steps", type=int, default=1000,
-                    help="environment steps per measurement (default 1000)")
+    ap.add_argument("--steps", type=int, default=1000, help="environment steps per measurement (default 1000)")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
-    runs = {"joint commands and physics only": lambda: bare(args.robot, args.steps),
-            "UssrEnv, one process": lambda: single(args.robot, args.steps)}
+    runs = {
+        "joint commands and physics only": lambda: bare(args.robot, args.steps),
+        "UssrEnv, one process": lambda: single(args.robot, args.steps),
+    }
     if args.workers:
         name = f"make_vec, {args.workers} worker processes (per environment)"
         runs[name] = lambda: vector(args.robot, args.steps, args.workers)
@@ -89,8 +90,10 @@ def main() -> None:
     for _ in range(args.repeats):
         for k, fn in runs.items():
             times[k].append(fn())
-    print(f"# {args.robot}, {args.steps} steps x {args.repeats} repeats (median), {platform.machine()}, "
-          f"Python {platform.python_version()}, ussr {ussr.__version__}")
+    print(
+        f"# {args.robot}, {args.steps} steps x {args.repeats} repeats (median), {platform.machine()}, "
+        f"Python {platform.python_version()}, ussr {ussr.__version__}"
+    )
     print("| configuration | wall us per env step | env steps per second | CPU us per env step |")
     print("|---|---|---|---|")
     for k, v in times.items():

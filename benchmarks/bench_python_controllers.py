@@ -24,14 +24,17 @@ from pathlib import Path
 import ussr
 
 ROOT = Path(__file__).resolve().parents[1]
-MODULES = (('driver', 'cell="0 0 0"', "speed=0"),
-           ('wl', 'type="ATRON rubberRing" cell="1 1 0" orientation="NS"', "speed=1"),
-           ('wr', 'type="ATRON rubberRing" cell="1 -1 0" orientation="SN"', "speed=-1"))
+MODULES = (
+    ("driver", 'cell="0 0 0"', "speed=0"),
+    ("wl", 'type="ATRON rubberRing" cell="1 1 0" orientation="NS"', "speed=1"),
+    ("wr", 'type="ATRON rubberRing" cell="1 -1 0" orientation="SN"', "speed=-1"),
+)
 
 
 def scene(program: str, folder: Path) -> str:
-    mods = "".join(f'<module name="{n}" {where} controller="{program} {args} wake_ms=1"/>'
-                   for n, where, args in MODULES)
+    mods = "".join(
+        f'<module name="{n}" {where} controller="{program} {args} wake_ms=1"/>' for n, where, args in MODULES
+    )
     path = folder / f"bench_{Path(program).stem}.xml"
     path.write_text(f'<ussr version="1"><world ground="concrete"/><robot>{mods}</robot></ussr>')
     return str(path)
@@ -56,16 +59,17 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=100.0)
     a = ap.parse_args()
-    print(f"# {platform.node()} {platform.machine()} Python {sys.version.split()[0]}, "
-          f"{a.seconds:g} s simulated")
+    print(f"# {platform.node()} {platform.machine()} Python {sys.version.split()[0]}, {a.seconds:g} s simulated")
     with tempfile.TemporaryDirectory() as tmp:
         for lang, program in (("C", "car"), ("Python", str(ROOT / "docs" / "examples" / "car.py"))):
             path = scene(program, Path(tmp))
             t0, _, cpu0, _ = run(path, 0.01)
             turns, wall, cpu, h = run(path, a.seconds)
             per_turn = (cpu - cpu0) / (turns - t0) * 1e6
-            print(f"{lang:7s} {turns / wall:8.0f} turns/s   {per_turn:6.1f} us CPU/turn   "
-                  f"start-up {cpu0 / len(MODULES):.3f} s CPU/process   hash {h:016x}")
+            print(
+                f"{lang:7s} {turns / wall:8.0f} turns/s   {per_turn:6.1f} us CPU/turn   "
+                f"start-up {cpu0 / len(MODULES):.3f} s CPU/process   hash {h:016x}"
+            )
 
 
 if __name__ == "__main__":

@@ -68,11 +68,15 @@ def main() -> None:
                     states[(w, rec)].add(state)
                     if rec:
                         size[w] = n
-    print(f"{args.seconds:g} s simulated x {args.repeats} repeats (median), 25 frames per simulated second, "
-          f"{platform.node()} {platform.machine()} python {platform.python_version()}")
+    print(
+        f"{args.seconds:g} s simulated x {args.repeats} repeats (median), 25 frames per simulated second, "
+        f"{platform.node()} {platform.machine()} python {platform.python_version()}"
+    )
     print(f"{'':<28} {'wall us/step':^26} {'CPU us/step':^26}")
-    print(f"{'workload':<28} {'plain':>8} {'recorded':>9} {'ratio':>7} {'plain':>8} {'recorded':>9} {'ratio':>7} "
-          f"{'kB/sim min':>11}  same end state")
+    print(
+        f"{'workload':<28} {'plain':>8} {'recorded':>9} {'ratio':>7} {'plain':>8} {'recorded':>9} {'ratio':>7} "
+        f"{'kB/sim min':>11}  same end state"
+    )
     for w in WORKLOADS:
         row = []
         for d in (us, cpu):

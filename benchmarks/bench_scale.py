@@ -62,9 +62,11 @@ def main() -> None:
         col = (after.collision - before.collision) / (after.total - before.total)
         sol = (after.solver - before.solver) / (after.total - before.total)
         st = world.stats()
-        print(f"| {len(model.modules)} | {build:.2f} | {us:.0f} | {us / len(model.modules):.2f} | "
-              f"{world.dt * 1e6 / us:.2f} | {st.islands_direct + st.islands_iterative} | {col:.0%} | {sol:.0%} |",
-              flush=True)
+        print(
+            f"| {len(model.modules)} | {build:.2f} | {us:.0f} | {us / len(model.modules):.2f} | "
+            f"{world.dt * 1e6 / us:.2f} | {st.islands_direct + st.islands_iterative} | {col:.0%} | {sol:.0%} |",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -77,15 +77,18 @@ def main() -> None:
                     samples.setdefault(label, []).append(_core._bare_ode_us_per_step(sim.world, args.steps, same))
     med = {k: statistics.median(v) for k, v in samples.items()}
     dt = ussr.load("quadruped.xml" if args.robot == "quadruped" else args.robot).world.dt
-    print(f"robot {args.robot}, dt {dt * 1000:.1f} ms, {args.steps} steps x {args.repeats} repeats (median), "
-          f"{platform.node()} {platform.machine()} {platform.processor() or ''} python {platform.python_version()}")
+    print(
+        f"robot {args.robot}, dt {dt * 1000:.1f} ms, {args.steps} steps x {args.repeats} repeats (median), "
+        f"{platform.node()} {platform.machine()} {platform.processor() or ''} python {platform.python_version()}"
+    )
     print(f"{'configuration':<26} {'us/step':>9} {'real-time x':>12}")
     for k, v in med.items():
         print(f"{k:<26} {v:9.1f} {dt * 1e6 / v:12.0f}")
     base = med["ussr merge/convex"]
     print(f"ratio ussr / bare ODE (merge/convex): {base / med['bare ODE merge/convex']:.2f}")
-    print(f"ratio ussr / bare ODE with only the joint-connected filter: "
-          f"{base / med['bare ODE, joint filter only']:.2f}")
+    print(
+        f"ratio ussr / bare ODE with only the joint-connected filter: {base / med['bare ODE, joint filter only']:.2f}"
+    )
     print(f"ratio fixed_joint / merge (convex): {med['ussr fixed_joint/convex'] / base:.2f}")
     print(f"ratio mesh / convex (merge): {med['ussr merge/mesh'] / base:.2f}")
 
@@ -99,10 +102,12 @@ def compare_solvers(args) -> None:
             samples.setdefault(label, []).append(ussr_us_per_step(sim, args.steps))
             rows, dt = max(rows, sim.world.stats().max_island_rows), sim.dt
     med = {k: statistics.median(v) for k, v in samples.items()}
-    print(f"robot {args.robot}{f' --legs {args.legs}' if args.legs else ''} ({rows} rows in its largest island), "
-          f"dt {dt * 1000:g} ms, "
-          f"{args.steps} steps x {args.repeats} repeats, interleaved (median), {platform.node()} {platform.machine()} "
-          f"python {platform.python_version()}")
+    print(
+        f"robot {args.robot}{f' --legs {args.legs}' if args.legs else ''} ({rows} rows in its largest island), "
+        f"dt {dt * 1000:g} ms, "
+        f"{args.steps} steps x {args.repeats} repeats, interleaved (median), {platform.node()} {platform.machine()} "
+        f"python {platform.python_version()}"
+    )
     print(f"{'solver':<24} {'us/step':>9} {'real-time x':>12} {'/ before':>9}")
     for k, v in med.items():
         print(f"{k:<24} {v:9.1f} {dt * 1e6 / v:12.1f} {v / med['QuickStep 15 (before)']:9.2f}")

@@ -35,8 +35,7 @@ def main() -> None:
             paths, failed = sweeps.run(specs, Path(d), workers=k, progress=False)
             rows.append((f"Dask, {k} worker{'s' if k > 1 else ''} (incl. cluster start)", time.perf_counter() - t0))
             assert len(paths) == len(specs) and not failed
-    print(f"{args.trials} trials of {args.minutes:g} simulated minutes, robot {args.robot}, "
-          f"{os.cpu_count()} cores")
+    print(f"{args.trials} trials of {args.minutes:g} simulated minutes, robot {args.robot}, {os.cpu_count()} cores")
     print(f"{'run':<42} {'wall [s]':>9} {'trials/min':>11} {'speed-up':>9}")
     for name, wall in rows:
         print(f"{name:<42} {wall:9.1f} {60 * args.trials / wall:11.2f} {loop / wall:9.2f}")

@@ -22,8 +22,9 @@ from ussr.sim import PROFILE_STAGES, Simulation
 SETTINGS = {
     "default": {},
     "dt 5 ms": dict(dt=0.005),
-    "QuickStep 15, dt 5 ms (before issue 15)": dict(dt=0.005, direct_max_rows=0, solver_iterations=15,
-                                                    iterations_per_row=0.0),
+    "QuickStep 15, dt 5 ms (before issue 15)": dict(
+        dt=0.005, direct_max_rows=0, solver_iterations=15, iterations_per_row=0.0
+    ),
     # a module parameter (docs/decisions.md, ATRON holding): held joints make their halves one body
     "rigid hold": {"atron.rigid_hold": True},
 }
@@ -58,9 +59,11 @@ def main() -> None:
     for _ in range(args.repeats):
         for n in names:
             runs[n].append(one_trial(args.robot, args.minutes, SETTINGS[n]))
-    print(f"{args.robot}, accelerated learning, seed 1, {args.minutes:g} simulated min x {args.repeats} repeats "
-          f"(interleaved, median); {platform.node()} {platform.machine()} python {platform.python_version()}, "
-          f"build {_core.build_id}")
+    print(
+        f"{args.robot}, accelerated learning, seed 1, {args.minutes:g} simulated min x {args.repeats} repeats "
+        f"(interleaved, median); {platform.node()} {platform.machine()} python {platform.python_version()}, "
+        f"build {_core.build_id}"
+    )
     print("| setting | wall s per simulated hour | us/step | " + " | ".join(PROFILE_STAGES) + " | contacts/step |")
     print("|---|---|---|" + "---|" * len(PROFILE_STAGES) + "---|")
     base = None
@@ -70,8 +73,11 @@ def main() -> None:
         split = [statistics.median(r[k] / r["wall"] for r in runs[n]) for k in PROFILE_STAGES]
         base = base or per_hour
         contacts = statistics.median(r["contacts"] for r in runs[n])
-        print(f"| {n} | {per_hour:.1f} ({per_hour / base:.2f}x) | {us:.1f} | "
-              + " | ".join(f"{s:.1%}" for s in split) + f" | {contacts:.2f} |")
+        print(
+            f"| {n} | {per_hour:.1f} ({per_hour / base:.2f}x) | {us:.1f} | "
+            + " | ".join(f"{s:.1%}" for s in split)
+            + f" | {contacts:.2f} |"
+        )
 
 
 if __name__ == "__main__":

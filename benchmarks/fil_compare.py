@@ -54,11 +54,12 @@ def main() -> None:
     ap.add_argument("--robots", nargs="+", default=["two-wheeler", "quadruped"])
     ap.add_argument("--mode", choices=["action", "table"], default="action", help="the learner's mode")
     args = ap.parse_args()
-    print(f"# {platform.node()} {platform.machine()}, python {platform.python_version()}, "
-          f"ussr {ussr.__version__}")
+    print(f"# {platform.node()} {platform.machine()}, python {platform.python_version()}, ussr {ussr.__version__}")
     print(f"learner mode={args.mode}, {args.minutes:g} simulated minutes per trial")
-    print("| robot | seed | iterations | actions equal | logs equal | hash equal | max abs reward diff [m/s] "
-          "| wall host / FIL [s] | MCU turns | longest turn [cycles, ms] | overruns | stack peak [B] |")
+    print(
+        "| robot | seed | iterations | actions equal | logs equal | hash equal | max abs reward diff [m/s] "
+        "| wall host / FIL [s] | MCU turns | longest turn [cycles, ms] | overruns | stack peak [B] |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for robot in args.robots:
         for seed in args.seeds:
@@ -71,12 +72,14 @@ def main() -> None:
             diff = max((abs(a - b) for a, b in zip(host[1], fil[1])), default=0.0)
             longest = max(s["max_turn_cycles"] for s in stats)
             hz = next(iter(stats))["hz"]
-            print(f"| {robot} | {seed} | {len(host[1])} | {actions(host[0]) == actions(fil[0])} "
-                  f"| {host[0] == fil[0]} "
-                  f"| {host[2] == fil[2]} | {diff:.3g} | {host[3]:.1f} / {fil[3]:.1f} "
-                  f"| {sum(s['turns'] for s in stats)} | {longest}, {longest * 1000 / hz:.2f} "
-                  f"| {sum(s['overruns'] for s in stats)} | {max(s['stack_peak'] for s in stats)} |",
-                  flush=True)
+            print(
+                f"| {robot} | {seed} | {len(host[1])} | {actions(host[0]) == actions(fil[0])} "
+                f"| {host[0] == fil[0]} "
+                f"| {host[2] == fil[2]} | {diff:.3g} | {host[3]:.1f} / {fil[3]:.1f} "
+                f"| {sum(s['turns'] for s in stats)} | {longest}, {longest * 1000 / hz:.2f} "
+                f"| {sum(s['overruns'] for s in stats)} | {max(s['stack_peak'] for s in stats)} |",
+                flush=True,
+            )
 
 
 if __name__ == "__main__":

@@ -3,12 +3,14 @@
 
 Usage: python benchmarks/solver_targets.py [SETTING ...]; prints a Markdown table and the pass counts.
 """
+
 import platform
 import sys
 import time
 from ussr.calibration import scenarios as S
 from ussr.calibration.targets import load_targets
 from ussr import _core
+
 SETTINGS = {
     "QuickStep 15 (before)": dict(direct_max_rows=0, solver_iterations=15, iterations_per_row=0.0),
     "QuickStep 60": dict(direct_max_rows=0, solver_iterations=60, iterations_per_row=0.0),
@@ -25,10 +27,10 @@ for name in names:
         for t in targets:
             try:
                 v = S.SCENARIOS[t.scenario]().value
-            except Exception as e:
+            except Exception:
                 v = float("nan")
             res.setdefault(f"{t.module}:{t.id}", {})[name] = (v, bool(t.passes(v)) if t.test else None)
-        print(name, f"{time.time()-t0:.0f} s", file=sys.stderr, flush=True)
+        print(name, f"{time.time() - t0:.0f} s", file=sys.stderr, flush=True)
 
 print("| target | " + " | ".join(names) + " |")
 print("|---|" + "---|" * len(names))
@@ -39,4 +41,10 @@ for k, d in res.items():
         cells.append(f"{v:.4g}" + ("" if ok is None else (" ok" if ok else " **fail**")))
     print(f"| {k} | " + " | ".join(cells) + " |")
 for n in names:
-    print(n, "passing:", sum(1 for d in res.values() if d[n][1]), "of", sum(1 for d in res.values() if d[n][1] is not None))
+    print(
+        n,
+        "passing:",
+        sum(1 for d in res.values() if d[n][1]),
+        "of",
+        sum(1 for d in res.values() if d[n][1] is not None),
+    )

@@ -117,8 +117,10 @@ P = _core.protocol
 # every message's encoder and every family's block codec, from the codec's own tables: a decoded
 # message's fields are its encoder's arguments
 ENCODE = {e["op"]: getattr(P, "encode_" + e["name"].lower()) for e in P.OPCODES}
-SENSORS = {f["family"]: (getattr(P, f"decode_{f['name'].lower()}_sensors"), getattr(P, f"encode_{f['name'].lower()}_sensors"))
-           for f in P.FAMILIES}  # family: (decode, encode)
+SENSORS = {
+    f["family"]: (getattr(P, f"decode_{f['name'].lower()}_sensors"), getattr(P, f"encode_{f['name'].lower()}_sensors"))
+    for f in P.FAMILIES
+}  # family: (decode, encode)
 
 
 def _same(a, b) -> bool:
@@ -150,11 +152,11 @@ def wire(data: bytes) -> None:
         return
     connectors, pos = data[0] % 10, 1
     while pos < len(data):
-        status, length = P.frame_peek(data[pos:pos + 65535])
+        status, length = P.frame_peek(data[pos : pos + 65535])
         if status != P.OK:
-            _feature(0xef, status)
+            _feature(0xEF, status)
             break
-        _frame(data[pos + 2:pos + 2 + length], connectors)
+        _frame(data[pos + 2 : pos + 2 + length], connectors)
         pos += 2 + length
     # the rest once more as one frame's opcode and payload: a mutation need not keep a length consistent
     if len(data) - 1 <= P.MAX_FRAME:
@@ -164,7 +166,7 @@ def wire(data: bytes) -> None:
 
 def _feature(*values: int) -> None:
     """outcome() for a few small integers, without its text rewriting (a frame stream has many)."""
-    _FEATURE[zlib.crc32(bytes(v & 0xff for v in values)) % _FEATURES]()
+    _FEATURE[zlib.crc32(bytes(v & 0xFF for v in values)) % _FEATURES]()
 
 
 def _frame(body: bytes, connectors: int) -> None:
@@ -181,14 +183,20 @@ def _frame(body: bytes, connectors: int) -> None:
 def _sensors(block: bytes, connectors: int) -> None:
     for family, (decode, encode) in SENSORS.items():
         status, s = decode(block, connectors)
-        _feature(0xee, family, connectors, status)
+        _feature(0xEE, family, connectors, status)
         if status == P.OK:
-            _round_trip(f"sensor block of family {family}", block, s, encode(**s),
-                        lambda b, d=decode: d(b, connectors)[1])
+            _round_trip(
+                f"sensor block of family {family}", block, s, encode(**s), lambda b, d=decode: d(b, connectors)[1]
+            )
 
 
-TARGETS = {"description": description, "legacy": description, "parameters": parameters, "recording": recording,
-           "wire": wire}
+TARGETS = {
+    "description": description,
+    "legacy": description,
+    "parameters": parameters,
+    "recording": recording,
+    "wire": wire,
+}
 
 
 def main() -> None:

@@ -7,8 +7,16 @@ import io
 import zipfile
 
 SEPARATOR = b"\n@@ussr-member@@\n"
-MEMBERS = ("header.json", "events.json", "time.npy", "message_time.npy", "part_pos.npy", "part_quat.npy",
-           "joint_angle.npy", "messages.npy")
+MEMBERS = (
+    "header.json",
+    "events.json",
+    "time.npy",
+    "message_time.npy",
+    "part_pos.npy",
+    "part_quat.npy",
+    "joint_angle.npy",
+    "messages.npy",
+)
 
 
 def members_archive(data: bytes) -> bytes:

@@ -7,8 +7,8 @@
  * ussr_decode_message as the simulator and the SDK read them (each frame copied to a buffer of its
  * own size, so a read past its end is an ASan finding); then the rest of the input once more as one
  * frame's opcode and payload, so a mutation need not keep a length field consistent. Every TICK's
- * sensor block, and the rest of the input, are decoded as each family's block. A message or block that decodes must encode back to
- * exactly its bytes; anything else (a crash, a sanitizer report, a failed round trip) aborts. */
+ * sensor block, and the rest of the input, are decoded as each family's block. A message or block that decodes must
+ * encode back to exactly its bytes; anything else (a crash, a sanitizer report, a failed round trip) aborts. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -29,7 +29,7 @@ static void differs(const char* what, const uint8_t* in, size_t n) {
 
 /* one sensor block of n bytes at p, as each family's, in a buffer of exactly its size */
 static void sensors(const uint8_t* p, uint8_t n, uint8_t connectors) {
-  uint8_t* b = (uint8_t*)malloc(n ? n : 1), out[USSR_MAX_SENSOR_BYTES];
+  uint8_t *b = (uint8_t*)malloc(n ? n : 1), out[USSR_MAX_SENSOR_BYTES];
   UssrAtronSensors a;
   UssrMtranSensors m;
   UssrConnectorSensors k;

@@ -26,8 +26,11 @@ def main() -> int:
     ap.add_argument("--out", default="results/landscape")
     args = ap.parse_args()
     out = Path(args.out)
-    fixed = [s for s in quadruped.specs(1, 1.0, 1, quick=False) if s.strategy == "fixed" and
-             dict(s.tags).get("c") and s.seed < 1 + args.seeds]
+    fixed = [
+        s
+        for s in quadruped.specs(1, 1.0, 1, quick=False)
+        if s.strategy == "fixed" and dict(s.tags).get("c") and s.seed < 1 + args.seeds
+    ]
     land = {}
     for name, preset in (("default", ""), (args.preset, args.preset)):
         specs = [dataclasses.replace(s, world_preset=preset) for s in fixed]
@@ -37,10 +40,15 @@ def main() -> int:
     codes = sorted(land[names[0]], key=lambda c: -land[names[0]][c])
     rows = [["".join(map(str, c))] + [f"{land[n].get(c, float('nan')) * 100:.2f}" for n in names] for c in codes]
     rank = {n: sorted(land[n], key=lambda c: -land[n][c]) for n in names}
-    text = report.header(f"Sect. 6.1 landscape: default world against the {args.preset} preset",
-                         "python " + " ".join(sys.argv), [p for n in names for p in (out / n / "trials").glob("*.parquet")])
-    text += (f"Every fixed leg controller, {args.seeds} trial(s) of 3 iterations (T = 7 s), mean speed [cm/s] "
-             f"without the first iteration; build {_core.build_id}.\n\n")
+    text = report.header(
+        f"Sect. 6.1 landscape: default world against the {args.preset} preset",
+        "python " + " ".join(sys.argv),
+        [p for n in names for p in (out / n / "trials").glob("*.parquet")],
+    )
+    text += (
+        f"Every fixed leg controller, {args.seeds} trial(s) of 3 iterations (T = 7 s), mean speed [cm/s] "
+        f"without the first iteration; build {_core.build_id}.\n\n"
+    )
     text += "Best four: " + "; ".join(f"{n}: " + ", ".join("".join(map(str, c)) for c in rank[n][:4]) for n in names)
     text += "\n\n" + report.markdown_table(rows, ["controller"] + [f"{n} [cm/s]" for n in names])
     (out / "landscape.md").write_text(text)

@@ -21,14 +21,31 @@ def crawler_model():
     modules = list(model.modules)
     for m in modules:
         m.controller = "learner"
-        m.controller_args = f"strategy=normal alpha=0 epsilon=0 q0=1,0,0 reconf={reconfiguration.script()} reconf_at=1000"
+        m.controller_args = (
+            f"strategy=normal alpha=0 epsilon=0 q0=1,0,0 reconf={reconfiguration.script()} reconf_at=1000"
+        )
     model.modules = modules
     return model
 
 
 def render(rec: Path, name: str) -> None:
-    subprocess.run([*USSR, "render", str(rec), "--mp4", str(OUT / f"{name}.mp4"), "--speed", "10", "--fps", "10",
-                    "--size", "480x320", "--no-progress"], check=True)
+    subprocess.run(
+        [
+            *USSR,
+            "render",
+            str(rec),
+            "--mp4",
+            str(OUT / f"{name}.mp4"),
+            "--speed",
+            "10",
+            "--fps",
+            "10",
+            "--size",
+            "480x320",
+            "--no-progress",
+        ],
+        check=True,
+    )
 
 
 with tempfile.TemporaryDirectory() as tmp:

@@ -19,6 +19,21 @@ with tempfile.TemporaryDirectory() as tmp:
         rec = Path(tmp) / f"{name}.rec"
         with ussr.Simulation(name, seed=1, record=str(rec)) as sim:
             sim.run(seconds)
-        subprocess.run([*USSR, "render", str(rec), "--mp4", str(OUT / f"{name}.mp4"), "--speed", "10", "--fps", "10",
-                        "--size", "480x320", "--no-progress"], check=True)
+        subprocess.run(
+            [
+                *USSR,
+                "render",
+                str(rec),
+                "--mp4",
+                str(OUT / f"{name}.mp4"),
+                "--speed",
+                "10",
+                "--fps",
+                "10",
+                "--size",
+                "480x320",
+                "--no-progress",
+            ],
+            check=True,
+        )
         print(OUT / f"{name}.mp4")

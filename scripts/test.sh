@@ -5,6 +5,9 @@ set -eu
 cd "$(dirname "$0")/.."
 sh scripts/setup.sh
 
+# lint and format: ruff over the Python, clang-format over the C and C++ (scripts/lint.sh --fix applies them)
+sh scripts/lint.sh
+
 cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DUSSR_BUILD_TESTS=ON -DUSSR_WARNINGS_AS_ERRORS=ON >/dev/null
 cmake --build build/cpp
 ctest --test-dir build/cpp --output-on-failure

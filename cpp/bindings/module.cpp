@@ -41,7 +41,8 @@ py::array_t<double> quat_to_array(const Eigen::Quaterniond& q) {
 
 Eigen::Quaterniond array_to_quat(const Eigen::Vector4d& v) {
   Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
-  USSR_THROW_UNLESS(std::abs(q.norm() - 1.0) < 1e-6, "rotation must be a unit quaternion (w, x, y, z), norm ", q.norm());
+  USSR_THROW_UNLESS(std::abs(q.norm() - 1.0) < 1e-6, "rotation must be a unit quaternion (w, x, y, z), norm ",
+                    q.norm());
   return q;
 }
 
@@ -85,7 +86,9 @@ PYBIND11_MODULE(_core, m) {
   });
 
   py::enum_<RigidMode>(m, "RigidMode").value("merge", RigidMode::merge).value("fixed_joint", RigidMode::fixed_joint);
-  py::enum_<CollisionShape>(m, "CollisionShape").value("convex", CollisionShape::convex).value("mesh", CollisionShape::mesh);
+  py::enum_<CollisionShape>(m, "CollisionShape")
+      .value("convex", CollisionShape::convex)
+      .value("mesh", CollisionShape::mesh);
   py::enum_<Direction>(m, "Direction")
       .value("shortest", Direction::shortest)
       .value("positive", Direction::positive)
@@ -117,8 +120,7 @@ PYBIND11_MODULE(_core, m) {
     using S = WorldConfig;
     py::class_<S>(m, "WorldConfig")
         .def(py::init([] { return default_world_config(); }))
-        .def(py::init<const S&>(), py::arg("other"), "A copy.")
-        USSR_WORLD_FIELDS(USSR_BIND_FIELD)
+        .def(py::init<const S&>(), py::arg("other"), "A copy.") USSR_WORLD_FIELDS(USSR_BIND_FIELD)
         .def_readwrite("ground", &S::ground)
         .def_readwrite("rigid", &S::rigid)
         .def_readwrite("shape", &S::shape);
@@ -127,8 +129,7 @@ PYBIND11_MODULE(_core, m) {
     using S = CommConfig;
     py::class_<S>(m, "CommConfig")
         .def(py::init([] { return default_comm_config(); }))
-        .def(py::init<const S&>(), py::arg("other"), "A copy.")
-        USSR_COMM_FIELDS(USSR_BIND_FIELD);
+        .def(py::init<const S&>(), py::arg("other"), "A copy.") USSR_COMM_FIELDS(USSR_BIND_FIELD);
   }
 #undef USSR_BIND_FIELD
 
@@ -139,7 +140,9 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("hi", &FieldInfo::hi)
       .def_readonly("unit", &FieldInfo::unit)
       .def_readonly("doc", &FieldInfo::doc)
-      .def("__repr__", [](const FieldInfo& f) { return cat("FieldInfo('", f.key, "', ", f.type, ", [", f.lo, ", ", f.hi, "] ", f.unit, ")"); });
+      .def("__repr__", [](const FieldInfo& f) {
+        return cat("FieldInfo('", f.key, "', ", f.type, ", [", f.lo, ", ", f.hi, "] ", f.unit, ")");
+      });
   m.def("parameter_fields", &parameter_fields,
         "Every numeric field of the world, comm, atron and mtran sections: key, type, range, unit, doc.");
 
@@ -151,12 +154,26 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("materials", &Parameters::materials)
       .def_readonly("sources", &Parameters::sources)
       // an unknown key is a KeyError, as for a dict (pybind11 would make std::out_of_range an IndexError)
-      .def("get", [](const Parameters& p, const std::string& key) {
-            try { return p.get(key); } catch (const std::out_of_range& e) { throw py::key_error(e.what()); }
-          }, py::arg("key"))
-      .def("set", [](Parameters& p, const std::string& key, double value) {
-            try { p.set(key, value); } catch (const std::out_of_range& e) { throw py::key_error(e.what()); }
-          }, py::arg("key"), py::arg("value"))
+      .def(
+          "get",
+          [](const Parameters& p, const std::string& key) {
+            try {
+              return p.get(key);
+            } catch (const std::out_of_range& e) {
+              throw py::key_error(e.what());
+            }
+          },
+          py::arg("key"))
+      .def(
+          "set",
+          [](Parameters& p, const std::string& key, double value) {
+            try {
+              p.set(key, value);
+            } catch (const std::out_of_range& e) {
+              throw py::key_error(e.what());
+            }
+          },
+          py::arg("key"), py::arg("value"))
       .def("keys", &Parameters::keys)
       .def("__repr__", [](const Parameters& p) { return cat("Parameters(", p.sources.size(), " sources)"); });
   m.def("default_parameters", [] { return default_parameters(); });
@@ -167,9 +184,8 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<Pose>(m, "Pose")
       .def(py::init<>())
-      .def(py::init([](const Eigen::Vector3d& pos, const Eigen::Vector4d& rot) {
-             return Pose{pos, array_to_quat(rot)};
-           }),
+      .def(py::init(
+               [](const Eigen::Vector3d& pos, const Eigen::Vector4d& rot) { return Pose{pos, array_to_quat(rot)}; }),
            py::arg("pos"), py::arg("rot"))
       .def_readwrite("pos", &Pose::pos)
       .def_property(
@@ -232,8 +248,9 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("material", &TerrainPiece::material)
       .def_readonly("where", &TerrainPiece::where)
       .def("__repr__", [](const TerrainPiece& t) {
-        return cat("TerrainPiece(", t.element.empty() ? "terrain" : t.element, t.name.empty() ? "" : " '" + t.name + "'",
-                   ", size=[", t.size.x(), ", ", t.size.y(), ", ", t.size.z(), "])");
+        return cat("TerrainPiece(", t.element.empty() ? "terrain" : t.element,
+                   t.name.empty() ? "" : " '" + t.name + "'", ", size=[", t.size.x(), ", ", t.size.y(), ", ",
+                   t.size.z(), "])");
       });
   m.def("terrain_height", py::overload_cast<const std::vector<TerrainPiece>&, double, double>(&terrain_height),
         py::arg("terrain"), py::arg("x"), py::arg("y"),
@@ -330,7 +347,9 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init<const Model&, std::uint64_t>(), py::arg("model"), py::arg("seed") = 0)
       .def_property_readonly("model", &World::model)
       .def("reset", &World::reset, py::arg("seed"))
-      .def("step", [](World& w, int n) {
+      .def(
+          "step",
+          [](World& w, int n) {
             USSR_THROW_UNLESS(n >= 0, "step count must be non-negative, got ", n);
             for (int done = 0; done < n; done += kStepsBetweenSignals) {
               {
@@ -339,7 +358,8 @@ PYBIND11_MODULE(_core, m) {
               }
               check_signals();
             }
-          }, py::arg("n") = 1)
+          },
+          py::arg("n") = 1)
       .def_property_readonly("time", &World::time)
       .def_property_readonly("dt", &World::dt)
       .def_property_readonly("seed", &World::seed)
@@ -384,30 +404,31 @@ PYBIND11_MODULE(_core, m) {
       .def("connector_position", &World::connector_position, py::arg("m"), py::arg("c"))
       .def("connector_normal", &World::connector_normal, py::arg("m"), py::arg("c"))
       .def("keep_frames", &World::keep_frames, py::arg("interval"))
-      .def("take_frames",
-           [](World& w) {
-             Frames f = w.take_frames();
-             const py::ssize_t n = static_cast<py::ssize_t>(f.time.size()), parts = w.num_parts_total();
-             auto array = [n](const std::vector<float>& v, std::vector<py::ssize_t> shape) {
-               shape.insert(shape.begin(), n);
-               py::array_t<float> a(shape);
-               std::copy(v.begin(), v.end(), a.mutable_data());
-               return a;
-             };
-             py::list changes;
-             for (const ConnectionChange& c : f.connection_changes)
-               changes.append(py::make_tuple(c.time, c.connected, c.connection.module_a, c.connection.connector_a,
-                                             c.connection.module_b, c.connection.connector_b));
-             py::dict d;
-             d["time"] = py::array_t<double>(n, f.time.data());
-             d["part_pos"] = array(f.part_pos, {parts, 3});
-             d["part_quat"] = array(f.part_quat, {parts, 4});
-             d["joint_angle"] = array(f.joint_angle, {static_cast<py::ssize_t>(w.num_joints_total())});
-             d["connection_changes"] = changes;
-             return d;
-           },
-           "The frames kept since the last call as numpy arrays (time, part_pos, part_quat, joint_angle) and "
-           "connection_changes, a list of (time, connected, module_a, connector_a, module_b, connector_b).")
+      .def(
+          "take_frames",
+          [](World& w) {
+            Frames f = w.take_frames();
+            const py::ssize_t n = static_cast<py::ssize_t>(f.time.size()), parts = w.num_parts_total();
+            auto array = [n](const std::vector<float>& v, std::vector<py::ssize_t> shape) {
+              shape.insert(shape.begin(), n);
+              py::array_t<float> a(shape);
+              std::copy(v.begin(), v.end(), a.mutable_data());
+              return a;
+            };
+            py::list changes;
+            for (const ConnectionChange& c : f.connection_changes)
+              changes.append(py::make_tuple(c.time, c.connected, c.connection.module_a, c.connection.connector_a,
+                                            c.connection.module_b, c.connection.connector_b));
+            py::dict d;
+            d["time"] = py::array_t<double>(n, f.time.data());
+            d["part_pos"] = array(f.part_pos, {parts, 3});
+            d["part_quat"] = array(f.part_quat, {parts, 4});
+            d["joint_angle"] = array(f.joint_angle, {static_cast<py::ssize_t>(w.num_joints_total())});
+            d["connection_changes"] = changes;
+            return d;
+          },
+          "The frames kept since the last call as numpy arrays (time, part_pos, part_quat, joint_angle) and "
+          "connection_changes, a list of (time, connected, module_a, connector_a, module_b, connector_b).")
       .def("part_shape", &World::part_shape, py::arg("m"), py::arg("p"))
       .def("connector_geometry", &World::connector_geometry, py::arg("m"), py::arg("c"))
       .def("proximity", &World::proximity, py::arg("m"), py::arg("c"), py::arg("range") = 0.3)
@@ -439,7 +460,9 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("channel", &Packet::channel)
       .def_readonly("sender", &Packet::from)
       .def_readonly("time", &Packet::time)
-      .def_property_readonly("data", [](const Packet& p) { return py::bytes(reinterpret_cast<const char*>(p.data.data()), p.data.size()); });
+      .def_property_readonly("data", [](const Packet& p) {
+        return py::bytes(reinterpret_cast<const char*>(p.data.data()), p.data.size());
+      });
   py::class_<CommCounters>(m, "CommCounters")
       .def_readonly("sent", &CommCounters::sent)
       .def_readonly("received", &CommCounters::received)
@@ -455,11 +478,14 @@ PYBIND11_MODULE(_core, m) {
   // the Comm belongs to its World (nurse keeps patient alive)
   py::class_<Comm>(m, "Comm")
       .def(py::init<const World&, std::uint64_t>(), py::arg("world"), py::arg("seed") = 0, py::keep_alive<1, 2>())
-      .def("send", [to_bytes](Comm& c, int mod, int ch, const py::bytes& d) { return c.send(mod, ch, to_bytes(d)); },
-           py::arg("m"), py::arg("channel"), py::arg("data"))
-      .def("broadcast", [to_bytes](Comm& c, const py::bytes& d) { c.broadcast(to_bytes(d)); }, py::arg("data"))
-      .def("send_to", [to_bytes](Comm& c, int mod, const py::bytes& d) { c.send_to(mod, to_bytes(d)); }, py::arg("m"),
-           py::arg("data"))
+      .def(
+          "send", [to_bytes](Comm& c, int mod, int ch, const py::bytes& d) { return c.send(mod, ch, to_bytes(d)); },
+          py::arg("m"), py::arg("channel"), py::arg("data"))
+      .def(
+          "broadcast", [to_bytes](Comm& c, const py::bytes& d) { c.broadcast(to_bytes(d)); }, py::arg("data"))
+      .def(
+          "send_to", [to_bytes](Comm& c, int mod, const py::bytes& d) { c.send_to(mod, to_bytes(d)); }, py::arg("m"),
+          py::arg("data"))
       .def("advance", &Comm::advance)
       .def("next_delivery", &Comm::next_delivery)
       .def("has_packets", &Comm::has_packets, py::arg("m"))
@@ -486,7 +512,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("kind", &HostEvent::kind)
       .def_readonly("text", &HostEvent::text)
       .def_property_readonly("fault", &HostEvent::fault)
-      .def("__repr__", [](const HostEvent& e) { return cat("HostEvent(t=", e.time, ", module=", e.module, ", ", e.text, ")"); });
+      .def("__repr__",
+           [](const HostEvent& e) { return cat("HostEvent(t=", e.time, ", module=", e.module, ", ", e.text, ")"); });
   py::class_<ControllerHost>(m, "ControllerHost")
       .def(py::init<World&, const HostConfig&, std::uint64_t>(), py::arg("world"), py::arg("config"), py::arg("seed"),
            py::keep_alive<1, 2>())
@@ -495,7 +522,9 @@ PYBIND11_MODULE(_core, m) {
       .def("expect", &ControllerHost::expect, py::arg("m"), py::arg("args") = "", py::arg("token") = "")
       .def("wait_hellos", &ControllerHost::wait_hellos, py::arg("timeout"), py::call_guard<py::gil_scoped_release>())
       .def("missing", &ControllerHost::missing)
-      .def("run_until", [](ControllerHost& h, double t) {
+      .def(
+          "run_until",
+          [](ControllerHost& h, double t) {
             // in slices of kStepsBetweenSignals steps, so Ctrl-C and SIGTERM are seen within a slice; the
             // run is the same (a slice boundary is a control point at which no controller is due)
             const World& w = h.world();
@@ -506,20 +535,24 @@ PYBIND11_MODULE(_core, m) {
               }
               check_signals();
             }
-          }, py::arg("t"))
-      .def("broadcast", [to_bytes](ControllerHost& h, const py::bytes& d) { h.broadcast(to_bytes(d)); }, py::arg("data"))
-      .def("send_to", [to_bytes](ControllerHost& h, int mod, const py::bytes& d) { h.send_to(mod, to_bytes(d)); },
-           py::arg("m"), py::arg("data"))
+          },
+          py::arg("t"))
+      .def(
+          "broadcast", [to_bytes](ControllerHost& h, const py::bytes& d) { h.broadcast(to_bytes(d)); }, py::arg("data"))
+      .def(
+          "send_to", [to_bytes](ControllerHost& h, int mod, const py::bytes& d) { h.send_to(mod, to_bytes(d)); },
+          py::arg("m"), py::arg("data"))
       .def("take_events", &ControllerHost::take_events)
       .def("alive", &ControllerHost::alive, py::arg("m"))
       .def("has_controller", &ControllerHost::has_controller, py::arg("m"))
       .def("pid", &ControllerHost::pid, py::arg("m"))
       .def("turns", &ControllerHost::turns, py::arg("m"))
       .def("timings", &ControllerHost::timings)
-      .def("counters", [](ControllerHost& h, int mod) { return h.comm().counters(mod); }, py::arg("m"))
+      .def(
+          "counters", [](ControllerHost& h, int mod) { return h.comm().counters(mod); }, py::arg("m"))
       .def("shutdown", &ControllerHost::shutdown, py::call_guard<py::gil_scoped_release>());
 
-  m.def("_bare_ode_us_per_step", &bare_ode_us_per_step, py::arg("world"), py::arg("steps"), py::arg("same_contacts") = true,
-        py::call_guard<py::gil_scoped_release>());
+  m.def("_bare_ode_us_per_step", &bare_ode_us_per_step, py::arg("world"), py::arg("steps"),
+        py::arg("same_contacts") = true, py::call_guard<py::gil_scoped_release>());
   m.def("_ode_error_self_test", &ode_error_self_test);
 }

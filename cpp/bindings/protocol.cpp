@@ -50,7 +50,8 @@ using Fields = std::vector<Field>;
 
 #define FIELD_F(T, kind, name, doc) Field{#name, Kind::kind, offsetof(T, name), 1, 0, 0, nullptr, doc},
 #define FIELD_A(T, kind, name, count, doc) Field{#name, Kind::kind, offsetof(T, name), count, 0, 0, nullptr, doc},
-#define FIELD_B(T, size, name, max, doc) Field{#name, Kind::BYTES, offsetof(T, name), 1, offsetof(T, size), max, #size, doc},
+#define FIELD_B(T, size, name, max, doc) \
+  Field{#name, Kind::BYTES, offsetof(T, name), 1, offsetof(T, size), max, #size, doc},
 #define FIELD_V(T, kind, name, doc) Field{#name, Kind::kind, 0, 1, 0, 0, nullptr, doc},  // the number itself
 
 // every payload's fields, as fields_<member>
@@ -85,13 +86,25 @@ struct Message {
   int8_t (*decode)(const std::uint8_t*, std::uint16_t, void*);
 };
 
-#define MESSAGE_M(NAME, name, op, direction, Type, member, check, doc)                                              \
-  Message{#NAME, #name, op, direction, doc, &fields_##member,                                                       \
-          [](UssrCursor* c, const void* m) { return ussr_encode_##name(c, static_cast<const Type*>(m)); },          \
-          [](const std::uint8_t* p, std::uint16_t n, void* m) { return ussr_decode_##name(p, n, static_cast<Type*>(m)); }},
-#define MESSAGE_E(NAME, name, op, direction, doc)                                            \
-  Message{#NAME, #name, op, direction, doc, &fields_none,                                    \
-          [](UssrCursor* c, const void*) { return ussr_encode_##name(c); },                  \
+#define MESSAGE_M(NAME, name, op, direction, Type, member, check, doc)                                     \
+  Message{#NAME,                                                                                           \
+          #name,                                                                                           \
+          op,                                                                                              \
+          direction,                                                                                       \
+          doc,                                                                                             \
+          &fields_##member,                                                                                \
+          [](UssrCursor* c, const void* m) { return ussr_encode_##name(c, static_cast<const Type*>(m)); }, \
+          [](const std::uint8_t* p, std::uint16_t n, void* m) {                                            \
+            return ussr_decode_##name(p, n, static_cast<Type*>(m));                                        \
+          }},
+#define MESSAGE_E(NAME, name, op, direction, doc)                           \
+  Message{#NAME,                                                            \
+          #name,                                                            \
+          op,                                                               \
+          direction,                                                        \
+          doc,                                                              \
+          &fields_none,                                                     \
+          [](UssrCursor* c, const void*) { return ussr_encode_##name(c); }, \
           [](const std::uint8_t* p, std::uint16_t n, void*) { return ussr_decode_##name(p, n); }},
 const std::vector<Message> messages = {USSR_MESSAGES(MESSAGE_M, MESSAGE_E)};
 
@@ -112,12 +125,16 @@ Fields block_fields(Fields own, std::size_t connectors) {
   return own;
 }
 
-#define FAMILY(NAME, name, Type, FIELDS, label, doc)                                                               \
-  Family{#NAME, #name, USSR_FAMILY_##NAME, label, doc,                                                             \
-         block_fields({FIELDS(FIELD_F, FIELD_A, FIELD_B, Type)}, offsetof(Type, connectors)),                      \
+#define FAMILY(NAME, name, Type, FIELDS, label, doc)                                                                \
+  Family{#NAME,                                                                                                     \
+         #name,                                                                                                     \
+         USSR_FAMILY_##NAME,                                                                                        \
+         label,                                                                                                     \
+         doc,                                                                                                       \
+         block_fields({FIELDS(FIELD_F, FIELD_A, FIELD_B, Type)}, offsetof(Type, connectors)),                       \
          [](UssrCursor* c, const void* s) { return ussr_encode_##name##_sensors(c, static_cast<const Type*>(s)); }, \
-         [](const std::uint8_t* p, std::uint8_t n, std::uint8_t k, void* s) {                                      \
-           return ussr_decode_##name##_sensors(p, n, k, static_cast<Type*>(s));                                   \
+         [](const std::uint8_t* p, std::uint8_t n, std::uint8_t k, void* s) {                                       \
+           return ussr_decode_##name##_sensors(p, n, k, static_cast<Type*>(s));                                     \
          }},
 
 // storage for any payload or block, zeroed (every union member starts at its beginning)
@@ -144,13 +161,20 @@ std::string type_name(const py::handle& v) { return py::str(py::type::handle_of(
 
 const char* type_of(Kind k) {
   switch (k) {
-    case Kind::U8: return "a u8";
-    case Kind::I8: return "an i8";
-    case Kind::U16: return "a u16";
-    case Kind::U32: return "a u32";
-    case Kind::F32: return "an f32";
-    case Kind::VERSION: return "a u16 version";
-    default: return "bytes";
+    case Kind::U8:
+      return "a u8";
+    case Kind::I8:
+      return "an i8";
+    case Kind::U16:
+      return "a u16";
+    case Kind::U32:
+      return "a u32";
+    case Kind::F32:
+      return "an f32";
+    case Kind::VERSION:
+      return "a u16 version";
+    default:
+      return "bytes";
   }
 }
 
@@ -163,21 +187,28 @@ void put_number(const char* name, Kind k, const py::handle& v, std::uint8_t* p) 
     std::memcpy(p, &x, sizeof x);
     return;
   }
-  if (!PyLong_Check(v.ptr()))
-    throw py::type_error(std::string(name) + " is an integer, not " + type_name(v));
+  if (!PyLong_Check(v.ptr())) throw py::type_error(std::string(name) + " is an integer, not " + type_name(v));
   long long lo = 0, hi = 0;
   switch (k) {
-    case Kind::U8: hi = 0xff; break;
-    case Kind::I8: lo = -128, hi = 127; break;
+    case Kind::U8:
+      hi = 0xff;
+      break;
+    case Kind::I8:
+      lo = -128, hi = 127;
+      break;
     case Kind::U16:
-    case Kind::VERSION: hi = 0xffff; break;
-    default: hi = 0xffffffffLL; break;
+    case Kind::VERSION:
+      hi = 0xffff;
+      break;
+    default:
+      hi = 0xffffffffLL;
+      break;
   }
   int overflow = 0;
   const long long x = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
   if (overflow || x < lo || x > hi)
-    throw py::value_error(std::string(name) + " is " + type_of(k) + " (" + std::to_string(lo) + ".." + std::to_string(hi) +
-                          "), not " + std::string(py::str(v)));
+    throw py::value_error(std::string(name) + " is " + type_of(k) + " (" + std::to_string(lo) + ".." +
+                          std::to_string(hi) + "), not " + std::string(py::str(v)));
   if (k == Kind::U8 || k == Kind::I8) {
     const auto b = static_cast<std::uint8_t>(x);
     std::memcpy(p, &b, 1);
@@ -198,7 +229,8 @@ std::string raw(const char* name, const py::handle& v, std::size_t max) {
     throw py::type_error(std::string(name) + " is bytes, not " + type_name(v));
   std::string s = PyBytes_Check(v.ptr()) ? std::string(py::reinterpret_borrow<py::bytes>(v))
                                          : std::string(PyByteArray_AsString(v.ptr()), PyByteArray_Size(v.ptr()));
-  if (s.size() > max) throw py::value_error(std::string(name) + " of " + std::to_string(s.size()) + " bytes is too long");
+  if (s.size() > max)
+    throw py::value_error(std::string(name) + " of " + std::to_string(s.size()) + " bytes is too long");
   return s;
 }
 
@@ -207,7 +239,8 @@ void put_field(const Field& f, const py::handle& v, std::uint8_t* base, std::vec
   static const std::uint8_t empty[1] = {0};
   std::uint8_t* p = base + f.offset;
   if (f.kind == Kind::BYTES || f.kind == Kind::PROXIMITY) {
-    const std::string s = v.is_none() ? std::string() : raw(f.name, v, f.kind == Kind::BYTES ? 255 : USSR_MAX_CONNECTORS);
+    const std::string s =
+        v.is_none() ? std::string() : raw(f.name, v, f.kind == Kind::BYTES ? 255 : USSR_MAX_CONNECTORS);
     const auto n = static_cast<std::uint8_t>(s.size());
     std::memcpy(base + f.size_offset, &n, 1);
     if (f.kind == Kind::PROXIMITY) {
@@ -231,7 +264,8 @@ void put_field(const Field& f, const py::handle& v, std::uint8_t* base, std::vec
     throw py::type_error(std::string(f.name) + " is a sequence of " + std::to_string(f.count) + " numbers");
   const py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
   if (static_cast<int>(seq.size()) != f.count)
-    throw py::value_error(std::string(f.name) + " has " + std::to_string(f.count) + " values, not " + std::to_string(seq.size()));
+    throw py::value_error(std::string(f.name) + " has " + std::to_string(f.count) + " values, not " +
+                          std::to_string(seq.size()));
   for (int i = 0; i < f.count; ++i) put_number(f.name, f.kind, seq[i], p + i * width(f.kind));
 }
 
@@ -246,7 +280,8 @@ void put_arguments(const char* function, const std::vector<const Field*>& params
     bool known = false;
     for (std::size_t i = 0; i < params.size(); ++i)
       if (key == params[i]->name) {
-        if (i < args.size()) throw py::type_error(std::string(function) + "() got multiple values for argument '" + key + "'");
+        if (i < args.size())
+          throw py::type_error(std::string(function) + "() got multiple values for argument '" + key + "'");
         known = true;
       }
     if (!known) throw py::type_error(std::string(function) + "() got an unexpected keyword argument '" + key + "'");
@@ -254,7 +289,7 @@ void put_arguments(const char* function, const std::vector<const Field*>& params
   keep.reserve(params.size());  // (the kept strings must not move)
   for (std::size_t i = 0; i < params.size(); ++i) {
     const char* name = params[i]->name;
-    py::object v = i < args.size() ? py::reinterpret_borrow<py::object>(args[i])
+    py::object v = i < args.size()         ? py::reinterpret_borrow<py::object>(args[i])
                    : kwargs.contains(name) ? py::reinterpret_borrow<py::object>(kwargs[name])
                                            : py::object(py::none());
     put_field(*params[i], v, base, keep);
@@ -265,8 +300,10 @@ void put_arguments(const char* function, const std::vector<const Field*>& params
 
 py::object number(Kind k, const std::uint8_t* p) {
   switch (k) {
-    case Kind::U8: return py::int_(p[0]);
-    case Kind::I8: return py::int_(static_cast<std::int8_t>(p[0]));
+    case Kind::U8:
+      return py::int_(p[0]);
+    case Kind::I8:
+      return py::int_(static_cast<std::int8_t>(p[0]));
     case Kind::U16:
     case Kind::VERSION: {
       std::uint16_t v;
@@ -330,10 +367,14 @@ std::string signature(const char* function, const std::vector<const Field*>& par
   for (std::size_t i = 0; i < params.size(); ++i) {
     const Field& f = *params[i];
     s += (i ? ", " : "") + std::string(f.name) + "=";
-    if (f.kind == Kind::VERSION) s += "VERSION";
-    else if (f.kind == Kind::BYTES || f.kind == Kind::PROXIMITY) s += "b''";
-    else if (f.count == 1) s += "0";
-    else for (int k = 0; k < f.count; ++k) s += k ? ", 0" : "(0";
+    if (f.kind == Kind::VERSION)
+      s += "VERSION";
+    else if (f.kind == Kind::BYTES || f.kind == Kind::PROXIMITY)
+      s += "b''";
+    else if (f.count == 1)
+      s += "0";
+    else
+      for (int k = 0; k < f.count; ++k) s += k ? ", 0" : "(0";
     if (f.count > 1) s += ")";
   }
   return s + ") -> bytes";
@@ -386,25 +427,33 @@ void bind_protocol(py::module_& parent) {
   m.attr("MTRAN_JOINTS") = USSR_MTRAN_JOINTS;
   m.attr("TO_SIMULATOR") = USSR_TO_SIMULATOR;
   m.attr("TO_CONTROLLER") = USSR_TO_CONTROLLER;
-  const std::pair<const char*, int> statuses[] = {
-      {"OK", USSR_OK}, {"E_SPACE", USSR_E_SPACE}, {"E_SHORT", USSR_E_SHORT}, {"E_FRAME", USSR_E_FRAME},
-      {"E_LONG", USSR_E_LONG}, {"E_LIMIT", USSR_E_LIMIT}, {"E_OPCODE", USSR_E_OPCODE},
-      {"E_OTHER_VERSION", USSR_E_OTHER_VERSION}};
+  const std::pair<const char*, int> statuses[] = {{"OK", USSR_OK},
+                                                  {"E_SPACE", USSR_E_SPACE},
+                                                  {"E_SHORT", USSR_E_SHORT},
+                                                  {"E_FRAME", USSR_E_FRAME},
+                                                  {"E_LONG", USSR_E_LONG},
+                                                  {"E_LIMIT", USSR_E_LIMIT},
+                                                  {"E_OPCODE", USSR_E_OPCODE},
+                                                  {"E_OTHER_VERSION", USSR_E_OTHER_VERSION}};
   for (const auto& s : statuses) m.attr(s.first) = s.second;
   m.def("status_text", &ussr_status_text, py::arg("status"), "A one-line description of a status code.");
   m.def("sensor_bytes", &ussr_sensor_bytes, py::arg("family"), "A family's sensor block bytes without proximity.");
   m.def("family_connectors", &ussr_family_connectors, py::arg("family"), "The most connectors of a family.");
-  m.def("family_name", &ussr_family_name, py::arg("family"), "A family's name (\"ATRON\", \"M-TRAN\", \"unknown family\").");
+  m.def("family_name", &ussr_family_name, py::arg("family"),
+        "A family's name (\"ATRON\", \"M-TRAN\", \"unknown family\").");
   m.def("check_sensors", &ussr_check_sensors, py::arg("family"), py::arg("connectors"), py::arg("n"),
         "Whether a sensor block of n bytes fits the family with this many connectors (a status).");
 
   // ---- frames --------------------------------------------------------------------------------
-  m.def("frame_peek", [](const py::bytes& data) {
-    const Bytes d = payload_of(data, "data", 65535);
-    std::uint16_t length = 0;
-    const int8_t st = ussr_frame_peek(d.data(), static_cast<std::uint16_t>(d.size()), &length);
-    return py::make_tuple(st, length);
-  }, py::arg("data"), "The frame at the start of data: (status, length of opcode + payload).");
+  m.def(
+      "frame_peek",
+      [](const py::bytes& data) {
+        const Bytes d = payload_of(data, "data", 65535);
+        std::uint16_t length = 0;
+        const int8_t st = ussr_frame_peek(d.data(), static_cast<std::uint16_t>(d.size()), &length);
+        return py::make_tuple(st, length);
+      },
+      py::arg("data"), "The frame at the start of data: (status, length of opcode + payload).");
 
   // ---- messages: every row of USSR_MESSAGES ----------------------------------------------------
   py::list table;
@@ -412,31 +461,39 @@ void bind_protocol(py::module_& parent) {
     const Message* d = &msg;
     const std::string encoder = std::string("encode_") + d->name, decoder = std::string("decode_") + d->name;
     const std::vector<const Field*> params = parameters(*d->fields);
-    const std::string where = std::string(d->NAME) + " (0x" + "0123456789abcdef"[d->op >> 4] + "0123456789abcdef"[d->op & 15] +
-                              ", " + (d->direction == USSR_TO_SIMULATOR ? "controller to simulator"
-                                      : d->direction == USSR_TO_CONTROLLER ? "simulator to controller" : "both ways") +
+    const std::string where = std::string(d->NAME) + " (0x" + "0123456789abcdef"[d->op >> 4] +
+                              "0123456789abcdef"[d->op & 15] + ", " +
+                              (d->direction == USSR_TO_SIMULATOR    ? "controller to simulator"
+                               : d->direction == USSR_TO_CONTROLLER ? "simulator to controller"
+                                                                    : "both ways") +
                               "): " + d->doc + "." + field_docs(*d->fields);
     m.attr((std::string("OP_") + d->NAME).c_str()) = d->op;
-    m.def(encoder.c_str(), [d, params, encoder](const py::args& args, const py::kwargs& kwargs) {
-      Storage s;
-      std::memset(&s, 0, sizeof s);
-      std::vector<std::string> keep;
-      put_arguments(encoder.c_str(), params, args, kwargs, reinterpret_cast<std::uint8_t*>(&s.message.u), keep);
-      std::uint8_t buf[USSR_MAX_FRAME + 2];
-      UssrCursor c = ussr_cursor(buf, sizeof buf);
-      const int8_t st = d->encode(&c, &s.message.u);
-      return encoded(c, st, d->NAME);
-    }, (signature(encoder.c_str(), params) + "\n\nThe frame of " + where).c_str());
-    m.def(decoder.c_str(), [d](const py::bytes& payload, bool partial) -> py::tuple {
-      const Bytes b = payload_of(payload, "a payload", 65535);
-      Storage s;
-      std::memset(&s, 0, sizeof s);
-      const int8_t st = d->decode(b.data(), static_cast<std::uint16_t>(b.size()), &s.message.u);
-      if (st != USSR_OK && !partial) return py::make_tuple(st, py::object(py::none()));
-      return py::make_tuple(st, py::object(as_dict(*d->fields, reinterpret_cast<const std::uint8_t*>(&s.message.u), b.data(),
-                                                    b.data() + b.size(), partial)));
-    }, py::arg("payload"), py::arg("partial") = false,
-       ("Decode the payload of " + where + "\n\n(status, fields or None).").c_str());
+    m.def(
+        encoder.c_str(),
+        [d, params, encoder](const py::args& args, const py::kwargs& kwargs) {
+          Storage s;
+          std::memset(&s, 0, sizeof s);
+          std::vector<std::string> keep;
+          put_arguments(encoder.c_str(), params, args, kwargs, reinterpret_cast<std::uint8_t*>(&s.message.u), keep);
+          std::uint8_t buf[USSR_MAX_FRAME + 2];
+          UssrCursor c = ussr_cursor(buf, sizeof buf);
+          const int8_t st = d->encode(&c, &s.message.u);
+          return encoded(c, st, d->NAME);
+        },
+        (signature(encoder.c_str(), params) + "\n\nThe frame of " + where).c_str());
+    m.def(
+        decoder.c_str(),
+        [d](const py::bytes& payload, bool partial) -> py::tuple {
+          const Bytes b = payload_of(payload, "a payload", 65535);
+          Storage s;
+          std::memset(&s, 0, sizeof s);
+          const int8_t st = d->decode(b.data(), static_cast<std::uint16_t>(b.size()), &s.message.u);
+          if (st != USSR_OK && !partial) return py::make_tuple(st, py::object(py::none()));
+          return py::make_tuple(st, py::object(as_dict(*d->fields, reinterpret_cast<const std::uint8_t*>(&s.message.u),
+                                                       b.data(), b.data() + b.size(), partial)));
+        },
+        py::arg("payload"), py::arg("partial") = false,
+        ("Decode the payload of " + where + "\n\n(status, fields or None).").c_str());
     table.append(py::dict(py::arg("op") = d->op, py::arg("name") = d->NAME, py::arg("direction") = d->direction,
                           py::arg("payload") = ussr_opcode_info(d->op)->payload,
                           py::arg("variable") = bool(ussr_opcode_info(d->op)->variable),
@@ -447,18 +504,22 @@ void bind_protocol(py::module_& parent) {
   while (ussr_opcode_at(static_cast<std::uint8_t>(rows))) ++rows;
   if (rows != static_cast<int>(messages.size())) throw std::logic_error("protocol.h's tables disagree");
   m.attr("OPCODES") = py::tuple(table);
-  m.def("decode_message", [](const py::bytes& frame, bool partial) -> py::tuple {
-    const Bytes f = payload_of(frame, "a frame", 65535);
-    UssrMessage msg;
-    std::memset(&msg, 0, sizeof msg);
-    const int8_t st = ussr_decode_message(f.data(), static_cast<std::uint16_t>(f.size()), &msg);
-    for (const Message& d : messages)
-      if (d.op == msg.op && !f.empty() && (st == USSR_OK || partial))
-        return py::make_tuple(st, msg.op, py::object(as_dict(*d.fields, reinterpret_cast<const std::uint8_t*>(&msg.u), f.data() + 1,
-                                                              f.data() + f.size(), partial)));
-    return py::make_tuple(st, msg.op, py::object(py::none()));
-  }, py::arg("frame"), py::arg("partial") = false,
-     "Decode a frame's opcode and payload: (status, opcode, fields or None), fields as decode_<name> gives them.");
+  m.def(
+      "decode_message",
+      [](const py::bytes& frame, bool partial) -> py::tuple {
+        const Bytes f = payload_of(frame, "a frame", 65535);
+        UssrMessage msg;
+        std::memset(&msg, 0, sizeof msg);
+        const int8_t st = ussr_decode_message(f.data(), static_cast<std::uint16_t>(f.size()), &msg);
+        for (const Message& d : messages)
+          if (d.op == msg.op && !f.empty() && (st == USSR_OK || partial))
+            return py::make_tuple(st, msg.op,
+                                  py::object(as_dict(*d.fields, reinterpret_cast<const std::uint8_t*>(&msg.u),
+                                                     f.data() + 1, f.data() + f.size(), partial)));
+        return py::make_tuple(st, msg.op, py::object(py::none()));
+      },
+      py::arg("frame"), py::arg("partial") = false,
+      "Decode a frame's opcode and payload: (status, opcode, fields or None), fields as decode_<name> gives them.");
 
   // ---- sensor blocks: every family of USSR_FAMILIES --------------------------------------------
   static const std::vector<Family> families = {USSR_FAMILIES(FAMILY)};
@@ -471,37 +532,49 @@ void bind_protocol(py::module_& parent) {
     m.attr((std::string("FAMILY_") + d->NAME).c_str()) = d->family;
     m.attr((std::string(d->NAME) + "_SENSOR_BYTES").c_str()) = ussr_sensor_bytes(d->family);
     m.attr((std::string(d->NAME) + "_CONNECTORS").c_str()) = ussr_family_connectors(d->family);
-    m.def(encoder.c_str(), [d, params, encoder](const py::args& args, const py::kwargs& kwargs) {
-      Storage s;
-      std::memset(&s, 0, sizeof s);
-      std::vector<std::string> keep;
-      put_arguments(encoder.c_str(), params, args, kwargs, reinterpret_cast<std::uint8_t*>(&s), keep);
-      std::uint8_t buf[USSR_MAX_SENSOR_BYTES];
-      UssrCursor c = ussr_cursor(buf, sizeof buf);
-      const int8_t st = d->encode(&c, &s);
-      return encoded(c, st, std::string("the ") + d->label + " sensor block");
-    }, (signature(encoder.c_str(), params) + "\n\nThe bytes of " + what + "." + field_docs(d->fields)).c_str());
-    m.def((std::string("decode_") + d->name + "_sensors").c_str(), [d](const py::bytes& block, std::uint8_t connectors) -> py::tuple {
-      const Bytes b = payload_of(block, "a sensor block", 255);
-      Storage s;
-      std::memset(&s, 0, sizeof s);
-      const int8_t st = d->decode(b.data(), static_cast<std::uint8_t>(b.size()), connectors, &s);
-      if (st != USSR_OK) return py::make_tuple(st, py::object(py::none()));
-      return py::make_tuple(st, py::object(as_dict(d->fields, reinterpret_cast<const std::uint8_t*>(&s), nullptr, nullptr, false)));
-    }, py::arg("block"), py::arg("connectors"), ("Decode " + what + " of a module with this many connectors: (status, fields or None).").c_str());
+    m.def(
+        encoder.c_str(),
+        [d, params, encoder](const py::args& args, const py::kwargs& kwargs) {
+          Storage s;
+          std::memset(&s, 0, sizeof s);
+          std::vector<std::string> keep;
+          put_arguments(encoder.c_str(), params, args, kwargs, reinterpret_cast<std::uint8_t*>(&s), keep);
+          std::uint8_t buf[USSR_MAX_SENSOR_BYTES];
+          UssrCursor c = ussr_cursor(buf, sizeof buf);
+          const int8_t st = d->encode(&c, &s);
+          return encoded(c, st, std::string("the ") + d->label + " sensor block");
+        },
+        (signature(encoder.c_str(), params) + "\n\nThe bytes of " + what + "." + field_docs(d->fields)).c_str());
+    m.def((std::string("decode_") + d->name + "_sensors").c_str(),
+          [d](const py::bytes& block, std::uint8_t connectors) -> py::tuple {
+            const Bytes b = payload_of(block, "a sensor block", 255);
+            Storage s;
+            std::memset(&s, 0, sizeof s);
+            const int8_t st = d->decode(b.data(), static_cast<std::uint8_t>(b.size()), connectors, &s);
+            if (st != USSR_OK) return py::make_tuple(st, py::object(py::none()));
+            return py::make_tuple(
+                st, py::object(as_dict(d->fields, reinterpret_cast<const std::uint8_t*>(&s), nullptr, nullptr, false)));
+          },
+          py::arg("block"), py::arg("connectors"),
+          ("Decode " + what + " of a module with this many connectors: (status, fields or None).").c_str());
     fams.append(py::dict(py::arg("family") = d->family, py::arg("name") = d->NAME, py::arg("label") = d->label,
                          py::arg("connectors") = ussr_family_connectors(d->family),
                          py::arg("sensor_bytes") = ussr_sensor_bytes(d->family), py::arg("fields") = names(d->fields)));
   }
   m.attr("FAMILIES") = py::tuple(fams);
-  m.def("decode_connector_sensors", [](const py::bytes& block, std::uint8_t family, std::uint8_t connectors) -> py::tuple {
-    static const Fields fields = connector_fields(0);
-    const Bytes b = payload_of(block, "a sensor block", 255);
-    UssrConnectorSensors k;
-    std::memset(&k, 0, sizeof k);
-    const int8_t st = ussr_decode_connector_sensors(b.data(), static_cast<std::uint8_t>(b.size()), family, connectors, &k);
-    if (st != USSR_OK) return py::make_tuple(st, py::object(py::none()));
-    return py::make_tuple(st, py::object(as_dict(fields, reinterpret_cast<const std::uint8_t*>(&k), nullptr, nullptr, false)));
-  }, py::arg("block"), py::arg("family"), py::arg("connectors"),
-     "Decode only the connector part of a family's sensor block: (status, fields or None).");
+  m.def(
+      "decode_connector_sensors",
+      [](const py::bytes& block, std::uint8_t family, std::uint8_t connectors) -> py::tuple {
+        static const Fields fields = connector_fields(0);
+        const Bytes b = payload_of(block, "a sensor block", 255);
+        UssrConnectorSensors k;
+        std::memset(&k, 0, sizeof k);
+        const int8_t st =
+            ussr_decode_connector_sensors(b.data(), static_cast<std::uint8_t>(b.size()), family, connectors, &k);
+        if (st != USSR_OK) return py::make_tuple(st, py::object(py::none()));
+        return py::make_tuple(
+            st, py::object(as_dict(fields, reinterpret_cast<const std::uint8_t*>(&k), nullptr, nullptr, false)));
+      },
+      py::arg("block"), py::arg("family"), py::arg("connectors"),
+      "Decode only the connector part of a family's sensor block: (status, fields or None).");
 }

@@ -29,19 +29,19 @@
 #include "transport.h"
 
 #define EXIT_FAULT 4
-#define BOOT_SECONDS 2   /* MCU time allowed from reset to HELLO, and to stop after BYE/REFUSE */
-#define STUCK_MS 1000    /* a turn busy this long gets a note */
+#define BOOT_SECONDS 2 /* MCU time allowed from reset to HELLO, and to stop after BYE/REFUSE */
+#define STUCK_MS 1000  /* a turn busy this long gets a note */
 #define PACKETS_MAX (255u * (USSR_MAX_FRAME + 2u)) /* the PACKET frames of one TICK, at most [bytes] */
 
 typedef struct {
   const char* elf;
   const char* mmcu;
   uint32_t hz;
-  uint64_t step_us;      /* the simulator's physics step [us] */
-  const char* stats;     /* JSON statistics file, or NULL */
-  const char* profile;   /* instruction counts per address, or NULL */
-  int trace;             /* one line per turn on stderr */
-  double standalone_ms;  /* > 0: no simulator; run a local-transport build this long [MCU ms] */
+  uint64_t step_us;     /* the simulator's physics step [us] */
+  const char* stats;    /* JSON statistics file, or NULL */
+  const char* profile;  /* instruction counts per address, or NULL */
+  int trace;            /* one line per turn on stderr */
+  double standalone_ms; /* > 0: no simulator; run a local-transport build this long [MCU ms] */
 } Options;
 
 /* ---- state --------------------------------------------------------------------------------- */
@@ -53,9 +53,9 @@ static uint16_t module = USSR_ANY_MODULE;
 /* the frame the firmware is sending, and what the turn loop must know about it */
 static uint8_t frame[USSR_MAX_FRAME + 2];
 static uint16_t frame_len;
-static int booting = 1;            /* before HELLO: HELLO gets the module id and stops the run */
+static int booting = 1; /* before HELLO: HELLO gets the module id and stops the run */
 static int sleep_seen, bye_seen;
-static uint8_t sleep_frame[8];     /* the firmware's SLEEP, held until the turn ends */
+static uint8_t sleep_frame[8]; /* the firmware's SLEEP, held until the turn ends */
 
 /* the turn */
 static int started = 0, busy = 0;
@@ -182,8 +182,11 @@ static void on_byte(void* ctx, uint8_t b) {
         return;
       }
       break;
-    case USSR_OP_BYE: bye_seen = 1, mcu.stop = 1; break;
-    default: break;
+    case USSR_OP_BYE:
+      bye_seen = 1, mcu.stop = 1;
+      break;
+    default:
+      break;
   }
   ussr_transport_write(frame, (uint16_t)(length + 2u));
 }
@@ -310,20 +313,21 @@ USSR_NORETURN static void standalone(void) {
 /* ---- main ---------------------------------------------------------------------------------- */
 
 static void usage(FILE* out) {
-  fputs("usage: ussr-fil [--mcu NAME] [--clock HZ] [--step-ms MS] [--stats FILE] [--profile FILE] [--trace]\n"
-        "                FIRMWARE.elf\n"
-        "       ussr-fil [--mcu NAME] [--clock HZ] --standalone MS FIRMWARE.elf\n"
-        "Run a controller's AVR firmware on a simulated MCU (simavr) as the controller of module\n"
-        "USSR_MODULE of the simulator at USSR_SOCKET, in lockstep with the simulated time.\n"
-        "  --mcu NAME        simavr core (default atmega128)\n"
-        "  --clock HZ        MCU clock (default 16000000)\n"
-        "  --step-ms MS      the simulator's physics step: a turn's MCU time budget (default 5)\n"
-        "  --stats FILE      write the run's MCU statistics there as JSON at exit\n"
-        "  --profile FILE    write instructions executed per flash address there at exit\n"
-        "  --trace           one line per turn on stderr: MCU cycles, steps, link bytes\n"
-        "  --standalone MS   no simulator: run a local-transport build for MS of MCU time,\n"
-        "                    its console on stderr\n",
-        out);
+  fputs(
+      "usage: ussr-fil [--mcu NAME] [--clock HZ] [--step-ms MS] [--stats FILE] [--profile FILE] [--trace]\n"
+      "                FIRMWARE.elf\n"
+      "       ussr-fil [--mcu NAME] [--clock HZ] --standalone MS FIRMWARE.elf\n"
+      "Run a controller's AVR firmware on a simulated MCU (simavr) as the controller of module\n"
+      "USSR_MODULE of the simulator at USSR_SOCKET, in lockstep with the simulated time.\n"
+      "  --mcu NAME        simavr core (default atmega128)\n"
+      "  --clock HZ        MCU clock (default 16000000)\n"
+      "  --step-ms MS      the simulator's physics step: a turn's MCU time budget (default 5)\n"
+      "  --stats FILE      write the run's MCU statistics there as JSON at exit\n"
+      "  --profile FILE    write instructions executed per flash address there at exit\n"
+      "  --trace           one line per turn on stderr: MCU cycles, steps, link bytes\n"
+      "  --standalone MS   no simulator: run a local-transport build for MS of MCU time,\n"
+      "                    its console on stderr\n",
+      out);
 }
 
 USSR_NORETURN static void bad_option(const char* option, const char* value) {
@@ -355,13 +359,20 @@ static void parse(int argc, char** argv) {
       continue;
     }
     if (!v) fprintf(stderr, "ussr-fil: %s needs a value\n", a), exit(USSR_EXIT_SETUP);
-    if (!strcmp(a, "--mcu")) opt.mmcu = v;
-    else if (!strcmp(a, "--clock")) opt.hz = (uint32_t)number(a, v, 1e3, 1e8);
-    else if (!strcmp(a, "--step-ms")) opt.step_us = (uint64_t)(number(a, v, 0.001, 1e4) * 1000.0 + 0.5);
-    else if (!strcmp(a, "--standalone")) opt.standalone_ms = number(a, v, 0.001, 1e9);
-    else if (!strcmp(a, "--stats")) opt.stats = v;
-    else if (!strcmp(a, "--profile")) opt.profile = v;
-    else fprintf(stderr, "ussr-fil: unknown option %s\n", a), usage(stderr), exit(USSR_EXIT_SETUP);
+    if (!strcmp(a, "--mcu"))
+      opt.mmcu = v;
+    else if (!strcmp(a, "--clock"))
+      opt.hz = (uint32_t)number(a, v, 1e3, 1e8);
+    else if (!strcmp(a, "--step-ms"))
+      opt.step_us = (uint64_t)(number(a, v, 0.001, 1e4) * 1000.0 + 0.5);
+    else if (!strcmp(a, "--standalone"))
+      opt.standalone_ms = number(a, v, 0.001, 1e9);
+    else if (!strcmp(a, "--stats"))
+      opt.stats = v;
+    else if (!strcmp(a, "--profile"))
+      opt.profile = v;
+    else
+      fprintf(stderr, "ussr-fil: unknown option %s\n", a), usage(stderr), exit(USSR_EXIT_SETUP);
     ++i;
   }
   if (!opt.elf) usage(stderr), exit(USSR_EXIT_SETUP);

@@ -24,9 +24,7 @@ static void logger(avr_t* avr, const int level, const char* format, va_list ap) 
 
 /* raw mode would pace sleeps to the wall clock: never wait, just count them (simavr adds
  * how_long + 1 cycles after this call) */
-static void no_sleep(avr_t* avr, avr_cycle_count_t how_long) {
-  ((Mcu*)avr->custom.data)->asleep += how_long + 1;
-}
+static void no_sleep(avr_t* avr, avr_cycle_count_t how_long) { ((Mcu*)avr->custom.data)->asleep += how_long + 1; }
 
 /* push queued link bytes while the UART's FIFO has room */
 static void feed_pending(Mcu* m) {
@@ -99,8 +97,8 @@ static int check_elf(const char* path, char* err, size_t errlen) {
   return -1;
 }
 
-int mcu_open(Mcu* m, const char* elf, const char* mmcu, uint32_t hz, McuOutput output,
-             McuConsole console, void* ctx, char* err, size_t errlen) {
+int mcu_open(Mcu* m, const char* elf, const char* mmcu, uint32_t hz, McuOutput output, McuConsole console, void* ctx,
+             char* err, size_t errlen) {
   static elf_firmware_t f; /* large; one per process */
   avr_t* avr;
   memset(m, 0, sizeof *m);

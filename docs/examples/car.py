@@ -3,6 +3,7 @@
 The Python twin of the bundled car.c (cpp/controllers/bundled/car.c), call for call.
 Arguments: speed=F (fraction of the maximum speed, -1..1, default 1), start_ms=N (wait before
 driving [ms], default 0), wake_ms=N (how long each sleep lasts [ms], default 1000)."""
+
 import sys
 
 from ussr.controller import OK, arg_float, arg_int, atron, delay, init

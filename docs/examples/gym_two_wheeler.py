@@ -25,7 +25,7 @@ def policy_action(params: np.ndarray, obs: np.ndarray, n_act: int) -> np.ndarray
     """The linear policy: params holds W (n_act x n_obs) and then b (n_act)."""
     n_obs = obs.shape[-1]
     w = params[: n_act * n_obs].reshape(n_act, n_obs)
-    b = params[n_act * n_obs:]
+    b = params[n_act * n_obs :]
     return np.tanh(w @ obs + b).astype(np.float32)
 
 
@@ -35,7 +35,7 @@ def evaluate(envs, policies: list, seed: int) -> list:
     n = envs.num_envs
     returns = []
     for start in range(0, len(policies), n):
-        batch = policies[start:start + n]
+        batch = policies[start : start + n]
         batch = batch + [batch[-1]] * (n - len(batch))  # fill a short last batch (its returns are dropped)
         obs, _ = envs.reset(seed=[seed] * n)
         total = np.zeros(n)
@@ -55,8 +55,7 @@ def main(argv=None) -> None:
     ap.add_argument("--generations", type=int, default=0, help="stop after this many (default: the budget)")
     ap.add_argument("--popsize", type=int, default=8, help="candidates per generation (default 8)")
     ap.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
-    ap.add_argument("--episode-steps", type=int, default=100,
-                    help="0.1 s steps per episode (default 100: 10 s)")
+    ap.add_argument("--episode-steps", type=int, default=100, help="0.1 s steps per episode (default 100: 10 s)")
     ap.add_argument("--sigma", type=float, default=0.5, help="CMA-ES initial step size (default 0.5)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--save", help="write the final policy's parameters to this .npy file")
@@ -73,10 +72,13 @@ def main(argv=None) -> None:
     envs = ussr.gym.make_vec("two-wheeler", args.workers, episode_steps=args.episode_steps)
     try:
         n_obs, n_act = envs.single_observation_space.shape[0], envs.single_action_space.shape[0]
-        es = cma.CMAEvolutionStrategy(np.zeros(n_act * (n_obs + 1)), args.sigma,
-                                      {"popsize": args.popsize, "seed": args.seed, "verbose": -9})
-        print(f"two-wheeler: {n_obs} observations, {n_act} joints, {es.N} policy parameters, population "
-              f"{args.popsize}, {args.workers} workers, episodes of {args.episode_steps} steps")
+        es = cma.CMAEvolutionStrategy(
+            np.zeros(n_act * (n_obs + 1)), args.sigma, {"popsize": args.popsize, "seed": args.seed, "verbose": -9}
+        )
+        print(
+            f"two-wheeler: {n_obs} observations, {n_act} joints, {es.N} policy parameters, population "
+            f"{args.popsize}, {args.workers} workers, episodes of {args.episode_steps} steps"
+        )
         print("gen  best return  mean return  best speed [cm/s]  elapsed [s]", flush=True)
         speed = 100.0 / args.episode_steps  # cm/s per unit of return
         t0 = time.perf_counter()
@@ -87,8 +89,11 @@ def main(argv=None) -> None:
             returns = evaluate(envs, [linear(p) for p in candidates], args.seed + gen)
             es.tell(candidates, [-r for r in returns])  # cma minimises
             best = max(returns)
-            print(f"{gen:3d}  {best:11.4f}  {np.mean(returns):11.4f}  {best * speed:17.2f}  "
-                  f"{time.perf_counter() - t0:11.1f}", flush=True)
+            print(
+                f"{gen:3d}  {best:11.4f}  {np.mean(returns):11.4f}  {best * speed:17.2f}  "
+                f"{time.perf_counter() - t0:11.1f}",
+                flush=True,
+            )
             if args.generations and gen >= args.generations:
                 break
             if not args.generations and time.perf_counter() - t0 > args.minutes * 60:
@@ -99,9 +104,11 @@ def main(argv=None) -> None:
         check_seed = 10**6 + args.seed
         car = np.array([0.0, 1.0, -1.0], dtype=np.float32)
         trained, by_car, idle = evaluate(envs, [linear(final), lambda o: car, lambda o: 0 * car], check_seed)
-        print(f"seed {check_seed}: final policy (the CMA-ES mean) return {trained:.4f} "
-              f"({trained * speed:.2f} cm/s), car drive {by_car:.4f} ({by_car * speed:.2f} cm/s), "
-              f"joints held {idle:.4f} ({idle * speed:.2f} cm/s)")
+        print(
+            f"seed {check_seed}: final policy (the CMA-ES mean) return {trained:.4f} "
+            f"({trained * speed:.2f} cm/s), car drive {by_car:.4f} ({by_car * speed:.2f} cm/s), "
+            f"joints held {idle:.4f} ({idle * speed:.2f} cm/s)"
+        )
         if args.save:
             np.save(args.save, final)
     finally:

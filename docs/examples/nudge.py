@@ -4,10 +4,23 @@ The Python twin of nudge.c. Arguments: leader=1 on the module that asks. The lea
 a count on every connector with a neighbour every 2 s. A follower's message handler notes the
 request and calls wake(), so the main loop, asleep in delay(), returns at once (WOKEN), turns the
 joint a quarter turn and answers b"A" on the channel the request came in on."""
+
 import sys
 
-from ussr.controller import (FOREVER, OK, WOKEN, arg_is, atron, connector_count, delay, init, log_int,
-                             send, set_message_handler, wake)
+from ussr.controller import (
+    FOREVER,
+    OK,
+    WOKEN,
+    arg_is,
+    atron,
+    connector_count,
+    delay,
+    init,
+    log_int,
+    send,
+    set_message_handler,
+    wake,
+)
 
 request = None  # (channel, count) of the last request
 

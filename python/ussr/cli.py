@@ -58,13 +58,30 @@ class _EventPrinter:
             print(f"ussr-run: warning: t = {e.time:.3f} s: {e.text}", file=sys.stderr)
 
 
-def run_description(description: str, duration: Optional[float], seed: Optional[int], progress: bool,
-                    controllers: bool = True, extern: bool = False, strict: bool = False,
-                    endpoint: Optional[str] = None, turn_timeout: float = 5.0, show_logs: bool = True,
-                    legs: Optional[int] = None, record: Optional[str] = None, profile: bool = False,
-                    token: Optional[str] = None, view: bool = False, open_browser: Optional[bool] = None,
-                    realtime: Optional[str] = None, paused: bool = False, port: int = 0, camera=None,
-                    steer: Optional[str] = None, steer_log: Optional[str] = None) -> dict:
+def run_description(
+    description: str,
+    duration: Optional[float],
+    seed: Optional[int],
+    progress: bool,
+    controllers: bool = True,
+    extern: bool = False,
+    strict: bool = False,
+    endpoint: Optional[str] = None,
+    turn_timeout: float = 5.0,
+    show_logs: bool = True,
+    legs: Optional[int] = None,
+    record: Optional[str] = None,
+    profile: bool = False,
+    token: Optional[str] = None,
+    view: bool = False,
+    open_browser: Optional[bool] = None,
+    realtime: Optional[str] = None,
+    paused: bool = False,
+    port: int = 0,
+    camera=None,
+    steer: Optional[str] = None,
+    steer_log: Optional[str] = None,
+) -> dict:
     """Run a description headless and return the summary as a dict. `legs` sizes a generated millipede;
     `record` names a recording file to write (docs/recording.md); `profile` adds where the wall time went
     (Simulation.profile) under "profile". `view` serves a live view (docs/viewing.md: `paused`, `port`,
@@ -77,9 +94,18 @@ def run_description(description: str, duration: Optional[float], seed: Optional[
     pace = _realtime(realtime, view)
     printer = _EventPrinter(show_logs)
     source = path if model is None else model
-    with Simulation(source, seed=seed, controllers=controllers, extern=extern, strict=strict,
-                    endpoint=endpoint, turn_timeout=turn_timeout, token=token, on_event=printer,
-                    record=record) as sim:
+    with Simulation(
+        source,
+        seed=seed,
+        controllers=controllers,
+        extern=extern,
+        strict=strict,
+        endpoint=endpoint,
+        turn_timeout=turn_timeout,
+        token=token,
+        on_event=printer,
+        record=record,
+    ) as sim:
         printer.names = [m.name for m in sim.modules]
         try:
             if steer is not None:
@@ -151,14 +177,18 @@ def _print_summary(s: dict) -> None:
     a, b = s["center_of_mass"]["start"], s["center_of_mass"]["end"]
     fmt = lambda v: "(" + ", ".join(f"{x:.3f}" for x in v) + ")"  # noqa: E731
     print(f"{s['description']}: {s['modules']} modules, seed {s['seed']}")
-    print(f"  simulated {s['sim_time']:.2f} s in {s['wall_time']:.2f} s wall "
-          f"({s['realtime_factor']:.1f}x real time, {s['steps']} steps of {s['dt'] * 1000:.1f} ms)")
+    print(
+        f"  simulated {s['sim_time']:.2f} s in {s['wall_time']:.2f} s wall "
+        f"({s['realtime_factor']:.1f}x real time, {s['steps']} steps of {s['dt'] * 1000:.1f} ms)"
+    )
     print(f"  centre of mass {fmt(a)} -> {fmt(b)} m")
     print(f"  moved {s['displacement'] * 100:.1f} cm horizontally ({s['velocity'] * 100:.2f} cm/s)")
     if s["controllers"]:
         p = s["packets"]
-        print(f"  {s['controllers']} controllers, {len(s['controller_faults'])} faults; packets sent {p['sent']}, "
-              f"received {p['received']}, dropped {p['dropped']}")
+        print(
+            f"  {s['controllers']} controllers, {len(s['controller_faults'])} faults; packets sent {p['sent']}, "
+            f"received {p['received']}, dropped {p['dropped']}"
+        )
     if "recording" in s:
         print(f"  recorded to {s['recording']} (replay: ussr view {s['recording']})")
     if s.get("steering"):
@@ -170,8 +200,11 @@ def _print_summary(s: dict) -> None:
 def format_profile(p: dict) -> str:
     """Simulation.profile() as a table: seconds, share of the wall time, microseconds per step."""
     steps = max(p["steps"], 1.0)
-    lines = [f"  wall time by stage ({p['wall']:.3f} s in run(), {int(p['steps'])} steps, {int(p['turns'])} "
-             f"controller turns):", f"    {'stage':<12} {'s':>9} {'share':>7} {'us/step':>9}"]
+    lines = [
+        f"  wall time by stage ({p['wall']:.3f} s in run(), {int(p['steps'])} steps, {int(p['turns'])} "
+        f"controller turns):",
+        f"    {'stage':<12} {'s':>9} {'share':>7} {'us/step':>9}",
+    ]
     for k in PROFILE_STAGES:
         share = p[k] / p["wall"] if p["wall"] > 0 else 0.0
         lines.append(f"    {k:<12} {p[k]:9.3f} {share:7.1%} {p[k] / steps * 1e6:9.1f}")
@@ -185,42 +218,91 @@ def _add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no controller log lines")
     p.add_argument("--no-controllers", action="store_true", help="ignore the controllers the description names")
-    p.add_argument("--extern", action="store_true",
-                   help="do not start controllers; wait for externally started ones to connect (each "
-                        "with the USSR_TOKEN printed for its module)")
-    p.add_argument("--token", default=None,
-                   help="with --extern: the one USSR_TOKEN every external controller gives (default: a random "
-                        "token per module, printed)")
-    p.add_argument("--strict", action="store_true",
-                   help="fail the run (exit 3) when a controller exits, crashes, hangs or sends a bad packet")
-    p.add_argument("--endpoint", default=None,
-                   help="controller socket: unix:PATH or tcp:HOST:PORT (default: a private Unix socket; "
-                        "tcp::PORT listens on 127.0.0.1 only)")
-    p.add_argument("--turn-timeout", type=float, default=5.0,
-                   help="CPU seconds a controller may use for one turn before it is killed as hung (wall "
-                        "seconds for --extern controllers; default 5)")
-    p.add_argument("--legs", type=int, default=None,
-                   help="legs of the generated robot 'millipede': 4 to 36 in steps of 4 (default 16)")
-    p.add_argument("--record", default=None, metavar="FILE",
-                   help="record the run (25 frames per simulated second) for 'ussr view' and 'ussr render'")
-    p.add_argument("--profile", action="store_true",
-                   help="also print where the wall time went: collision, solver, the core, controllers, "
-                        "recording, logging, Python")
+    p.add_argument(
+        "--extern",
+        action="store_true",
+        help="do not start controllers; wait for externally started ones to connect (each "
+        "with the USSR_TOKEN printed for its module)",
+    )
+    p.add_argument(
+        "--token",
+        default=None,
+        help="with --extern: the one USSR_TOKEN every external controller gives (default: a random "
+        "token per module, printed)",
+    )
+    p.add_argument(
+        "--strict",
+        action="store_true",
+        help="fail the run (exit 3) when a controller exits, crashes, hangs or sends a bad packet",
+    )
+    p.add_argument(
+        "--endpoint",
+        default=None,
+        help="controller socket: unix:PATH or tcp:HOST:PORT (default: a private Unix socket; "
+        "tcp::PORT listens on 127.0.0.1 only)",
+    )
+    p.add_argument(
+        "--turn-timeout",
+        type=float,
+        default=5.0,
+        help="CPU seconds a controller may use for one turn before it is killed as hung (wall "
+        "seconds for --extern controllers; default 5)",
+    )
+    p.add_argument(
+        "--legs",
+        type=int,
+        default=None,
+        help="legs of the generated robot 'millipede': 4 to 36 in steps of 4 (default 16)",
+    )
+    p.add_argument(
+        "--record",
+        default=None,
+        metavar="FILE",
+        help="record the run (25 frames per simulated second) for 'ussr view' and 'ussr render'",
+    )
+    p.add_argument(
+        "--profile",
+        action="store_true",
+        help="also print where the wall time went: collision, solver, the core, controllers, "
+        "recording, logging, Python",
+    )
     g = p.add_argument_group("watching and steering (docs/viewing.md)")
-    g.add_argument("--view", action="store_true",
-                   help="watch and steer the run live in a browser: serves a page on 127.0.0.1 and prints its URL")
+    g.add_argument(
+        "--view",
+        action="store_true",
+        help="watch and steer the run live in a browser: serves a page on 127.0.0.1 and prints its URL",
+    )
     g.add_argument("--no-browser", action="store_true", help="with --view: do not open a browser, only print the URL")
     g.add_argument("--paused", action="store_true", help="with --view: start paused (press Play on the page)")
     g.add_argument("--port", type=int, default=0, help="with --view: the port (default: a free one)")
-    g.add_argument("--camera", type=camera_arg, default=None, metavar="AZ,EL[,ZOOM]",
-                   help="with --view: camera azimuth and elevation [deg] and zoom (default -120,30,1)")
-    g.add_argument("--realtime", nargs="?", const="1", default=None, metavar="FACTOR",
-                   help="run at FACTOR times real time (default 1; 'max': as fast as possible, the default "
-                        "without --view); pacing only sleeps between steps")
-    g.add_argument("--steer", default=None, metavar="FILE",
-                   help="replay the steering actions of FILE (from --steer-log) at their simulated times")
-    g.add_argument("--steer-log", default=None, metavar="FILE",
-                   help="write the steering actions applied in this run to FILE (JSON), for --steer")
+    g.add_argument(
+        "--camera",
+        type=camera_arg,
+        default=None,
+        metavar="AZ,EL[,ZOOM]",
+        help="with --view: camera azimuth and elevation [deg] and zoom (default -120,30,1)",
+    )
+    g.add_argument(
+        "--realtime",
+        nargs="?",
+        const="1",
+        default=None,
+        metavar="FACTOR",
+        help="run at FACTOR times real time (default 1; 'max': as fast as possible, the default "
+        "without --view); pacing only sleeps between steps",
+    )
+    g.add_argument(
+        "--steer",
+        default=None,
+        metavar="FILE",
+        help="replay the steering actions of FILE (from --steer-log) at their simulated times",
+    )
+    g.add_argument(
+        "--steer-log",
+        default=None,
+        metavar="FILE",
+        help="write the steering actions applied in this run to FILE (JSON), for --steer",
+    )
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
@@ -228,14 +310,30 @@ def _cmd_run(args: argparse.Namespace) -> int:
         given = [o for o, v in (("--paused", args.paused), ("--port", args.port), ("--camera", args.camera)) if v]
         if given:
             raise ValueError(f"{', '.join(given)} only apply with --view")
-    summary = run_description(args.description, args.duration, args.seed, progress=not args.quiet,
-                              controllers=not args.no_controllers, extern=args.extern, strict=args.strict,
-                              endpoint=args.endpoint, turn_timeout=args.turn_timeout, show_logs=not args.quiet,
-                              legs=args.legs, record=args.record, profile=args.profile, token=args.token,
-                              view=args.view,
-                              open_browser=False if args.no_browser else None, realtime=args.realtime,
-                              paused=args.paused, port=args.port, camera=args.camera, steer=args.steer,
-                              steer_log=args.steer_log)
+    summary = run_description(
+        args.description,
+        args.duration,
+        args.seed,
+        progress=not args.quiet,
+        controllers=not args.no_controllers,
+        extern=args.extern,
+        strict=args.strict,
+        endpoint=args.endpoint,
+        turn_timeout=args.turn_timeout,
+        show_logs=not args.quiet,
+        legs=args.legs,
+        record=args.record,
+        profile=args.profile,
+        token=args.token,
+        view=args.view,
+        open_browser=False if args.no_browser else None,
+        realtime=args.realtime,
+        paused=args.paused,
+        port=args.port,
+        camera=args.camera,
+        steer=args.steer,
+        steer_log=args.steer_log,
+    )
     if args.json:
         print(json.dumps(summary))
     else:
@@ -247,11 +345,19 @@ def _cmd_robots(args: argparse.Namespace) -> int:
     rows = [("robot", "modules", "family", "controllers", "file")]
     for name, path in bundled_robots().items():
         model = _core.load_description(str(path))
-        families = sorted({"M-TRAN" if m.type.upper().replace("-", "").startswith("MTRAN") else "ATRON"
-                           for m in model.modules})
+        families = sorted(
+            {"M-TRAN" if m.type.upper().replace("-", "").startswith("MTRAN") else "ATRON" for m in model.modules}
+        )
         with_ctrl = sum(1 for m in model.modules if m.controller)
-        rows.append((name, str(len(model.modules)), "/".join(families),
-                     f"{with_ctrl} of {len(model.modules)}" if with_ctrl else "none", path.name))
+        rows.append(
+            (
+                name,
+                str(len(model.modules)),
+                "/".join(families),
+                f"{with_ctrl} of {len(model.modules)}" if with_ctrl else "none",
+                path.name,
+            )
+        )
     rows.append(("millipede", "2.5 per leg", "ATRON", "none", "generated: --legs 4 to 36 (default 16)"))
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
     for r in rows:
@@ -264,10 +370,23 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     from .experiments.reproduce import run_experiment
 
     out = Path(args.out or f"results/{args.name}{'-quick' if args.quick else ''}")
-    r = run_experiment(args.name, out, quick=args.quick, trials=args.trials, minutes=args.minutes, seed=args.seed,
-                       world_preset=args.world_preset, workers=args.workers, scheduler=args.scheduler,
-                       retries=args.retries, progress=not args.no_progress, record=args.record_trials,
-                       command="ussr " + " ".join(args.argv), replace=args.replace, analyse_only=args.analyse_only)
+    r = run_experiment(
+        args.name,
+        out,
+        quick=args.quick,
+        trials=args.trials,
+        minutes=args.minutes,
+        seed=args.seed,
+        world_preset=args.world_preset,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        retries=args.retries,
+        progress=not args.no_progress,
+        record=args.record_trials,
+        command="ussr " + " ".join(args.argv),
+        replace=args.replace,
+        analyse_only=args.analyse_only,
+    )
     print(json.dumps(json_safe({k: r[k] for k in ("experiment", "out", "trials", "summary")}), allow_nan=False))
     return 0 if r["trials"] == r["planned"] else 1
 
@@ -277,11 +396,21 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
 
     out = Path(args.out or ("results/reproduce-quick" if args.quick else "results/reproduce"))
     only = [s.strip() for s in args.only.split(",")] if args.only else None
-    rows = reproduce(out, quick=args.quick, only=only, workers=args.workers, scheduler=args.scheduler,
-                     progress=not args.no_progress, command="ussr " + " ".join(args.argv))
+    rows = reproduce(
+        out,
+        quick=args.quick,
+        only=only,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        progress=not args.no_progress,
+        command="ussr " + " ".join(args.argv),
+    )
     ran = [r for r in rows if "trials" in r]
-    print(json.dumps({"out": str(out), "index": str(out / "index.md"),
-                      "sections": {r["section"]: r["trials"] for r in ran}}))
+    print(
+        json.dumps(
+            {"out": str(out), "index": str(out / "index.md"), "sections": {r["section"]: r["trials"] for r in ran}}
+        )
+    )
     return 0 if all(r["trials"] == r["planned"] for r in ran) else 1
 
 
@@ -291,26 +420,53 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     sweep = sweeps.load_sweep(args.spec)
     specs = sweep.trial_specs()
     out = Path(args.out or f"results/{sweep.experiment}")
-    paths, failed = sweeps.run(specs, out, scheduler=args.scheduler, workers=args.workers, retries=args.retries,
-                               progress=not args.no_progress, sweep=sweep.as_dict(), record=args.record_trials,
-                               replace=args.replace)
+    paths, failed = sweeps.run(
+        specs,
+        out,
+        scheduler=args.scheduler,
+        workers=args.workers,
+        retries=args.retries,
+        progress=not args.no_progress,
+        sweep=sweep.as_dict(),
+        record=args.record_trials,
+        replace=args.replace,
+    )
     (out / "report.md").write_text(sweeps.summarise(sweep, paths, failed, "ussr " + " ".join(args.argv)))
-    print(json.dumps({"sweep": sweep.experiment, "out": str(out), "trials": len(specs), "done": len(paths),
-                      "failed": len(failed)}))
+    print(
+        json.dumps(
+            {
+                "sweep": sweep.experiment,
+                "out": str(out),
+                "trials": len(specs),
+                "done": len(paths),
+                "failed": len(failed),
+            }
+        )
+    )
     return 0 if len(paths) == len(specs) else 1
 
 
 def _add_backend_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=int, default=None, help="local worker processes (default: all cores)")
-    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                   help="run on the Dask scheduler at ADDRESS (host:port) instead of a local cluster")
+    p.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="run on the Dask scheduler at ADDRESS (host:port) instead of a local cluster",
+    )
     p.add_argument("--retries", type=int, default=2, help="reruns of a trial whose worker died (default: 2)")
     p.add_argument("--out", default=None, help="results directory (default: results/NAME)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument("--record-trials", action="store_true",
-                   help="record every trial into OUT/recordings/KEY.rec (for ussr view / render)")
-    p.add_argument("--replace", action="store_true",
-                   help="move trials of other settings already in OUT aside into OUT/replaced-DATE/ (else refused)")
+    p.add_argument(
+        "--record-trials",
+        action="store_true",
+        help="record every trial into OUT/recordings/KEY.rec (for ussr view / render)",
+    )
+    p.add_argument(
+        "--replace",
+        action="store_true",
+        help="move trials of other settings already in OUT aside into OUT/replaced-DATE/ (else refused)",
+    )
 
 
 def _terminate(signum, frame):
@@ -365,19 +521,30 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     p_exp.add_argument("--minutes", type=float, default=None, help="simulated minutes per trial")
     p_exp.add_argument("--seed", type=int, default=1, help="seed of the first trial (trial k uses seed + k)")
     p_exp.add_argument("--quick", action="store_true", help="the short version (CI)")
-    p_exp.add_argument("--world-preset", default="", metavar="NAME",
-                       help="run every trial with this world preset (e.g. ussr-ase: USSR's settings of the paper's runs)")
+    p_exp.add_argument(
+        "--world-preset",
+        default="",
+        metavar="NAME",
+        help="run every trial with this world preset (e.g. ussr-ase: USSR's settings of the paper's runs)",
+    )
     _add_backend_arguments(p_exp)
-    p_exp.add_argument("--analyse-only", action="store_true",
-                   help="run nothing: analyse the trials already in OUT (a partial run's results)")
+    p_exp.add_argument(
+        "--analyse-only",
+        action="store_true",
+        help="run nothing: analyse the trials already in OUT (a partial run's results)",
+    )
     p_exp.set_defaults(fn=_cmd_experiment)
     p_rep = sub.add_parser("reproduce", help="run every experiment of the paper into one results tree with an index")
     p_rep.add_argument("--out", default=None, help="results directory (default: results/reproduce)")
     p_rep.add_argument("--quick", action="store_true", help="the short version of every section (minutes, for CI)")
     p_rep.add_argument("--only", default=None, metavar="SECTIONS", help="comma-separated sections, e.g. 6.1,6.3")
     p_rep.add_argument("--workers", type=int, default=None, help="local worker processes (default: all cores)")
-    p_rep.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                       help="run on the Dask scheduler at ADDRESS (host:port) instead of a local cluster")
+    p_rep.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="run on the Dask scheduler at ADDRESS (host:port) instead of a local cluster",
+    )
     p_rep.add_argument("--no-progress", action="store_true", help="no progress bar")
     p_rep.set_defaults(fn=_cmd_reproduce)
     add_compile_parser(sub)

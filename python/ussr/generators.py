@@ -25,8 +25,7 @@ def _check_legs(legs) -> int:
     if isinstance(legs, bool) or not isinstance(legs, int):
         raise ValueError(f"millipede: legs must be an integer, got {legs!r}")
     if legs not in MILLIPEDE_LEGS:
-        raise ValueError(f"millipede: legs must be a multiple of 4 from 4 to 36 (paper Sect. 6.8), "
-                         f"got {legs}")
+        raise ValueError(f"millipede: legs must be a multiple of 4 from 4 to 36 (paper Sect. 6.8), got {legs}")
     return legs
 
 
@@ -52,8 +51,9 @@ def millipede_cells(pairs: int) -> list[tuple[str, tuple[int, int, int], str]]:
     return mods
 
 
-def millipede_pairs_xml(pairs: int, module_type: str = "ATRON", name: str = "millipede",
-                        joint_deg: float | None = None) -> str:
+def millipede_pairs_xml(
+    pairs: int, module_type: str = "ATRON", name: str = "millipede", joint_deg: float | None = None
+) -> str:
     """Description XML of a millipede with any number of leg pairs (no check of the paper's range)."""
     type_attr = "" if module_type == "ATRON" else f' type="{module_type}"'
     joint_attr = "" if joint_deg is None else f' joint_deg="{joint_deg:g}"'
@@ -67,8 +67,7 @@ def millipede_pairs_xml(pairs: int, module_type: str = "ATRON", name: str = "mil
         f'  <robot name="{name}">',
     ]
     for mod, (i, j, k), labels in millipede_cells(pairs):
-        lines.append(f'    <module name="{mod}"{type_attr} cell="{i} {j} {k}"{joint_attr} '
-                     f'labels="{labels}"/>')
+        lines.append(f'    <module name="{mod}"{type_attr} cell="{i} {j} {k}"{joint_attr} labels="{labels}"/>')
     lines += ["  </robot>", "</ussr>", ""]
     return "\n".join(lines)
 

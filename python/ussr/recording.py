@@ -90,12 +90,29 @@ def _module_table(world: _core.World) -> tuple[list[dict], list[dict]]:
         connectors = []
         for c in range(world.num_connectors(m)):
             g = world.connector_geometry(m, c)
-            connectors.append({"part": g.part, "pos": [round(float(v), 7) for v in g.pos],
-                               "normal": [round(float(v), 7) for v in g.normal], "male": bool(g.male)})
-        modules.append({"name": d.name, "type": d.type, "kind": world.module_kind(m).name,
-                        "labels": list(d.labels), "controller": d.controller,
-                        "controller_args": d.controller_args, "first_part": part, "parts": parts,
-                        "first_joint": joint, "joints": world.num_joints(m), "connectors": connectors})
+            connectors.append(
+                {
+                    "part": g.part,
+                    "pos": [round(float(v), 7) for v in g.pos],
+                    "normal": [round(float(v), 7) for v in g.normal],
+                    "male": bool(g.male),
+                }
+            )
+        modules.append(
+            {
+                "name": d.name,
+                "type": d.type,
+                "kind": world.module_kind(m).name,
+                "labels": list(d.labels),
+                "controller": d.controller,
+                "controller_args": d.controller_args,
+                "first_part": part,
+                "parts": parts,
+                "first_joint": joint,
+                "joints": world.num_joints(m),
+                "connectors": connectors,
+            }
+        )
         part += len(parts)
         joint += world.num_joints(m)
     return modules, shapes
@@ -106,10 +123,16 @@ def terrain_table(model: _core.Model) -> list[dict]:
     material, and a height field's samples."""
     out = []
     for t in model.terrain:
-        d = {"shape": t.shape.name, "element": t.element, "name": t.name,
-             "pos": [round(float(v), 7) for v in t.pose.pos], "rot": [round(float(v), 7) for v in t.pose.rot],
-             "size": [round(float(v), 7) for v in t.size], "material": t.material.name,
-             "friction": float(t.material.friction)}
+        d = {
+            "shape": t.shape.name,
+            "element": t.element,
+            "name": t.name,
+            "pos": [round(float(v), 7) for v in t.pose.pos],
+            "rot": [round(float(v), 7) for v in t.pose.rot],
+            "size": [round(float(v), 7) for v in t.size],
+            "material": t.material.name,
+            "friction": float(t.material.friction),
+        }
         if t.shape == _core.TerrainShape.heightfield:
             d.update(rows=t.rows, cols=t.cols, heights=np.round(np.asarray(t.heights), 7).tolist())
         out.append(d)
@@ -148,13 +171,22 @@ class Recorder:
     # replay's counters move every second instead of every flush
     COUNTER_PERIOD = 1.0
 
-    def __init__(self, world: _core.World, host: Optional[_core.ControllerHost], every: Every, path: PathLike,
-                 fps: float = DEFAULT_FPS, *, events: Sequence[_core.HostEvent] = (),
-                 steering: Sequence[dict] = ()):
+    def __init__(
+        self,
+        world: _core.World,
+        host: Optional[_core.ControllerHost],
+        every: Every,
+        path: PathLike,
+        fps: float = DEFAULT_FPS,
+        *,
+        events: Sequence[_core.HostEvent] = (),
+        steering: Sequence[dict] = (),
+    ):
         fps, dt, model = float(fps), world.dt, world.model
         if not (fps > 0 and fps * dt <= 1.0 + 1e-9):
-            raise ValueError(f"record fps must be in (0, {1.0 / dt:g}] (one frame per physics step "
-                             f"at most), got {fps:g}")
+            raise ValueError(
+                f"record fps must be in (0, {1.0 / dt:g}] (one frame per physics step at most), got {fps:g}"
+            )
         self.path = Path(path)
         if self.path.is_dir():
             raise RecordingError(f"{self.path}: is a directory, not a recording file name")
@@ -166,11 +198,20 @@ class Recorder:
         self._world, self._host, self._host_events, self._steering = world, host, events, steering
         self._start = world.time
         modules, shapes = _module_table(world)
-        self._header = {"format": FORMAT, "version": VERSION, "fps": self.fps, "dt": dt, "seed": world.seed,
-                        "start_time": self._start, "ussr_version": _core.__version__,
-                        "description": _description(model),
-                        "world": {"gravity": model.world.gravity, "ground": model.world.ground.name},
-                        "modules": modules, "shapes": shapes, "terrain": terrain_table(model)}
+        self._header = {
+            "format": FORMAT,
+            "version": VERSION,
+            "fps": self.fps,
+            "dt": dt,
+            "seed": world.seed,
+            "start_time": self._start,
+            "ussr_version": _core.__version__,
+            "description": _description(model),
+            "world": {"gravity": model.world.gravity, "ground": model.world.ground.name},
+            "modules": modules,
+            "shapes": shapes,
+            "terrain": terrain_table(model),
+        }
         n = world.num_modules()
         self._controlled = [m for m in range(n) if host is not None and host.has_controller(m)]
         self._counts0 = self._counts()
@@ -179,9 +220,12 @@ class Recorder:
         self._times = array("d")
         self._message_times = array("d")
         self._events: dict[str, list] = {
-            "initial_connections": sorted([c.module_a, c.connector_a, c.module_b, c.connector_b]
-                                          for c in world.connections()),
-            "connections": [], "rewards": []}
+            "initial_connections": sorted(
+                [c.module_a, c.connector_a, c.module_b, c.connector_b] for c in world.connections()
+            ),
+            "connections": [],
+            "rewards": [],
+        }
         self._closed = False
         self._sample_messages()
         world.keep_frames(interval)  # the first frame is taken now
@@ -255,8 +299,12 @@ class Recorder:
                 fh.close()
             w = self._world
             frames, samples = len(self._times), len(self._message_times)
-            shapes = {"part_pos": (frames, w.num_parts_total(), 3), "part_quat": (frames, w.num_parts_total(), 4),
-                      "joint_angle": (frames, w.num_joints_total()), "messages": (samples, w.num_modules(), 3)}
+            shapes = {
+                "part_pos": (frames, w.num_parts_total(), 3),
+                "part_quat": (frames, w.num_parts_total(), 4),
+                "joint_angle": (frames, w.num_joints_total()),
+                "messages": (samples, w.num_modules(), 3),
+            }
             partial = self.path.with_name(self.path.name + ".partial")
             with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED, compresslevel=6) as z:
                 z.writestr("header.json", json.dumps({**self._header, "frames": frames}))
@@ -265,7 +313,9 @@ class Recorder:
                 for name, dtype in _ARRAYS.items():
                     _write_npy_file(z, name, os.path.join(self._tmp, name), dtype, shapes[name])
                 steering = [e for e in self._steering if e["time"] >= self._start - 1e-9]  # docs/viewing.md
-                z.writestr("events.json", json.dumps({**self._events, **self._controller_events(), "steering": steering}))
+                z.writestr(
+                    "events.json", json.dumps({**self._events, **self._controller_events(), "steering": steering})
+                )
             os.replace(partial, self.path)
         finally:
             shutil.rmtree(self._tmp, ignore_errors=True)
@@ -290,18 +340,19 @@ def _write_npy_file(z: zipfile.ZipFile, name: str, raw: str, dtype: str, shape: 
 
 # ---- reading ------------------------------------------------------------------------------------
 
+
 @dataclass
 class Recording:
     """A recording loaded into memory (see the module docstring for the fields' meaning)."""
 
     path: Path
     header: dict
-    time: np.ndarray          # [F] s
-    part_pos: np.ndarray      # [F, P, 3] m (float32)
-    part_quat: np.ndarray     # [F, P, 4] unit quaternions (w, x, y, z) (float32)
-    joint_angle: np.ndarray   # [F, J] rad
+    time: np.ndarray  # [F] s
+    part_pos: np.ndarray  # [F, P, 3] m (float32)
+    part_quat: np.ndarray  # [F, P, 4] unit quaternions (w, x, y, z) (float32)
+    joint_angle: np.ndarray  # [F, J] rad
     message_time: np.ndarray  # [K] s
-    messages: np.ndarray      # [K, M, 3] packets sent, received, dropped since the recording started
+    messages: np.ndarray  # [K, M, 3] packets sent, received, dropped since the recording started
     events: dict
 
     @property
@@ -350,8 +401,18 @@ class Recording:
 # (zipfile: BadZipFile for CRC and structure, NotImplementedError for an unknown compression method,
 # RuntimeError for an encrypted member; zlib.error for damaged deflate data; struct.error for a
 # truncated record.)
-_ZIP_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, struct.error, OSError, EOFError,
-               ValueError, NotImplementedError, RuntimeError, OverflowError)
+_ZIP_ERRORS = (
+    zipfile.BadZipFile,
+    zipfile.LargeZipFile,
+    zlib.error,
+    struct.error,
+    OSError,
+    EOFError,
+    ValueError,
+    NotImplementedError,
+    RuntimeError,
+    OverflowError,
+)
 # The most bytes a deflated member can expand to per compressed byte is about 1032 (deflate's own
 # limit); a member claiming more is forged, and is refused before its bytes are read.
 _MAX_RATIO = 1100
@@ -379,19 +440,34 @@ def load_recording(path: PathLike) -> Recording:
         frames = header["frames"]
         parts = sum(len(m["parts"]) for m in header["modules"])
         joints = sum(m["joints"] for m in header["modules"])
-        want = {"time": (frames,), "message_time": (None,), "part_pos": (frames, parts, 3),
-                "part_quat": (frames, parts, 4), "joint_angle": (frames, joints)}
+        want = {
+            "time": (frames,),
+            "message_time": (None,),
+            "part_pos": (frames, parts, 3),
+            "part_quat": (frames, parts, 4),
+            "joint_angle": (frames, joints),
+        }
         arrays = {k: _npy(path, z, infos[k + ".npy"], _DTYPES[k], shape) for k, shape in want.items()}
         samples = len(arrays["message_time"])
-        arrays["messages"] = _npy(path, z, infos["messages.npy"], _DTYPES["messages"],
-                                  (samples, len(header["modules"]), 3))
+        arrays["messages"] = _npy(
+            path, z, infos["messages.npy"], _DTYPES["messages"], (samples, len(header["modules"]), 3)
+        )
     for name in ("time", "message_time"):
         a = arrays[name]
         if not np.all(np.isfinite(a)) or not np.all(np.diff(a) > 0):
             raise RecordingError(f"{path}: {name}.npy: times are not finite and increasing")
     quat = arrays["part_quat"].astype(np.float32) / np.float32(QUAT_SCALE)
-    return Recording(path, header, arrays["time"], arrays["part_pos"], quat, arrays["joint_angle"],
-                     arrays["message_time"], arrays["messages"], events)
+    return Recording(
+        path,
+        header,
+        arrays["time"],
+        arrays["part_pos"],
+        quat,
+        arrays["joint_angle"],
+        arrays["message_time"],
+        arrays["messages"],
+        events,
+    )
 
 
 def _members(path: Path, z: zipfile.ZipFile) -> dict[str, zipfile.ZipInfo]:
@@ -402,8 +478,10 @@ def _members(path: Path, z: zipfile.ZipFile) -> dict[str, zipfile.ZipInfo]:
             raise RecordingError(f"{path}: {i.filename}: in the archive twice")
         infos[i.filename] = i
         if i.file_size > _MAX_RATIO * i.compress_size + 4096:
-            raise RecordingError(f"{path}: {i.filename}: claims {i.file_size} bytes from {i.compress_size} "
-                                 f"compressed ones, more than deflate can make (a damaged or forged archive)")
+            raise RecordingError(
+                f"{path}: {i.filename}: claims {i.file_size} bytes from {i.compress_size} "
+                f"compressed ones, more than deflate can make (a damaged or forged archive)"
+            )
     for need in ("header.json", "events.json", *(k + ".npy" for k in _DTYPES)):
         if need not in infos:
             raise RecordingError(f"{path}: not a ussr recording (no {need} in the archive)")
@@ -446,16 +524,19 @@ def _npy(path: Path, z: zipfile.ZipFile, info: zipfile.ZipInfo, dtype: str, shap
             except (ValueError, TypeError, SyntaxError, RecursionError, MemoryError, tokenize.TokenError) as e:
                 raise RecordingError(f"{path}: {name}: not a .npy array header ({e})") from None
             if dt != np.dtype(dtype) or fortran:
-                raise RecordingError(f"{path}: {name}: dtype {dt}{' (Fortran order)' if fortran else ''}, "
-                                     f"expected {np.dtype(dtype)}")
+                raise RecordingError(
+                    f"{path}: {name}: dtype {dt}{' (Fortran order)' if fortran else ''}, expected {np.dtype(dtype)}"
+                )
             if len(got) != len(shape) or any(g < 0 or (w is not None and g != w) for g, w in zip(got, shape)):
                 want = tuple("any" if w is None else w for w in shape)
                 raise RecordingError(f"{path}: {name}: shape {got}, expected {want} from header.json")
             start = f.tell()
             nbytes = math.prod(got) * dt.itemsize  # Python ints: no overflow
             if start + nbytes != info.file_size:
-                raise RecordingError(f"{path}: {name}: {info.file_size - start} bytes of data after the "
-                                     f"header at offset {start}, shape {got} needs {nbytes}")
+                raise RecordingError(
+                    f"{path}: {name}: {info.file_size - start} bytes of data after the "
+                    f"header at offset {start}, shape {got} needs {nbytes}"
+                )
             buf = bytearray(nbytes)
             if f.readinto(buf) != nbytes:
                 raise RecordingError(f"{path}: {name}: the data ends early")
@@ -465,6 +546,7 @@ def _npy(path: Path, z: zipfile.ZipFile, info: zipfile.ZipInfo, dtype: str, shap
 
 
 # ---- the header's and events' fields, checked before anything relies on them --------------------
+
 
 def _is_int(v) -> bool:
     return isinstance(v, int) and not isinstance(v, bool)
@@ -506,8 +588,10 @@ def _check_header(path: Path, h: dict) -> None:
         if not (isinstance(pts, list) and len(pts) % 3 == 0 and all(_is_time(v) for v in pts)):
             _fail(path, f"{w}: shapes[{i}]", "'points' must be a list of x, y, z numbers")
         n = len(pts) // 3
-        if not (isinstance(faces, list) and all(isinstance(f, list) and all(_is_int(k) and 0 <= k < n for k in f)
-                                                for f in faces)):
+        if not (
+            isinstance(faces, list)
+            and all(isinstance(f, list) and all(_is_int(k) and 0 <= k < n for k in f) for f in faces)
+        ):
             _fail(path, f"{w}: shapes[{i}]", f"'faces' must be lists of indices of its {n} points")
     _check_terrain(path, h.get("terrain", []))
     if not isinstance(modules, list):
@@ -524,19 +608,36 @@ def _check_header(path: Path, h: dict) -> None:
         if not isinstance(parts, list) or not isinstance(conns, list):
             _fail(path, where, "'parts' and 'connectors' must be lists")
         for j, p in enumerate(parts):
-            if not (isinstance(p, dict) and isinstance(p.get("name"), str) and _is_int(p.get("shape"))
-                    and 0 <= p["shape"] < len(shapes)):
+            if not (
+                isinstance(p, dict)
+                and isinstance(p.get("name"), str)
+                and _is_int(p.get("shape"))
+                and 0 <= p["shape"] < len(shapes)
+            ):
                 _fail(path, f"{where}.parts[{j}]", f"needs a 'name' and a 'shape' index of the {len(shapes)} shapes")
         for j, c in enumerate(conns):
-            if not (isinstance(c, dict) and _is_int(c.get("part")) and 0 <= c["part"] < len(parts)
-                    and isinstance(c.get("male"), bool)
-                    and all(isinstance(c.get(k), list) and len(c[k]) == 3 and all(_is_time(v) for v in c[k])
-                            for k in ("pos", "normal"))):
-                _fail(path, f"{where}.connectors[{j}]", "needs 'part' (an index of its parts), 'pos', 'normal' "
-                      "(3 numbers each) and 'male' (true or false)")
+            if not (
+                isinstance(c, dict)
+                and _is_int(c.get("part"))
+                and 0 <= c["part"] < len(parts)
+                and isinstance(c.get("male"), bool)
+                and all(
+                    isinstance(c.get(k), list) and len(c[k]) == 3 and all(_is_time(v) for v in c[k])
+                    for k in ("pos", "normal")
+                )
+            ):
+                _fail(
+                    path,
+                    f"{where}.connectors[{j}]",
+                    "needs 'part' (an index of its parts), 'pos', 'normal' (3 numbers each) and 'male' (true or false)",
+                )
         if m.get("first_part") != part or m.get("first_joint") != joint:
-            _fail(path, where, f"'first_part' and 'first_joint' must be {part} and {joint} (the modules before it), "
-                  f"got {m.get('first_part')!r} and {m.get('first_joint')!r}")
+            _fail(
+                path,
+                where,
+                f"'first_part' and 'first_joint' must be {part} and {joint} (the modules before it), "
+                f"got {m.get('first_part')!r} and {m.get('first_joint')!r}",
+            )
         if not (_is_int(m.get("joints")) and m["joints"] >= 0):
             _fail(path, where, f"'joints' must be an integer >= 0, got {m.get('joints')!r}")
         part, joint = part + len(parts), joint + m["joints"]
@@ -565,10 +666,19 @@ def _check_terrain(path: Path, terrain) -> None:
         if t["shape"] != "heightfield":
             continue
         rows, cols, heights = t.get("rows"), t.get("cols"), t.get("heights")
-        if not (_is_int(rows) and _is_int(cols) and 2 <= rows <= _core.MAX_HEIGHTFIELD_SIDE
-                and 2 <= cols <= _core.MAX_HEIGHTFIELD_SIDE and rows * cols <= _core.MAX_HEIGHTFIELD_SAMPLES):
-            _fail(path, where, f"'rows' and 'cols' must be integers from 2 to {_core.MAX_HEIGHTFIELD_SIDE}, "
-                  f"at most {_core.MAX_HEIGHTFIELD_SAMPLES} samples")
+        if not (
+            _is_int(rows)
+            and _is_int(cols)
+            and 2 <= rows <= _core.MAX_HEIGHTFIELD_SIDE
+            and 2 <= cols <= _core.MAX_HEIGHTFIELD_SIDE
+            and rows * cols <= _core.MAX_HEIGHTFIELD_SAMPLES
+        ):
+            _fail(
+                path,
+                where,
+                f"'rows' and 'cols' must be integers from 2 to {_core.MAX_HEIGHTFIELD_SIDE}, "
+                f"at most {_core.MAX_HEIGHTFIELD_SAMPLES} samples",
+            )
         samples += rows * cols
         if samples > _core.MAX_TERRAIN_SAMPLES:
             _fail(path, where, f"the height fields have more than {_core.MAX_TERRAIN_SAMPLES} samples together")
@@ -578,21 +688,38 @@ def _check_terrain(path: Path, terrain) -> None:
 
 # the events' rows: t a finite time, i an integer, m a module index, s a string, n any number,
 # i? an integer or null, or a tuple of the allowed values
-_EVENT_ROWS = {"initial_connections": ("m", "i", "m", "i"),
-               "connections": ("t", ("connect", "disconnect"), "m", "i", "m", "i"),
-               "logs": ("t", "m", "s"), "faults": ("t", "m", "s", "s"),
-               "learning": ("t", "m", "i", "i", "i", "n"), "rewards": ("t", "i?", "n")}
+_EVENT_ROWS = {
+    "initial_connections": ("m", "i", "m", "i"),
+    "connections": ("t", ("connect", "disconnect"), "m", "i", "m", "i"),
+    "logs": ("t", "m", "s"),
+    "faults": ("t", "m", "s", "s"),
+    "learning": ("t", "m", "i", "i", "i", "n"),
+    "rewards": ("t", "i?", "n"),
+}
 
 
 def _check_events(path: Path, events: dict, modules: int) -> None:
-    ok = {"t": _is_time, "i": _is_int, "m": lambda v: _is_int(v) and 0 <= v < modules,
-          "s": lambda v: isinstance(v, str), "n": _is_num, "i?": lambda v: v is None or _is_int(v)}
+    ok = {
+        "t": _is_time,
+        "i": _is_int,
+        "m": lambda v: _is_int(v) and 0 <= v < modules,
+        "s": lambda v: isinstance(v, str),
+        "n": _is_num,
+        "i?": lambda v: v is None or _is_int(v),
+    }
     for key, row in _EVENT_ROWS.items():
         rows = events.get(key)
         if not isinstance(rows, list):
             _fail(path, "events.json", f"missing list '{key}'")
         for k, r in enumerate(rows):
-            if not (isinstance(r, list) and len(r) == len(row)
-                    and all(v in f if isinstance(f, tuple) else ok[f](v) for v, f in zip(r, row))):
-                _fail(path, f"events.json: {key}[{k}]", f"expected [{', '.join(map(str, row))}] "
-                      f"(t: time, m: module index of {modules}, i: integer, s: string, n: number), got {str(r)[:80]}")
+            if not (
+                isinstance(r, list)
+                and len(r) == len(row)
+                and all(v in f if isinstance(f, tuple) else ok[f](v) for v, f in zip(r, row))
+            ):
+                _fail(
+                    path,
+                    f"events.json: {key}[{k}]",
+                    f"expected [{', '.join(map(str, row))}] "
+                    f"(t: time, m: module index of {modules}, i: integer, s: string, n: number), got {str(r)[:80]}",
+                )

@@ -29,8 +29,11 @@ __all__ = ["ResultsError", "ResultsWarning", "load", "load_pandas"]
 
 
 def _spec(path: Path, table: pa.Table) -> TrialSpec:
-    meta = {k.decode()[5:]: json.loads(v.decode()) for k, v in (table.schema.metadata or {}).items()
-            if k.decode().startswith("ussr.")}
+    meta = {
+        k.decode()[5:]: json.loads(v.decode())
+        for k, v in (table.schema.metadata or {}).items()
+        if k.decode().startswith("ussr.")
+    }
     fields = {k: v for k, v in meta.items() if k in TrialSpec.__dataclass_fields__}
     if "experiment" not in fields or "robot" not in fields:
         raise ValueError(f"{path}: not a ussr trial file (no ussr.experiment / ussr.robot in its metadata)")
@@ -50,9 +53,12 @@ def load(directory: Union[str, "os.PathLike[str]"]) -> pa.Table:
     out = folder.parent if folder.name == "trials" else folder
     checksums = read_manifest(out).get("checksums")
     if checksums is None:
-        warnings.warn(f"{out}: no checksums in {out / 'manifest.json'} (written before ussr stored them, or "
-                      f"not a results store): damaged trial files cannot be told from good ones", ResultsWarning,
-                      stacklevel=2)
+        warnings.warn(
+            f"{out}: no checksums in {out / 'manifest.json'} (written before ussr stored them, or "
+            f"not a results store): damaged trial files cannot be told from good ones",
+            ResultsWarning,
+            stacklevel=2,
+        )
     tables = []
     for f in files:
         verify_trial_file(f, out, checksums)
@@ -62,8 +68,12 @@ def load(directory: Union[str, "os.PathLike[str]"]) -> pa.Table:
             raise ValueError(f"{f}: not a readable Parquet file ({e})") from None
         t = with_setting_columns(t, _spec(f, t))
         # string settings as plain strings: dictionaries of different files do not concatenate as one
-        t = pa.table({n: (c.cast(pa.string()) if pa.types.is_dictionary(c.type) else c)
-                      for n, c in zip(t.column_names, t.columns)})
+        t = pa.table(
+            {
+                n: (c.cast(pa.string()) if pa.types.is_dictionary(c.type) else c)
+                for n, c in zip(t.column_names, t.columns)
+            }
+        )
         tables.append(t)
     return pa.concat_tables(tables, promote_options="default")
 

@@ -19,9 +19,13 @@ from .sim import Simulation
 def rotation(q) -> np.ndarray:
     """The rotation matrix of a unit quaternion (w, x, y, z)."""
     w, x, y, z = (float(v) for v in q)
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def planar_velocity(before, after, period: float) -> float:
@@ -38,8 +42,7 @@ class RewardSupervisor:
     module by radio (or, in ``ir`` mode, into one module to spread over IR; in ``none`` mode to no
     module: the caller uses the returned reward, as the Gymnasium environment ussr.gym does)."""
 
-    def __init__(self, sim: Simulation, period: float, mode: str = "radio", entry: int = 0,
-                 track_tilt: bool = True):
+    def __init__(self, sim: Simulation, period: float, mode: str = "radio", entry: int = 0, track_tilt: bool = True):
         self.sim, self.period, self.mode, self.entry = sim, period, mode, entry
         self.robot: Optional[list[int]] = None  # the modules that make the robot (None: all)
         self.last = self.center()
@@ -47,8 +50,11 @@ class RewardSupervisor:
         # modules have turned away from it (a fall-over detector, Sect. 6.5)
         # (track_tilt False: none, for a caller that does not use it)
         world = getattr(sim, "world", None) if track_tilt else None  # tests pass stand-ins without a world
-        self.ups = None if world is None else [rotation(world.module_pose(m).rot).T @ (0.0, 0.0, 1.0)
-                                                for m in range(world.num_modules())]
+        self.ups = (
+            None
+            if world is None
+            else [rotation(world.module_pose(m).rot).T @ (0.0, 0.0, 1.0) for m in range(world.num_modules())]
+        )
         self.tilts: list[float] = []  # per iteration: the median over modules of that angle [deg]
         self.records: list[tuple[int, float, float]] = []  # (iteration, time, reward)
         self.paused = False

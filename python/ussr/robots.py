@@ -46,8 +46,9 @@ def generate(name: str | os.PathLike, **params) -> _core.Model | None:
     key = str(name)[:-4] if str(name).endswith(".xml") else str(name)
     if Path(name).is_file() or key not in GENERATED:
         if given:
-            raise ValueError(f"{name}: {', '.join(sorted(given))} applies only to the generated robots "
-                             f"({', '.join(GENERATED)})")
+            raise ValueError(
+                f"{name}: {', '.join(sorted(given))} applies only to the generated robots ({', '.join(GENERATED)})"
+            )
         return None
     fn, allowed = GENERATED[key]
     unknown = sorted(set(given) - set(allowed))

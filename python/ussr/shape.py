@@ -18,8 +18,8 @@ __all__ = ["ShapeDifference", "compare"]
 
 @dataclass(frozen=True)
 class ShapeDifference:
-    missing: frozenset    # connections of the target that are not closed now
-    extra: frozenset      # connections closed now that the target does not have
+    missing: frozenset  # connections of the target that are not closed now
+    extra: frozenset  # connections closed now that the target does not have
     position_error: float  # the largest distance of a module centre from its target place [m]
 
     def matches(self, tolerance: float = 0.01) -> bool:
@@ -27,14 +27,19 @@ class ShapeDifference:
         return not self.missing and not self.extra and self.position_error <= tolerance
 
     def __str__(self) -> str:
-        fmt = lambda cs: ", ".join(sorted(" - ".join(f"{m}:{c}" for m, c in sorted(pair)) for pair in cs)) or "none"
-        return (f"missing connections: {fmt(self.missing)}; extra connections: {fmt(self.extra)}; "
-                f"largest position error: {self.position_error * 1000:.1f} mm")
+        def fmt(cs):
+            return ", ".join(sorted(" - ".join(f"{m}:{c}" for m, c in sorted(pair)) for pair in cs)) or "none"
+
+        return (
+            f"missing connections: {fmt(self.missing)}; extra connections: {fmt(self.extra)}; "
+            f"largest position error: {self.position_error * 1000:.1f} mm"
+        )
 
 
 def _connections(world, names) -> frozenset:
-    return frozenset(frozenset(((names[c.module_a], c.connector_a), (names[c.module_b], c.connector_b)))
-                     for c in world.connections())
+    return frozenset(
+        frozenset(((names[c.module_a], c.connector_a), (names[c.module_b], c.connector_b))) for c in world.connections()
+    )
 
 
 def _rigid_residual(now: np.ndarray, target: np.ndarray) -> float:
@@ -57,8 +62,9 @@ def compare(sim, target) -> ShapeDifference:
         goal_pos = {n: np.asarray(goal.module(n).position, dtype=float) for n in goal_names}
     names = [m.name for m in sim.modules]
     if sorted(names) != sorted(goal_names):
-        raise ValueError(f"the robot's modules ({', '.join(sorted(names))}) are not the target's "
-                         f"({', '.join(sorted(goal_names))})")
+        raise ValueError(
+            f"the robot's modules ({', '.join(sorted(names))}) are not the target's ({', '.join(sorted(goal_names))})"
+        )
     conn = _connections(sim.world, names)
     now = np.array([sim.module(n).position for n in names], dtype=float)
     want = np.array([goal_pos[n] for n in names])

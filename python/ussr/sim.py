@@ -13,7 +13,6 @@ import time
 import warnings
 import weakref
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Callable, Dict, List, Optional, Union
 
 import numpy as np
@@ -27,8 +26,11 @@ from .steering import apply_action, check_action, load_steering
 
 Description = Union[str, "os.PathLike[str]", _core.Model]
 
-_DIRECTIONS = {"shortest": _core.Direction.shortest, "positive": _core.Direction.positive,
-               "negative": _core.Direction.negative}
+_DIRECTIONS = {
+    "shortest": _core.Direction.shortest,
+    "positive": _core.Direction.positive,
+    "negative": _core.Direction.negative,
+}
 
 
 def _remove_stale_tmpdirs() -> None:
@@ -122,9 +124,13 @@ class ModuleHandle:
 
     def _check_driver(self) -> None:
         if self.controller_alive:
-            warnings.warn(f"module '{self.name}' runs its own controller ({self.controller}), whose next command "
-                          f"overrides this one; start the Simulation with controllers=False (or give the module "
-                          f"no controller) to drive it from Python", ControllerOverrideWarning, stacklevel=3)
+            warnings.warn(
+                f"module '{self.name}' runs its own controller ({self.controller}), whose next command "
+                f"overrides this one; start the Simulation with controllers=False (or give the module "
+                f"no controller) to drive it from Python",
+                ControllerOverrideWarning,
+                stacklevel=3,
+            )
 
     def rotate_to(self, angle: float, direction: str = "shortest", joint: int = 0) -> None:
         """Turn a joint to an angle [rad] (shortest, positive or negative way), then hold."""
@@ -160,8 +166,9 @@ class ModuleHandle:
     def push(self, force, duration: float = 0.2) -> None:
         """Push the module: `force` [N, world frame, at its centre] for `duration` [s] of simulated
         time, from the next step on (logged in sim.steering like a push from the live page)."""
-        self._sim.steer_now({"action": "push", "module": self.index, "force": [float(v) for v in force],
-                             "duration": float(duration)})
+        self._sim.steer_now(
+            {"action": "push", "module": self.index, "force": [float(v) for v in force], "duration": float(duration)}
+        )
 
     @property
     def controller_alive(self) -> bool:
@@ -236,12 +243,23 @@ class Simulation:
         ...     print(sim.center_of_mass)
     """
 
-    def __init__(self, description: Description, seed: Optional[int] = None, *, controllers: bool = True,
-                 extern: bool = False, strict: bool = False, endpoint: Optional[str] = None,
-                 turn_timeout: float = 5.0, blocked_timeout: float = 60.0, token: Optional[str] = None,
-                 hello_timeout: Optional[float] = None,
-                 on_event: Optional[Callable[[_core.HostEvent], None]] = None,
-                 record: Optional[Union[str, "os.PathLike[str]"]] = None, record_fps: float = DEFAULT_FPS):
+    def __init__(
+        self,
+        description: Description,
+        seed: Optional[int] = None,
+        *,
+        controllers: bool = True,
+        extern: bool = False,
+        strict: bool = False,
+        endpoint: Optional[str] = None,
+        turn_timeout: float = 5.0,
+        blocked_timeout: float = 60.0,
+        token: Optional[str] = None,
+        hello_timeout: Optional[float] = None,
+        on_event: Optional[Callable[[_core.HostEvent], None]] = None,
+        record: Optional[Union[str, "os.PathLike[str]"]] = None,
+        record_fps: float = DEFAULT_FPS,
+    ):
         self.model = description if isinstance(description, _core.Model) else load(description)
         if seed is not None and not (isinstance(seed, (int, np.integer)) and 0 <= seed < 2**63):
             raise ValueError(f"seed must be an integer in [0, 2^63), got {seed!r}")
@@ -264,8 +282,15 @@ class Simulation:
         self.live = None
         wanted = [m for m in self.modules if m.controller] if controllers else []
         if wanted:
-            self._start_controllers(wanted, extern, strict, endpoint, (turn_timeout, blocked_timeout), token,
-                                    hello_timeout if hello_timeout is not None else (300.0 if extern else 10.0))
+            self._start_controllers(
+                wanted,
+                extern,
+                strict,
+                endpoint,
+                (turn_timeout, blocked_timeout),
+                token,
+                hello_timeout if hello_timeout is not None else (300.0 if extern else 10.0),
+            )
         if record is not None:
             try:
                 self.record(record, record_fps)
@@ -290,8 +315,9 @@ class Simulation:
                     programs[m.index] = controller_command(m.controller, base, self.dt)
                 except ControllerError as e:
                     where = self.model.modules[m.index].where
-                    raise description_error(where.file or self.model.source, where.line,
-                                            f"module '{m.name}': {e}") from None
+                    raise description_error(
+                        where.file or self.model.source, where.line, f"module '{m.name}': {e}"
+                    ) from None
         if endpoint is None:
             _remove_stale_tmpdirs()
             self._tmpdir = tempfile.mkdtemp(prefix=f"ussr-{os.getpid()}-")
@@ -315,12 +341,16 @@ class Simulation:
                 else:
                     self.host.launch(m.index, programs[m.index], args)
             if extern:
-                print(f"ussr: waiting for {len(wanted)} external controllers on {self.host.endpoint} "
-                      f"(set USSR_SOCKET={self.host.endpoint}, and USSR_MODULE and USSR_TOKEN to a module's "
-                      f"index and token{', or leave USSR_MODULE unset' if token else ''}):", file=sys.stderr)
+                print(
+                    f"ussr: waiting for {len(wanted)} external controllers on {self.host.endpoint} "
+                    f"(set USSR_SOCKET={self.host.endpoint}, and USSR_MODULE and USSR_TOKEN to a module's "
+                    f"index and token{', or leave USSR_MODULE unset' if token else ''}):",
+                    file=sys.stderr,
+                )
                 for m in wanted:
-                    print(f"ussr:   USSR_MODULE={m.index} USSR_TOKEN={self.tokens[m.index]}   # {m.name}",
-                          file=sys.stderr)
+                    print(
+                        f"ussr:   USSR_MODULE={m.index} USSR_TOKEN={self.tokens[m.index]}   # {m.name}", file=sys.stderr
+                    )
                 sys.stderr.flush()
             # wait in slices so Ctrl-C is noticed
             waited = 0.0
@@ -329,8 +359,9 @@ class Simulation:
                 self._collect_events()
                 if waited >= hello_timeout:
                     missing = ", ".join(self.modules[i].name for i in self.host.missing())
-                    raise ControllerError(f"controllers of {missing} did not connect to {self.host.endpoint} "
-                                          f"within {hello_timeout:g} s")
+                    raise ControllerError(
+                        f"controllers of {missing} did not connect to {self.host.endpoint} within {hello_timeout:g} s"
+                    )
             self._collect_events()
         except BaseException:
             self.close()
@@ -403,6 +434,7 @@ class Simulation:
 
         def cancel() -> None:
             self._periodic = [q for q in self._periodic if q is not p]
+
         return cancel
 
     def record(self, path: Union[str, "os.PathLike[str]"], fps: float = DEFAULT_FPS) -> Recorder:
@@ -410,17 +442,20 @@ class Simulation:
         close() writes the file. One recording at a time."""
         if self.recorder is not None and not self.recorder.closed:
             raise ValueError(f"this simulation is already recording to {self.recorder.path}")
-        self.recorder = Recorder(self.world, self.host, self._every_recording, path, fps, events=self.events,
-                                 steering=self.steering)
+        self.recorder = Recorder(
+            self.world, self.host, self._every_recording, path, fps, events=self.events, steering=self.steering
+        )
         return self.recorder
 
     def _every_recording(self, period: float, fn: Callable[[], None]) -> Callable[[], None]:
         """every() as the Recorder's scheduler (recording.Every): fn() without the Simulation, its time
         counted as profile()'s "recording" stage."""
+
         def timed(sim: "Simulation") -> None:
             t0 = time.perf_counter()
             fn()
             self._wall["recording"] += time.perf_counter() - t0
+
         return self.every(period, timed)
 
     # ---- steering and watching ----------------------------------------------------------
@@ -452,8 +487,15 @@ class Simulation:
             a = {k: v for k, v in a.items() if k != "step"}
             self.steering.append(apply_action(self, a))
 
-    def view(self, *, port: int = 0, paused: bool = False, realtime: Optional[float] = 1.0,
-             open_browser: Optional[bool] = None, camera=None):
+    def view(
+        self,
+        *,
+        port: int = 0,
+        paused: bool = False,
+        realtime: Optional[float] = 1.0,
+        open_browser: Optional[bool] = None,
+        camera=None,
+    ):
         """Serve a live view of this simulation on http://127.0.0.1:PORT (a random free port by default,
         a random token in the URL): the page shows every run() as it happens, can pause, single-step,
         change the pace, inspect modules and steer them (docs/viewing.md). `realtime` sets sim.realtime
@@ -527,8 +569,9 @@ class Simulation:
             raise ValueError(f"step count must be non-negative, got {n}")
         self.run(n * self.dt)
 
-    def run(self, duration: float, progress: Optional[Callable[[float, float], None]] = None,
-            chunk: float = 0.5) -> None:
+    def run(
+        self, duration: float, progress: Optional[Callable[[float, float], None]] = None, chunk: float = 0.5
+    ) -> None:
         """Advance by duration [s] of simulated time, calling progress(t, end) after each chunk [s]
         and the every() callbacks at their times."""
         if duration < 0:
@@ -578,8 +621,9 @@ class Simulation:
         """Where the wall time of run() went since the start [s], by stage (PROFILE_STAGES):
         collision and solver (ODE), core (the rest of World.step: motors, connectors, clusters, poses),
         comm (the IR and radio model), controllers (turns over the socket, the controller processes'
-        own time included), recording (frames copied and written, packet counters read), logging (controller events taken
-        into Python) and python (everything else: this loop and the every() callbacks). Also 'wall',
+        own time included), recording (frames copied and written, packet counters read), logging
+        (controller events taken into Python) and python (everything else: this loop and the every()
+        callbacks). Also 'wall',
         'simulated' [s], 'steps' and 'turns'."""
         w = self.world.timings()
         h = self.host.timings() if self.host is not None else None
@@ -593,8 +637,12 @@ class Simulation:
             "logging": self._wall["logging"],
         }
         out["python"] = max(0.0, self._wall["run"] - sum(out.values()))
-        out.update(wall=self._wall["run"], simulated=self.time, steps=float(self.world.stats().steps),
-                   turns=float(h.turns if h else 0))
+        out.update(
+            wall=self._wall["run"],
+            simulated=self.time,
+            steps=float(self.world.stats().steps),
+            turns=float(h.turns if h else 0),
+        )
         return out
 
     def reset(self, seed: Optional[int] = None) -> None:

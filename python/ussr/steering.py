@@ -19,10 +19,10 @@ if TYPE_CHECKING:
 
 #: What can be done to a running simulation.
 ACTIONS = ("radio", "connect", "disconnect", "push")
-MAX_PUSH_FORCE = 50.0     # N: a hard shove for an ATRON module (0.85 kg), not a launch
-MAX_PUSH_DURATION = 2.0   # s
+MAX_PUSH_FORCE = 50.0  # N: a hard shove for an ATRON module (0.85 kg), not a launch
+MAX_PUSH_DURATION = 2.0  # s
 DEFAULT_PUSH_DURATION = 0.2
-MAX_PACKET = 128          # bytes (the radio's largest payload)
+MAX_PACKET = 128  # bytes (the radio's largest payload)
 
 
 class SteeringError(Error):

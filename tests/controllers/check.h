@@ -6,12 +6,12 @@
 
 #include <stdio.h>
 
-#define CHECK_INTO(counter, what, cond)                                            \
-  do {                                                                             \
-    if (!(cond)) {                                                                 \
-      fprintf(stderr, "%s:%d: %s failed: %s\n", __FILE__, __LINE__, what, #cond);  \
-      ++(counter);                                                                 \
-    }                                                                              \
+#define CHECK_INTO(counter, what, cond)                                           \
+  do {                                                                            \
+    if (!(cond)) {                                                                \
+      fprintf(stderr, "%s:%d: %s failed: %s\n", __FILE__, __LINE__, what, #cond); \
+      ++(counter);                                                                \
+    }                                                                             \
   } while (0)
 
 #endif

@@ -122,8 +122,7 @@ int fake_recv(FakeSim* s, FakeFrame* f, int timeout_ms) {
   uint16_t length = 0;
   if (fake_recv_raw(s, head, 2, timeout_ms) != 2) return -1;
   if (ussr_frame_peek(head, 2, &length) == USSR_E_FRAME) {
-    fprintf(stderr, "fake_sim: bad frame length %u from the controller\n",
-            (unsigned)(head[0] | head[1] << 8));
+    fprintf(stderr, "fake_sim: bad frame length %u from the controller\n", (unsigned)(head[0] | head[1] << 8));
     return -1;
   }
   if (fake_recv_raw(s, body, length, timeout_ms) != length) return -1;

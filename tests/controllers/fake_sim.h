@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /* A scripted fake simulator for host tests of the controller SDK: it listens on a socket, starts
  * a controller (a forked function or an executable), and lets the test send simulator frames and
- * check the controller's frames, byte by byte or decoded (every frame through the protocol's codec). Every wait has a timeout, so a test never hangs. */
+ * check the controller's frames, byte by byte or decoded (every frame through the protocol's codec). Every wait has a
+ * timeout, so a test never hangs. */
 #ifndef USSR_TEST_FAKE_SIM_H
 #define USSR_TEST_FAKE_SIM_H
 
@@ -18,35 +19,35 @@ extern int fake_failures;
 
 /** One fake simulator with one controller. */
 typedef struct {
-  int listen_fd;    /* listening socket */
-  int fd;           /* the accepted controller connection, or -1 */
-  pid_t child;      /* controller process, or -1 */
-  char spec[160];   /* the USSR_SOCKET value for the controller */
-  char path[108];   /* Unix socket path, or empty for TCP */
+  int listen_fd;  /* listening socket */
+  int fd;         /* the accepted controller connection, or -1 */
+  pid_t child;    /* controller process, or -1 */
+  char spec[160]; /* the USSR_SOCKET value for the controller */
+  char path[108]; /* Unix socket path, or empty for TCP */
 } FakeSim;
 
 /** One received frame. */
 typedef struct {
-  uint8_t op;                     /* opcode */
-  uint16_t size;                  /* payload bytes */
-  uint8_t data[USSR_MAX_FRAME];   /* payload */
+  uint8_t op;                   /* opcode */
+  uint16_t size;                /* payload bytes */
+  uint8_t data[USSR_MAX_FRAME]; /* payload */
 } FakeFrame;
 
 /** The fields of an ATRON sensor block. */
 typedef struct {
-  float angle, speed;                        /* [rad], [rad/s] */
-  uint8_t flags, connected, latch, nearby;   /* USSR_ATRON_ROTATING; connector masks */
-  int8_t tilt[3];                            /* [deg] */
-  uint8_t with_proximity;                    /* append proximity[] */
+  float angle, speed;                      /* [rad], [rad/s] */
+  uint8_t flags, connected, latch, nearby; /* USSR_ATRON_ROTATING; connector masks */
+  int8_t tilt[3];                          /* [deg] */
+  uint8_t with_proximity;                  /* append proximity[] */
   uint8_t proximity[8];
 } FakeAtron;
 
 /** The fields of an M-TRAN sensor block. */
 typedef struct {
-  float angle[2], speed[2];                  /* per joint [rad], [rad/s] */
-  uint8_t flags, connected, latch, nearby;   /* USSR_MTRAN_ROTATING_*; connector masks */
-  int8_t tilt[3];                            /* [deg] */
-  uint8_t with_proximity;                    /* append proximity[] */
+  float angle[2], speed[2];                /* per joint [rad], [rad/s] */
+  uint8_t flags, connected, latch, nearby; /* USSR_MTRAN_ROTATING_*; connector masks */
+  int8_t tilt[3];                          /* [deg] */
+  uint8_t with_proximity;                  /* append proximity[] */
   uint8_t proximity[6];
 } FakeMtran;
 

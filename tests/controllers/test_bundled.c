@@ -50,9 +50,7 @@ static void finish(FakeSim* s, const char* name) {
   fake_close(s);
 }
 
-static void expect_u8(FakeSim* s, uint8_t op, uint8_t v, const char* what) {
-  fake_expect(s, op, &v, 1, what);
-}
+static void expect_u8(FakeSim* s, uint8_t op, uint8_t v, const char* what) { fake_expect(s, op, &v, 1, what); }
 
 static void test_car(void) {
   FakeSim s;
@@ -254,7 +252,9 @@ int main(int argc, char** argv) {
   test_snake();
   test_idle();
   test_faults();
-  if (fake_failures) fprintf(stderr, "%d check(s) failed\n", fake_failures);
-  else printf("bundled controllers: all checks passed\n");
+  if (fake_failures)
+    fprintf(stderr, "%d check(s) failed\n", fake_failures);
+  else
+    printf("bundled controllers: all checks passed\n");
   return fake_failures ? 1 : 0;
 }

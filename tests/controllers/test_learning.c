@@ -44,7 +44,7 @@ static void test_normal_update_and_greedy_choice(void) {
     const float r[] = {0.1f, 0.7f};
     play(r, 2);
     CHECK(ussr_learn_reward(&l, 0.0f, scripted) == 2);
-    CHECK(NEAR(l.q[0], 0.126f));  /* 0.14 + 0.1 (0 - 0.14) */
+    CHECK(NEAR(l.q[0], 0.126f)); /* 0.14 + 0.1 (0 - 0.14) */
   }
   /* reward 1.0 for action 2: Q2 = 0.1; Algorithm 1 does not repeat it: greedy picks 0 (0.126) */
   {
@@ -59,7 +59,7 @@ static void test_normal_update_and_greedy_choice(void) {
 static void test_accelerated_repeats_an_underestimated_action(void) {
   UssrLearner l;
   const float q0[3] = {0.1f, 0.0f, 0.0f};
-  const float explore[] = {0.1f, 0.5f};  /* epsilon draw, then uniform 0.5 -> action 1 */
+  const float explore[] = {0.1f, 0.5f}; /* epsilon draw, then uniform 0.5 -> action 1 */
   play(explore, 2);
   CHECK(ussr_learn_init(&l, 3, USSR_LEARN_ACCELERATED, 0.1f, 0.2f, USSR_LEARN_EXPLORE_ANY, q0, scripted) == 1);
   /* reward 1.0 > max Q after the update (Q1 = 0.1, Q0 = 0.1): repeat action 1, no random draw */
@@ -92,12 +92,12 @@ static void test_initialisation_tries_every_action_once_in_random_order(void) {
   const float shuffle[] = {0.0f, 0.9f};
   play(shuffle, 2);
   CHECK(ussr_learn_init(&l, 3, USSR_LEARN_NORMAL, 0.1f, 0.2f, USSR_LEARN_EXPLORE_ANY, 0, scripted) == 2);
-  CHECK(ussr_learn_reward(&l, 0.3f, scripted) == 1);  /* Q2 = 0.3 exactly, no moving average */
+  CHECK(ussr_learn_reward(&l, 0.3f, scripted) == 1); /* Q2 = 0.3 exactly, no moving average */
   CHECK(ussr_learn_reward(&l, 0.2f, scripted) == 0);
   {
     const float greedy[] = {0.5f};
     play(greedy, 1);
-    CHECK(ussr_learn_reward(&l, 0.4f, scripted) == 0);  /* the last one: then greedy: Q0 = 0.4 is best */
+    CHECK(ussr_learn_reward(&l, 0.4f, scripted) == 0); /* the last one: then greedy: Q0 = 0.4 is best */
   }
   CHECK(NEAR(l.q[0], 0.4f) && NEAR(l.q[1], 0.2f) && NEAR(l.q[2], 0.3f));
   CHECK(l.init_left == 0);
@@ -109,7 +109,7 @@ static void test_random_strategy_ignores_the_estimates(void) {
   play(r, 2);
   /* floor(0.99 * 3) */
   CHECK(ussr_learn_init(&l, 3, USSR_LEARN_RANDOM, 0.1f, 0.0f, USSR_LEARN_EXPLORE_ANY, q0, scripted) == 2);
-  CHECK(ussr_learn_reward(&l, 0.0f, scripted) == 1);                                /* floor(0.4 * 3) */
+  CHECK(ussr_learn_reward(&l, 0.0f, scripted) == 1); /* floor(0.4 * 3) */
 }
 
 static void test_uniform_covers_every_action(void) {
@@ -198,7 +198,7 @@ static void test_gait_table_rows(void) {
   CHECK(ussr_learn_row(5600, 7000, 5) == 4);
   CHECK(ussr_learn_row(6999, 7000, 5) == 4);
   CHECK(ussr_learn_row(9000, 7000, 5) == 4);
-  CHECK(ussr_learn_row(750, 1500, 5) == 2);  /* M-TRAN: 1.5 s iterations, 300 ms rows */
+  CHECK(ussr_learn_row(750, 1500, 5) == 2); /* M-TRAN: 1.5 s iterations, 300 ms rows */
 }
 
 int main(void) {

@@ -122,10 +122,10 @@ static void test_every_message_has_the_documented_bytes(void) {
   m.op = USSR_OP_WELCOME;
   {
     UssrWelcome* w = &m.u.welcome;
-    const Golden g = {"WELCOME",
-                      {25, 0, 0x02, 2, 0, 5, 0, 9, 0, 0x44, 0x33, 0x22, 0x11, 0xe8, 3, 0, 0, 1, 8, 1, 2, 'm', '5', 3,
-                       'a', 'b', 'c'},
-                      27};
+    const Golden g = {
+        "WELCOME",
+        {25, 0, 0x02, 2, 0, 5, 0, 9, 0, 0x44, 0x33, 0x22, 0x11, 0xe8, 3, 0, 0, 1, 8, 1, 2, 'm', '5', 3, 'a', 'b', 'c'},
+        27};
     w->version = 2, w->module = 5, w->module_count = 9, w->seed = 0x11223344u, w->time = 1000;
     w->family = USSR_FAMILY_ATRON, w->connectors = 8, w->joints = 1;
     w->name_size = 2, w->name = (const uint8_t*)"m5", w->args_size = 3, w->args = abc;
@@ -141,9 +141,8 @@ static void test_every_message_has_the_documented_bytes(void) {
   m.op = USSR_OP_TICK, m.u.tick.time = 0x01020304u, m.u.tick.packets = 2, m.u.tick.sensor_size = 15;
   m.u.tick.sensors = block;
   {
-    const Golden g = {"TICK",
-                      {22, 0, 0x10, 4, 3, 2, 1, 2, 15, 0, 0, 0x80, 0x3f, 0, 0, 0, 0xbf, 1, 0x03, 0, 0x07, 0xfd, 4, 90},
-                      24};
+    const Golden g = {
+        "TICK", {22, 0, 0x10, 4, 3, 2, 1, 2, 15, 0, 0, 0x80, 0x3f, 0, 0, 0, 0xbf, 1, 0x03, 0, 0x07, 0xfd, 4, 90}, 24};
     round_trip(&m, &g);
   }
   memset(&m, 0, sizeof m);
@@ -417,28 +416,28 @@ typedef struct {
 /* T is the path to the fields from x (and y): "u.hello.", "u." for a one-number payload, "" */
 #define FILL_F(T, kind, name, doc) \
   x->T name = (USSR_X_CTYPE_##kind)VALUE_##kind(f->k), ++f->k, f->at = (uint16_t)(f->at + USSR_X_BYTES_##kind);
-#define FILL_A(T, kind, name, count, doc)                                                      \
-  {                                                                                            \
-    int i_;                                                                                    \
+#define FILL_A(T, kind, name, count, doc)                                                          \
+  {                                                                                                \
+    int i_;                                                                                        \
     for (i_ = 0; i_ < (count); ++i_) x->T name[i_] = (USSR_X_CTYPE_##kind)VALUE_##kind(f->k + i_); \
-    f->k = (uint16_t)(f->k + (count)), f->at = (uint16_t)(f->at + USSR_X_BYTES_##kind * (count)); \
+    f->k = (uint16_t)(f->k + (count)), f->at = (uint16_t)(f->at + USSR_X_BYTES_##kind * (count));  \
   }
-#define FILL_B(T, size, name, max, doc)                                                        \
-  x->T size = (uint8_t)((max) < 3 ? (max) : 3), x->T name = pattern + f->k++;                  \
-  f->string[f->strings].at = f->at, f->string[f->strings].limit = (uint8_t)(max);              \
-  f->string[f->strings++].bytes = x->T size;                                                   \
+#define FILL_B(T, size, name, max, doc)                                           \
+  x->T size = (uint8_t)((max) < 3 ? (max) : 3), x->T name = pattern + f->k++;     \
+  f->string[f->strings].at = f->at, f->string[f->strings].limit = (uint8_t)(max); \
+  f->string[f->strings++].bytes = x->T size;                                      \
   f->at = (uint16_t)(f->at + 1 + x->T size);
 #define SAME_F(T, kind, name, doc) same = same && x->T name == y->T name;
 #define SAME_A(T, kind, name, count, doc) same = same && memcmp(x->T name, y->T name, sizeof x->T name) == 0;
 #define SAME_B(T, size, name, max, doc) \
   same = same && x->T size == y->T size && memcmp(x->T name, y->T name, x->T size) == 0;
 
-#define HELPERS(Type, member, FIELDS, doc, path)                                                 \
-  static void fill_##member(UssrMessage* x, Fill* f) { FIELDS(FILL_F, FILL_A, FILL_B, path) }     \
-  static int same_##member(const UssrMessage* x, const UssrMessage* y) {                          \
-    int same = 1;                                                                                 \
-    FIELDS(SAME_F, SAME_A, SAME_B, path)                                                          \
-    return same;                                                                                  \
+#define HELPERS(Type, member, FIELDS, doc, path)                                              \
+  static void fill_##member(UssrMessage* x, Fill* f) { FIELDS(FILL_F, FILL_A, FILL_B, path) } \
+  static int same_##member(const UssrMessage* x, const UssrMessage* y) {                      \
+    int same = 1;                                                                             \
+    FIELDS(SAME_F, SAME_A, SAME_B, path)                                                      \
+    return same;                                                                              \
   }
 #define HELPERS_P(Type, member, FIELDS, doc) HELPERS(Type, member, FIELDS, doc, u.member.)
 #define HELPERS_V(ctype, member, FIELDS, doc) HELPERS(ctype, member, FIELDS, doc, u.)
@@ -491,14 +490,14 @@ static void test_every_row_of_the_message_table(void) {
   uint8_t i;
   int rows = 0;
 #define ROW_M(NAME, name, code, direction, Type, member, check, doc) \
-  {                                                                 \
-    UssrMessage m;                                                  \
-    Fill f;                                                         \
-    memset(&m, 0, sizeof m), memset(&f, 0, sizeof f);               \
-    m.op = code;                                                    \
-    fill_##member(&m, &f);                                          \
-    check_row(#NAME, direction, &m, &f, same_##member);             \
-    ++rows;                                                         \
+  {                                                                  \
+    UssrMessage m;                                                   \
+    Fill f;                                                          \
+    memset(&m, 0, sizeof m), memset(&f, 0, sizeof f);                \
+    m.op = code;                                                     \
+    fill_##member(&m, &f);                                           \
+    check_row(#NAME, direction, &m, &f, same_##member);              \
+    ++rows;                                                          \
   }
 #define ROW_E(NAME, name, code, direction, doc) ROW_M(NAME, name, code, direction, void, none, none, doc)
   USSR_MESSAGES(ROW_M, ROW_E)
@@ -508,45 +507,46 @@ static void test_every_row_of_the_message_table(void) {
 }
 
 /* each family's block: a round trip with and without proximity, and no other length decodes */
-#define BLOCK_FILL(NAME, name, Type, FIELDS, label, doc)                                               \
-  static void fill_##name(Type* x, Fill* f) {                                                          \
-    FIELDS(FILL_F, FILL_A, FILL_B, )                                                                   \
-    USSR_FIELDS_CONNECTORS(FILL_F, FILL_A, FILL_B, connectors.)                                        \
-  }                                                                                                    \
-  static int same_##name(const Type* x, const Type* y) {                                               \
-    int same = 1;                                                                                      \
-    FIELDS(SAME_F, SAME_A, SAME_B, )                                                                   \
-    USSR_FIELDS_CONNECTORS(SAME_F, SAME_A, SAME_B, connectors.)                                        \
-    return same && x->connectors.proximity_count == y->connectors.proximity_count &&                  \
-           memcmp(x->connectors.proximity, y->connectors.proximity, USSR_MAX_CONNECTORS) == 0;         \
+#define BLOCK_FILL(NAME, name, Type, FIELDS, label, doc)                                       \
+  static void fill_##name(Type* x, Fill* f) {                                                  \
+    FIELDS(FILL_F, FILL_A, FILL_B, )                                                           \
+    USSR_FIELDS_CONNECTORS(FILL_F, FILL_A, FILL_B, connectors.)                                \
+  }                                                                                            \
+  static int same_##name(const Type* x, const Type* y) {                                       \
+    int same = 1;                                                                              \
+    FIELDS(SAME_F, SAME_A, SAME_B, )                                                           \
+    USSR_FIELDS_CONNECTORS(SAME_F, SAME_A, SAME_B, connectors.)                                \
+    return same && x->connectors.proximity_count == y->connectors.proximity_count &&           \
+           memcmp(x->connectors.proximity, y->connectors.proximity, USSR_MAX_CONNECTORS) == 0; \
   }
 USSR_FAMILIES(BLOCK_FILL)
 
 static void test_every_family_block(void) {
-#define BLOCK_ROW(NAME, name, Type, FIELDS, label, doc)                                                  \
-  {                                                                                                      \
-    Type s, back;                                                                                        \
-    Fill f;                                                                                              \
-    uint8_t buf[USSR_MAX_SENSOR_BYTES + 2], k = USSR_##NAME##_CONNECTORS, n, proximity;                  \
-    for (proximity = 0; proximity < 2; ++proximity) {                                                    \
-      UssrCursor c = ussr_cursor(buf, sizeof buf);                                                       \
-      memset(&s, 0, sizeof s), memset(&f, 0, sizeof f);                                                  \
-      fill_##name(&s, &f);                                                                               \
-      CHECK(f.at == USSR_##NAME##_SENSOR_BYTES && ussr_sensor_bytes(USSR_FAMILY_##NAME) == f.at);        \
-      CHECK(ussr_family_connectors(USSR_FAMILY_##NAME) == k && strcmp(ussr_family_name(USSR_FAMILY_##NAME), label) == 0); \
-      s.connectors.proximity_count = proximity ? k : 0;                                                  \
-      for (n = 0; n < s.connectors.proximity_count; ++n) s.connectors.proximity[n] = (uint8_t)(200 + n); \
-      CHECK(ussr_encode_##name##_sensors(&c, &s) == USSR_OK && c.pos == f.at + s.connectors.proximity_count); \
-      memset(&back, 0xa5, sizeof back);                                                                  \
+#define BLOCK_ROW(NAME, name, Type, FIELDS, label, doc)                                                        \
+  {                                                                                                            \
+    Type s, back;                                                                                              \
+    Fill f;                                                                                                    \
+    uint8_t buf[USSR_MAX_SENSOR_BYTES + 2], k = USSR_##NAME##_CONNECTORS, n, proximity;                        \
+    for (proximity = 0; proximity < 2; ++proximity) {                                                          \
+      UssrCursor c = ussr_cursor(buf, sizeof buf);                                                             \
+      memset(&s, 0, sizeof s), memset(&f, 0, sizeof f);                                                        \
+      fill_##name(&s, &f);                                                                                     \
+      CHECK(f.at == USSR_##NAME##_SENSOR_BYTES && ussr_sensor_bytes(USSR_FAMILY_##NAME) == f.at);              \
+      CHECK(ussr_family_connectors(USSR_FAMILY_##NAME) == k &&                                                 \
+            strcmp(ussr_family_name(USSR_FAMILY_##NAME), label) == 0);                                         \
+      s.connectors.proximity_count = proximity ? k : 0;                                                        \
+      for (n = 0; n < s.connectors.proximity_count; ++n) s.connectors.proximity[n] = (uint8_t)(200 + n);       \
+      CHECK(ussr_encode_##name##_sensors(&c, &s) == USSR_OK && c.pos == f.at + s.connectors.proximity_count);  \
+      memset(&back, 0xa5, sizeof back);                                                                        \
       CHECK(ussr_decode_##name##_sensors(buf, (uint8_t)c.pos, k, &back) == USSR_OK && same_##name(&s, &back)); \
-    }                                                                                                    \
-    for (n = 0; n <= USSR_MAX_SENSOR_BYTES + 1; ++n)                                                     \
-      if (n != f.at && n != f.at + k) CHECK(ussr_decode_##name##_sensors(buf, n, k, &back) != USSR_OK); \
-    s.connectors.proximity_count = (uint8_t)(k + 1);                                                     \
-    {                                                                                                    \
-      UssrCursor c = ussr_cursor(buf, sizeof buf);                                                       \
-      CHECK(ussr_encode_##name##_sensors(&c, &s) == USSR_E_LIMIT);                                       \
-    }                                                                                                    \
+    }                                                                                                          \
+    for (n = 0; n <= USSR_MAX_SENSOR_BYTES + 1; ++n)                                                           \
+      if (n != f.at && n != f.at + k) CHECK(ussr_decode_##name##_sensors(buf, n, k, &back) != USSR_OK);        \
+    s.connectors.proximity_count = (uint8_t)(k + 1);                                                           \
+    {                                                                                                          \
+      UssrCursor c = ussr_cursor(buf, sizeof buf);                                                             \
+      CHECK(ussr_encode_##name##_sensors(&c, &s) == USSR_E_LIMIT);                                             \
+    }                                                                                                          \
   }
   USSR_FAMILIES(BLOCK_ROW)
 }
@@ -563,7 +563,9 @@ int main(void) {
   test_sensor_blocks();
   test_every_row_of_the_message_table();
   test_every_family_block();
-  if (failures) fprintf(stderr, "%d check(s) failed\n", failures);
-  else printf("protocol: all checks passed\n");
+  if (failures)
+    fprintf(stderr, "%d check(s) failed\n", failures);
+  else
+    printf("protocol: all checks passed\n");
   return failures ? 1 : 0;
 }

@@ -99,8 +99,8 @@ static void child_session(void) {
   CHILD_CHECK(ussr_arg_has("flag") && !ussr_arg_has("fla") && !ussr_arg_has("missing"));
   CHILD_CHECK(ussr_arg_int("bad", 7) == 7 && ussr_arg_float("bad", 7.0f) == 7.0f);
   CHILD_CHECK(ussr_arg_float("big", 0.0f) == 2500.0f && ussr_arg_float("neg", 0.0f) == -0.5f);
-  CHILD_CHECK(ussr_arg_int("n2", 9) == 9);    /* overflow */
-  CHILD_CHECK(ussr_arg_int("dup", 0) == 2);   /* the last one wins */
+  CHILD_CHECK(ussr_arg_int("n2", 9) == 9);  /* overflow */
+  CHILD_CHECK(ussr_arg_int("dup", 0) == 2); /* the last one wins */
   CHILD_CHECK(ussr_arg_float("n", 0.0f) == -42.0f);
   CHILD_CHECK(ussr_arg_copy("action", word, sizeof word) == 5 && strcmp(word, "right") == 0);
   CHILD_CHECK(ussr_arg_copy("action", word, 5) == USSR_E_SIZE);
@@ -232,8 +232,16 @@ static void child_init_then_sleep(void) {
 }
 
 enum {
-  BAD_SENSOR_LENGTH, BAD_FRAME_LENGTH, BAD_OPCODE, BAD_TICK_LENGTH, BAD_PACKET, BYE_PAYLOAD, HANG_UP,
-  WELCOME_CONNECTORS, WELCOME_NAME, WELCOME_TRUNCATED
+  BAD_SENSOR_LENGTH,
+  BAD_FRAME_LENGTH,
+  BAD_OPCODE,
+  BAD_TICK_LENGTH,
+  BAD_PACKET,
+  BYE_PAYLOAD,
+  HANG_UP,
+  WELCOME_CONNECTORS,
+  WELCOME_NAME,
+  WELCOME_TRUNCATED
 };
 
 /* a WELCOME the codec would not write: encoded right, then spoiled byte by byte */
@@ -381,10 +389,14 @@ static int env_case(const char* socket_spec, const char* module) {
   fflush(NULL);
   s.child = fork();
   if (s.child == 0) {
-    if (socket_spec) setenv("USSR_SOCKET", socket_spec, 1);
-    else unsetenv("USSR_SOCKET");
-    if (module) setenv("USSR_MODULE", module, 1);
-    else unsetenv("USSR_MODULE");
+    if (socket_spec)
+      setenv("USSR_SOCKET", socket_spec, 1);
+    else
+      unsetenv("USSR_SOCKET");
+    if (module)
+      setenv("USSR_MODULE", module, 1);
+    else
+      unsetenv("USSR_MODULE");
     child_env_case();
   }
   code = fake_wait(&s, 3000);
@@ -477,7 +489,9 @@ int main(void) {
   test_environment();
   test_tcp();
   test_random();
-  if (fake_failures) fprintf(stderr, "%d check(s) failed\n", fake_failures);
-  else printf("sdk: all checks passed\n");
+  if (fake_failures)
+    fprintf(stderr, "%d check(s) failed\n", fake_failures);
+  else
+    printf("sdk: all checks passed\n");
   return fake_failures ? 1 : 0;
 }

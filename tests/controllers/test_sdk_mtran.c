@@ -197,7 +197,9 @@ int main(void) {
   test_session();
   test_wrong_block();
   test_wait_idle_returns_when_woken();
-  if (fake_failures) fprintf(stderr, "%d check(s) failed\n", fake_failures);
-  else printf("M-TRAN SDK tests passed\n");
+  if (fake_failures)
+    fprintf(stderr, "%d check(s) failed\n", fake_failures);
+  else
+    printf("M-TRAN SDK tests passed\n");
   return fake_failures ? 1 : 0;
 }

@@ -14,8 +14,9 @@ using namespace ussr;
 namespace {
 // two latched neighbours, gravity off so nothing moves; the timings below are on a 5 ms step grid
 Model pair_model(const std::string& comm = "") {
-  return parse_description("<ussr><world gravity=\"0\" dt=\"0.005\"/>" + comm +
-                           "<robot><module name=\"a\" cell=\"0 0 0\"/><module name=\"b\" cell=\"1 1 0\"/></robot></ussr>");
+  return parse_description(
+      "<ussr><world gravity=\"0\" dt=\"0.005\"/>" + comm +
+      "<robot><module name=\"a\" cell=\"0 0 0\"/><module name=\"b\" cell=\"1 1 0\"/></robot></ussr>");
 }
 std::vector<std::uint8_t> bytes(size_t n) { return std::vector<std::uint8_t>(n, 0x5a); }
 }  // namespace
@@ -64,7 +65,7 @@ TEST_CASE("the 128-byte transmit queue refuses what does not fit, and back-to-ba
   Connection c = w.connections()[0];
   Comm comm(w, 1);
   CHECK(comm.send(c.module_a, c.connector_a, bytes(100)));
-  CHECK(comm.send(c.module_a, c.connector_a, bytes(28)));    // exactly 128 queued
+  CHECK(comm.send(c.module_a, c.connector_a, bytes(28)));  // exactly 128 queued
   CHECK_FALSE(comm.send(c.module_a, c.connector_a, bytes(1)));
   CHECK(comm.counters(c.module_a).dropped == 1);
   // the second packet ends 128 bytes after the start: 66.7 ms

@@ -24,7 +24,8 @@ const std::string tail = "</robot>\n</ussr>\n";
 }  // namespace
 
 TEST_CASE("a small robot parses with cells, orientations and inferred rest height") {
-  Model m = parse_description(head + "<module name=\"a\" cell=\"0 0 0\"/>\n<module name=\"b\" cell=\"1 1 0\"/>\n" + tail);
+  Model m =
+      parse_description(head + "<module name=\"a\" cell=\"0 0 0\"/>\n<module name=\"b\" cell=\"1 1 0\"/>\n" + tail);
   REQUIRE(m.modules.size() == 2);
   CHECK(m.modules[0].pose.pos.z() == doctest::Approx(0.056));
   CHECK(m.modules[1].pose.pos.x() == doctest::Approx(0.08));
@@ -32,28 +33,29 @@ TEST_CASE("a small robot parses with cells, orientations and inferred rest heigh
 }
 
 TEST_CASE("bad input names the line") {
-  CHECK(error_line("<ussr><robot>") == 1);                                                  // not well-formed
-  CHECK(error_line("<robotz/>") == 1);                                                     // wrong root
-  CHECK(error_line(head + "<modul name=\"a\" cell=\"0 0 0\"/>\n" + tail) == 3);            // unknown element
+  CHECK(error_line("<ussr><robot>") == 1);                                                       // not well-formed
+  CHECK(error_line("<robotz/>") == 1);                                                           // wrong root
+  CHECK(error_line(head + "<modul name=\"a\" cell=\"0 0 0\"/>\n" + tail) == 3);                  // unknown element
   CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 0\" colour=\"red\"/>\n" + tail) == 3);  // unknown attribute
   CHECK(error_line(head + "<module name=\"a\" type=\"Blob\" cell=\"0 0 0\"/>\n" + tail) == 3);   // unknown type
-  CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 x\"/>\n" + tail) == 3);           // bad number
-  CHECK(error_line(head + "<module name=\"a\" cell=\"0 1 1\"/>\n" + tail) == 3);           // not a lattice site
+  CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 x\"/>\n" + tail) == 3);                 // bad number
+  CHECK(error_line(head + "<module name=\"a\" cell=\"0 1 1\"/>\n" + tail) == 3);                 // not a lattice site
   CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 0\"/>\n<module name=\"b\" cell=\"0 0 0\"/>\n" + tail) == 4);
   CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 0\"/>\n<module name=\"a\" cell=\"2 0 0\"/>\n" + tail) == 4);
   CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 0\" orientation=\"UD\"/>\n" + tail) == 3);  // wrong axis
   CHECK(error_line(head + "<module name=\"a\" cell=\"0 0 0\" behaviour=\"dance\"/>\n" + tail) == 3);
-  CHECK(error_line("<ussr>\n<world dt=\"-1\"/>\n<robot><module cell=\"0 0 0\"/></robot></ussr>") == 2);  // range, at <world>
+  CHECK(error_line("<ussr>\n<world dt=\"-1\"/>\n<robot><module cell=\"0 0 0\"/></robot></ussr>") ==
+        2);  // range, at <world>
 }
 
 TEST_CASE("explicit connections must join touching male and female connectors") {
   const std::string mods = "<module name=\"a\" cell=\"0 0 0\"/>\n<module name=\"b\" cell=\"1 1 0\"/>\n";
   // EW at the origin and NS at (1 1 0) meet at b's male connector 4 and a's female connector 7
   CHECK_NOTHROW(parse_description(head + mods + "<connection from=\"b:4\" to=\"a:7\"/>\n" + tail));
-  CHECK(error_line(head + mods + "<connection from=\"b:0\" to=\"a:7\"/>\n" + tail) == 5);   // not touching
-  CHECK(error_line(head + mods + "<connection from=\"b:4\" to=\"a:6\"/>\n" + tail) == 5);   // male-male
-  CHECK(error_line(head + mods + "<connection from=\"b:4\" to=\"c:7\"/>\n" + tail) == 5);   // unknown module
-  CHECK(error_line(head + mods + "<connection from=\"b:9\" to=\"a:7\"/>\n" + tail) == 5);   // bad connector
+  CHECK(error_line(head + mods + "<connection from=\"b:0\" to=\"a:7\"/>\n" + tail) == 5);  // not touching
+  CHECK(error_line(head + mods + "<connection from=\"b:4\" to=\"a:6\"/>\n" + tail) == 5);  // male-male
+  CHECK(error_line(head + mods + "<connection from=\"b:4\" to=\"c:7\"/>\n" + tail) == 5);  // unknown module
+  CHECK(error_line(head + mods + "<connection from=\"b:9\" to=\"a:7\"/>\n" + tail) == 5);  // bad connector
 }
 
 TEST_CASE("legacy USSR robot and simulation files load, converted to z-up") {

@@ -32,11 +32,13 @@ TEST_CASE("keep_frames copies the state now and every interval steps, exactly as
   REQUIRE(f.part_quat.size() == 11u * parts * 4);
   REQUIRE(f.joint_angle.size() == 11u * joints);
   // the last frame is the state now
-  for (int i = 0; i < parts * 3; ++i) CHECK(f.part_pos[10 * parts * 3 + i] == doctest::Approx(w.part_positions()[i]).epsilon(1e-6));
-  for (int i = 0; i < parts * 4; ++i) CHECK(f.part_quat[10 * parts * 4 + i] == doctest::Approx(w.part_quaternions()[i]).epsilon(1e-6));
+  for (int i = 0; i < parts * 3; ++i)
+    CHECK(f.part_pos[10 * parts * 3 + i] == doctest::Approx(w.part_positions()[i]).epsilon(1e-6));
+  for (int i = 0; i < parts * 4; ++i)
+    CHECK(f.part_quat[10 * parts * 4 + i] == doctest::Approx(w.part_quaternions()[i]).epsilon(1e-6));
   CHECK(f.joint_angle[10 * joints] == doctest::Approx(w.joint_angle(0)).epsilon(1e-6));
   CHECK(f.joint_angle[10 * joints] != doctest::Approx(f.joint_angle[0]));  // module a spins
-  CHECK(w.take_frames().time.empty());  // taken frames are forgotten
+  CHECK(w.take_frames().time.empty());                                     // taken frames are forgotten
   w.keep_frames(0);
   w.step(16);
   CHECK(w.take_frames().time.empty());

@@ -83,8 +83,8 @@ TEST_CASE("an incomplete HELLO waits for more bytes and claims nothing") {
 
 TEST_CASE("a wrong token, another module's token and a module without a controller all get the same answer") {
   Handshake h = three();
-  for (const Bytes& in : {hello(0, "t1"), hello(0, "t"), hello(0, "t00"), hello(0, ""), hello(0, "ext"),
-                          hello(1, "t0"), hello(3, ""), hello(3, "t0"), hello(4, "t0"), hello(0xfffe, "ext")})
+  for (const Bytes& in : {hello(0, "t1"), hello(0, "t"), hello(0, "t00"), hello(0, ""), hello(0, "ext"), hello(1, "t0"),
+                          hello(3, ""), hello(3, "t0"), hello(4, "t0"), hello(0xfffe, "ext")})
     CHECK(refused(h, in) == kWrongToken);
   CHECK(h.missing() == std::vector<int>{0, 1, 2});
 }
@@ -118,7 +118,8 @@ TEST_CASE("another protocol version is refused with both versions, whatever foll
   Handshake h = three();
   CHECK(refused(h, hello(0, "t0", 1)) == "protocol version 1 is not supported (this simulator speaks 2)");
   CHECK(refused(h, hello(0, "t0", 3)) == "protocol version 3 is not supported (this simulator speaks 2)");
-  CHECK(refused(h, frame(USSR_OP_HELLO, {0x07, 0x00})) == "protocol version 7 is not supported (this simulator speaks 2)");
+  CHECK(refused(h, frame(USSR_OP_HELLO, {0x07, 0x00})) ==
+        "protocol version 7 is not supported (this simulator speaks 2)");
   CHECK_FALSE(h.settled(0));
 }
 
@@ -127,9 +128,9 @@ TEST_CASE("a first frame that is not a HELLO, or is not a frame, is refused") {
   const std::string first = "expected a HELLO frame first";
   CHECK(refused(h, frame(USSR_OP_SLEEP, {0, 0, 0, 0, 0})) == first);
   CHECK(refused(h, frame(USSR_OP_WELCOME, {})) == first);
-  CHECK(refused(h, Bytes{0, 0, USSR_OP_HELLO}) == first);            // length 0
+  CHECK(refused(h, Bytes{0, 0, USSR_OP_HELLO}) == first);                   // length 0
   CHECK(refused(h, Bytes{USSR_MAX_FRAME + 1, 0, USSR_OP_HELLO}) == first);  // longer than any frame
-  CHECK(refused(h, Bytes{0xff, 0xff}) == first);                    // judged on its length alone
+  CHECK(refused(h, Bytes{0xff, 0xff}) == first);                            // judged on its length alone
 }
 
 TEST_CASE("a malformed HELLO is refused: truncated, too long, or a token over 32 bytes") {

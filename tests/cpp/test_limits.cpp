@@ -23,8 +23,7 @@ Model robot(const std::string& modules, const std::string& world = "", const std
 // horizontally (about 2 N m of gravity torque on the root joint)
 Model lift_rig(const std::string& type, double home_deg = 0) {
   return robot("<module name=\"root\" type=\"" + type + "\" cell=\"0 0 0\" pin=\"north\" joint_deg=\"" +
-                   std::to_string(home_deg) +
-                   "\"/><module cell=\"1 0 1\"/><module cell=\"2 0 2\"/>",
+                   std::to_string(home_deg) + "\"/><module cell=\"1 0 1\"/><module cell=\"2 0 2\"/>",
                "", "offset=\"0 0 1\" rest=\"none\"");
 }
 
@@ -46,33 +45,35 @@ std::pair<double, double> run_range(World& w, int m, double t, double home_deg =
 }  // namespace
 
 TEST_CASE("a limited ATRON at full torque (3 N m, and 500 N m) stays within +-90 degrees under load") {
- for (const char* type : {"ATRON limited", "ATRON plain limited"}) {
-  CAPTURE(type);
-  // the solver lets a 500 N m motor lean on a stop a little more than a 3 N m one
-  const double bound = std::string(type) == "ATRON limited" ? 90.6 : 91.5;
-  World w(lift_rig(type));
-  REQUIRE(w.connections().size() == 2);
-  // a target beyond the limit is clamped to it
-  w.rotate_to(0, 170 * kDeg);
-  auto r = run_range(w, 0, 3.0);
-  MESSAGE(std::string(type) << ": target 170: offsets in [" << r.first << ", " << r.second << "] deg, final " << offset_deg(w, 0, 0));
-  CHECK(r.second <= bound);
-  CHECK(offset_deg(w, 0, 0) == doctest::Approx(90).epsilon(0.005));
-  CHECK_FALSE(w.is_rotating(0));
-  // continuous rotation the other way stops at the other end, and stops counting as rotating
-  w.rotate_continuous(0, -1.0);
-  r = run_range(w, 0, 10.0);
-  MESSAGE(std::string(type) << ": continuous -1: offsets in [" << r.first << ", " << r.second << "] deg, final " << offset_deg(w, 0, 0));
-  CHECK(r.first >= -bound);
-  CHECK(offset_deg(w, 0, 0) == doctest::Approx(-90).epsilon(0.005));
-  CHECK_FALSE(w.is_rotating(0));
-  w.rotate_continuous(0, 1.0);
-  w.step(2);
-  CHECK(w.is_rotating(0));
-  r = run_range(w, 0, 10.0);
-  MESSAGE(std::string(type) << ": continuous +1: offsets in [" << r.first << ", " << r.second << "] deg");
-  CHECK(r.second <= bound);
- }
+  for (const char* type : {"ATRON limited", "ATRON plain limited"}) {
+    CAPTURE(type);
+    // the solver lets a 500 N m motor lean on a stop a little more than a 3 N m one
+    const double bound = std::string(type) == "ATRON limited" ? 90.6 : 91.5;
+    World w(lift_rig(type));
+    REQUIRE(w.connections().size() == 2);
+    // a target beyond the limit is clamped to it
+    w.rotate_to(0, 170 * kDeg);
+    auto r = run_range(w, 0, 3.0);
+    MESSAGE(std::string(type) << ": target 170: offsets in [" << r.first << ", " << r.second << "] deg, final "
+                              << offset_deg(w, 0, 0));
+    CHECK(r.second <= bound);
+    CHECK(offset_deg(w, 0, 0) == doctest::Approx(90).epsilon(0.005));
+    CHECK_FALSE(w.is_rotating(0));
+    // continuous rotation the other way stops at the other end, and stops counting as rotating
+    w.rotate_continuous(0, -1.0);
+    r = run_range(w, 0, 10.0);
+    MESSAGE(std::string(type) << ": continuous -1: offsets in [" << r.first << ", " << r.second << "] deg, final "
+                              << offset_deg(w, 0, 0));
+    CHECK(r.first >= -bound);
+    CHECK(offset_deg(w, 0, 0) == doctest::Approx(-90).epsilon(0.005));
+    CHECK_FALSE(w.is_rotating(0));
+    w.rotate_continuous(0, 1.0);
+    w.step(2);
+    CHECK(w.is_rotating(0));
+    r = run_range(w, 0, 10.0);
+    MESSAGE(std::string(type) << ": continuous +1: offsets in [" << r.first << ", " << r.second << "] deg");
+    CHECK(r.second <= bound);
+  }
 }
 
 TEST_CASE("the stop of a limited ATRON holds a load its motor cannot (gentle, 1 N m against 2 N m)") {
@@ -114,9 +115,10 @@ TEST_CASE("a limited ATRON's range follows its initial angle: joint_deg 90 gives
 }
 
 TEST_CASE("joint_range: none for a plain ATRON, +-90 degrees about straight for an M-TRAN joint") {
-  World w(robot("<module cell=\"0 0 0\"/><module type=\"ATRON limited\" cell=\"2 0 0\" joint_deg=\"-30\"/>"
-                "<module type=\"MTRAN\" position=\"0 1 0\" joint_deg=\"20 -10\"/>",
-                "gravity=\"0\""));
+  World w(
+      robot("<module cell=\"0 0 0\"/><module type=\"ATRON limited\" cell=\"2 0 0\" joint_deg=\"-30\"/>"
+            "<module type=\"MTRAN\" position=\"0 1 0\" joint_deg=\"20 -10\"/>",
+            "gravity=\"0\""));
   CHECK_FALSE(w.joint_range(0).has_value());
   REQUIRE(w.joint_range(1).has_value());
   CHECK(w.joint_range(1)->first == doctest::Approx(-120 * kDeg));

@@ -52,9 +52,10 @@ TEST_CASE("the embedded files give the calibrated values and every field") {
 }
 
 TEST_CASE("an overlay changes only the keys it gives") {
-  Parameters p = parse_parameters("[atron]\nmax_torque = 2.5\n[atron.variant.gentle]\nmax_torque = 0.5\n"
-                                  "[[material]]\nname = \"concrete\"\nfriction = 0.7\n",
-                                  "fit.toml", default_parameters());
+  Parameters p = parse_parameters(
+      "[atron]\nmax_torque = 2.5\n[atron.variant.gentle]\nmax_torque = 0.5\n"
+      "[[material]]\nname = \"concrete\"\nfriction = 0.7\n",
+      "fit.toml", default_parameters());
   CHECK(p.atron.max_torque == 2.5);
   CHECK(p.atron.mass == 0.85);
   CHECK(p.get("atron.variant.gentle.max_torque") == 0.5);
@@ -143,8 +144,9 @@ TEST_CASE("bad parameter files name the file, the line and what is wrong") {
 TEST_CASE("a description's <parameters> overlays a file on the model and its module types") {
   const std::string path = "test_parameters_overlay.toml";
   std::ofstream(path) << "[atron]\nmax_torque = 1.0\n[world]\ngravity = 0.0\n";
-  Model m = parse_description("<ussr><parameters file=\"" + path + "\"/><world dt=\"0.01\"/><robot>"
-                              "<module cell=\"0 0 0\"/></robot></ussr>",
+  Model m = parse_description("<ussr><parameters file=\"" + path +
+                                  "\"/><world dt=\"0.01\"/><robot>"
+                                  "<module cell=\"0 0 0\"/></robot></ussr>",
                               "t.xml", ".");
   CHECK(m.params.atron.max_torque == 1.0);
   CHECK(m.params.world.gravity == 0.0);

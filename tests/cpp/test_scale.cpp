@@ -38,8 +38,9 @@ TEST_CASE("a 40 x 40 lattice of ATRON modules is built with all its latches, and
   int n = 0;
   for (int x = 0; x < 40; ++x)
     for (int y = 0; y < 40; ++y)
-      if ((x + y) % 2 == 0) mods += "<module name=\"m" + std::to_string(n++) + "\" cell=\"" + std::to_string(x) + " " +
-                                    std::to_string(y) + " 0\"/>";
+      if ((x + y) % 2 == 0)
+        mods += "<module name=\"m" + std::to_string(n++) + "\" cell=\"" + std::to_string(x) + " " + std::to_string(y) +
+                " 0\"/>";
   World w(parse_description("<ussr><world gravity=\"0\"/><robot>" + mods + "</robot></ussr>"));
   // each module latches to its diagonal neighbours in the plane: 2 * 19 * 39 pairs... counted directly
   int expect = 0;

@@ -84,7 +84,7 @@ TEST_CASE("the world is asked only when the answer matters") {
   WakeProbes counting;
   counting.has_packets = [&](int) { return ++asked, false; };
   counting.idle = [&](int) { return ++asked, false; };
-  asleep(4, 1000).awake(10, counting);  // no flags
+  asleep(4, 1000).awake(10, counting);                                                    // no flags
   asleep(4, 5, USSR_SLEEP_WAKE_ON_PACKET | USSR_SLEEP_WAKE_ON_IDLE).awake(10, counting);  // due anyway
   CHECK(asked == 0);
   asleep(4, 1000, USSR_SLEEP_WAKE_ON_PACKET | USSR_SLEEP_WAKE_ON_IDLE).awake(10, counting);
@@ -123,7 +123,7 @@ TEST_CASE("modules are woken in module order; the host's last check is asked in 
 }
 
 TEST_CASE("quiet steps: as many as can be taken before anyone can become due, 1 to 20") {
-  CHECK(asleep(1, 50).quiet_steps(0, 0.01, 10, kNever) == 4);       // up to 40 ms, then 50 alone
+  CHECK(asleep(1, 50).quiet_steps(0, 0.01, 10, kNever) == 4);  // up to 40 ms, then 50 alone
   CHECK(asleep(1, 50).quiet_steps(0.04, 0.01, 10, kNever) == 1);
   CHECK(asleep(1, 50).quiet_steps(0, 0.005, 10, kNever) == 9);      // up to 45 ms on a 5 ms grid
   CHECK(asleep(1, 60000).quiet_steps(0, 0.01, 10, kNever) == 20);   // a controller dying asleep is seen in 20 steps

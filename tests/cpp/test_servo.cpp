@@ -59,7 +59,7 @@ TEST_CASE("the braking rule: overspeed beyond the tolerance, or the wrong way, b
   JointRt jr = move_to(M_PI);
   const double cap = js.servo.max_speed, tol = 0.05 * cap;
   CHECK_FALSE(servo_command(js, jr, 0.0, cap + 0.5 * tol).brake);  // within the tolerance: drives on
-  ServoCommand b = servo_command(js, jr, 0.0, cap + 1.5 * tol);     // gravity drives it faster
+  ServoCommand b = servo_command(js, jr, 0.0, cap + 1.5 * tol);    // gravity drives it faster
   CHECK(b.brake);
   CHECK(b.speed == 0);
   CHECK(b.torque == 15);

@@ -41,13 +41,16 @@ TEST_CASE("islands are solved by the solver their size asks for") {
 }
 
 TEST_CASE("mixing the solvers steps every body once: a lone module falls as it would alone") {
-  const std::string one = "<ussr><world solver=\"direct\"/><robot offset=\"2 0 1\" rest=\"none\"><module cell=\"0 0 0\"/></robot></ussr>";
+  const std::string one =
+      "<ussr><world solver=\"direct\"/><robot offset=\"2 0 1\" rest=\"none\"><module cell=\"0 0 0\"/></robot></ussr>";
   World alone(parse_description(one), 1);
   std::string mods;
   for (int i = 0; i < 6; ++i) mods += "<module cell=\"" + std::to_string(i) + " " + std::to_string(i) + " 0\"/>";
-  World mixed(parse_description("<ussr><world direct_max_rows=\"12\"/><robot name=\"chain\">" + mods +
-                                "</robot><robot name=\"lone\" offset=\"2 0 1\" rest=\"none\"><module cell=\"0 0 0\"/></robot></ussr>"),
-              1);
+  World mixed(
+      parse_description(
+          "<ussr><world direct_max_rows=\"12\"/><robot name=\"chain\">" + mods +
+          "</robot><robot name=\"lone\" offset=\"2 0 1\" rest=\"none\"><module cell=\"0 0 0\"/></robot></ussr>"),
+      1);
   alone.step(40);
   mixed.step(40);
   REQUIRE(mixed.stats().islands_iterative == 1);
@@ -56,15 +59,19 @@ TEST_CASE("mixing the solvers steps every body once: a lone module falls as it w
 
 TEST_CASE("the world's solver keys are checked") {
   CHECK_THROWS(parse_description("<ussr><world solver=\"fast\"/><robot><module cell=\"0 0 0\"/></robot></ussr>"));
-  CHECK_THROWS(World(parse_description("<ussr><world direct_max_rows=\"-1\"/><robot><module cell=\"0 0 0\"/></robot></ussr>"), 1));
-  CHECK_THROWS(World(parse_description("<ussr><world linear_velocity_factor=\"1.5\"/><robot><module cell=\"0 0 0\"/></robot></ussr>"), 1));
+  CHECK_THROWS(World(
+      parse_description("<ussr><world direct_max_rows=\"-1\"/><robot><module cell=\"0 0 0\"/></robot></ussr>"), 1));
+  CHECK_THROWS(World(
+      parse_description("<ussr><world linear_velocity_factor=\"1.5\"/><robot><module cell=\"0 0 0\"/></robot></ussr>"),
+      1));
 }
 
 TEST_CASE("the ussr-ase preset: USSR's step and velocity damping, and attributes override it") {
   Model m = parse_description("<ussr><world preset=\"ussr-ase\"/><robot><module cell=\"0 0 0\"/></robot></ussr>");
   CHECK(m.params.world.dt == 0.01);
   CHECK(m.params.world.linear_velocity_factor == 0.5);
-  Model o = parse_description("<ussr><world preset=\"ussr-ase\" dt=\"0.005\"/><robot><module cell=\"0 0 0\"/></robot></ussr>");
+  Model o = parse_description(
+      "<ussr><world preset=\"ussr-ase\" dt=\"0.005\"/><robot><module cell=\"0 0 0\"/></robot></ussr>");
   CHECK(o.params.world.dt == 0.005);
   CHECK_THROWS_WITH(parse_description("<ussr><world preset=\"nope\"/><robot><module cell=\"0 0 0\"/></robot></ussr>"),
                     doctest::Contains("unknown world preset 'nope'"));

@@ -77,11 +77,12 @@ TEST_CASE("a module resting on a step is at the step's height above one resting 
 }
 
 TEST_CASE("the terrain height query agrees with ODE's height field and a vertical ray on boxes and wedges") {
-  World w(scene("<heightfield position=\"0.3 -0.2 0.01\" size=\"0.5 0.4\" yaw_deg=\"30\""
-                " heights=\"0 0.01 0.03 0; 0.02 0.05 0.01 0.02; 0 0.04 0.02 0.01\"/>"
-                "<box position=\"2 0 0.05\" size=\"0.4 0.3 0.1\" rotation=\"0.9659258 0.2588190 0 0\"/>"
-                "<slope position=\"4 0 0\" length=\"0.5\" width=\"0.4\" angle_deg=\"15\" yaw_deg=\"60\"/>",
-                "<module cell=\"-20 0 0\"/>"));
+  World w(
+      scene("<heightfield position=\"0.3 -0.2 0.01\" size=\"0.5 0.4\" yaw_deg=\"30\""
+            " heights=\"0 0.01 0.03 0; 0.02 0.05 0.01 0.02; 0 0.04 0.02 0.01\"/>"
+            "<box position=\"2 0 0.05\" size=\"0.4 0.3 0.1\" rotation=\"0.9659258 0.2588190 0 0\"/>"
+            "<slope position=\"4 0 0\" length=\"0.5\" width=\"0.4\" angle_deg=\"15\" yaw_deg=\"60\"/>",
+            "<module cell=\"-20 0 0\"/>"));
   const Model& m = w.model();
   World::Impl& impl = *w.impl_for_bench();
   std::mt19937 rng(3);
@@ -132,8 +133,9 @@ TEST_CASE("the terrain height query agrees with ODE's height field and a vertica
 }
 
 TEST_CASE("a module dropped on a height field rests on its surface, and terrain leaves other physics alone") {
-  World hill(scene("<heightfield position=\"0 0 0\" size=\"0.6 0.6\" heights=\"0.05 0.05 0.05; 0.05 0.05 0.05; 0.05 0.05 0.05\"/>",
-                   "<module cell=\"0 0 0\"/>"));
+  World hill(scene(
+      "<heightfield position=\"0 0 0\" size=\"0.6 0.6\" heights=\"0.05 0.05 0.05; 0.05 0.05 0.05; 0.05 0.05 0.05\"/>",
+      "<module cell=\"0 0 0\"/>"));
   World flat(scene("", "<module cell=\"0 0 0\"/>"));
   hill.step(300), flat.step(300);
   CHECK(hill.module_pose(0).pos.z() - flat.module_pose(0).pos.z() == doctest::Approx(0.05).epsilon(0.01));
@@ -171,33 +173,51 @@ TEST_CASE("terrain pieces of the description: shapes, poses, materials") {
 TEST_CASE("bad terrain is one DescriptionError naming the element and attribute") {
   auto err = [](const std::string& piece) {
     try {
-      parse_description("<ussr><terrain>\n" + piece + "</terrain><robot><module cell=\"0 0 0\"/></robot></ussr>", "t.xml");
+      parse_description("<ussr><terrain>\n" + piece + "</terrain><robot><module cell=\"0 0 0\"/></robot></ussr>",
+                        "t.xml");
     } catch (const DescriptionError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
-  CHECK(err("<box position=\"0 0 0\" size=\"0 1 1\"/>").find("t.xml:2: <box> size: every extent must be in (0, 1000]") == 0);
-  CHECK(err("<box position=\"0 0 nan\" size=\"1 1 1\"/>").find("<box> position: expected a number, got 'nan'") != std::string::npos);
+  CHECK(
+      err("<box position=\"0 0 0\" size=\"0 1 1\"/>").find("t.xml:2: <box> size: every extent must be in (0, 1000]") ==
+      0);
+  CHECK(err("<box position=\"0 0 nan\" size=\"1 1 1\"/>").find("<box> position: expected a number, got 'nan'") !=
+        std::string::npos);
   CHECK(err("<box size=\"1 1 1\"/>").find("<box> needs position=\"X Y Z\"") != std::string::npos);
-  CHECK(err("<box position=\"0 0 0\" size=\"1 1 1\" colour=\"red\"/>").find("<box>: unknown attribute 'colour'") != std::string::npos);
+  CHECK(err("<box position=\"0 0 0\" size=\"1 1 1\" colour=\"red\"/>").find("<box>: unknown attribute 'colour'") !=
+        std::string::npos);
   CHECK(err("<hill/>").find("unknown element <hill> in <terrain>") != std::string::npos);
-  CHECK(err("<slope position=\"0 0 0\" length=\"1\" width=\"1\" angle_deg=\"85\"/>").find("<slope> angle_deg: expected an angle in (0, 80]") != std::string::npos);
-  CHECK(err("<slope position=\"0 0 0\" length=\"1\" width=\"1\"/>").find("<slope> give exactly one of angle_deg and height") != std::string::npos);
-  CHECK(err("<steps position=\"0 0 0\" count=\"2.5\" rise=\"0.1\" run=\"0.1\" width=\"1\"/>").find("<steps> count: expected an integer") != std::string::npos);
-  CHECK(err("<box position=\"0 0 0\" size=\"1 1 1\" material=\"mud\"/>").find("<box> material: unknown ground material 'mud'") != std::string::npos);
-  CHECK(err("<box position=\"0 0 0\" size=\"1 1 1\" friction=\"-1\"/>").find("<box> friction: expected a non-negative") != std::string::npos);
-  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"0 0; 0\"/>").find("<heightfield> heights: row 2 has 1 values, row 1 has 2") != std::string::npos);
-  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"0 0\"/>").find("at least 2 rows and 2 columns") != std::string::npos);
-  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"0 x; 0 0\"/>").find("heights: row 1: expected a number, got 'x'") != std::string::npos);
-  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" file=\"missing.png\"/>").find("<heightfield> file 'missing.png': cannot open") != std::string::npos);
-  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" file=\"h.tiff\"/>").find("a .png, .npy or .csv file") != std::string::npos);
+  CHECK(err("<slope position=\"0 0 0\" length=\"1\" width=\"1\" angle_deg=\"85\"/>")
+            .find("<slope> angle_deg: expected an angle in (0, 80]") != std::string::npos);
+  CHECK(err("<slope position=\"0 0 0\" length=\"1\" width=\"1\"/>")
+            .find("<slope> give exactly one of angle_deg and height") != std::string::npos);
+  CHECK(err("<steps position=\"0 0 0\" count=\"2.5\" rise=\"0.1\" run=\"0.1\" width=\"1\"/>")
+            .find("<steps> count: expected an integer") != std::string::npos);
+  CHECK(err("<box position=\"0 0 0\" size=\"1 1 1\" material=\"mud\"/>")
+            .find("<box> material: unknown ground material 'mud'") != std::string::npos);
+  CHECK(
+      err("<box position=\"0 0 0\" size=\"1 1 1\" friction=\"-1\"/>").find("<box> friction: expected a non-negative") !=
+      std::string::npos);
+  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"0 0; 0\"/>")
+            .find("<heightfield> heights: row 2 has 1 values, row 1 has 2") != std::string::npos);
+  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"0 0\"/>").find("at least 2 rows and 2 columns") !=
+        std::string::npos);
+  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"0 x; 0 0\"/>")
+            .find("heights: row 1: expected a number, got 'x'") != std::string::npos);
+  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" file=\"missing.png\"/>")
+            .find("<heightfield> file 'missing.png': cannot open") != std::string::npos);
+  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" file=\"h.tiff\"/>").find("a .png, .npy or .csv file") !=
+        std::string::npos);
   CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\"/>").find("give exactly one of file") != std::string::npos);
-  CHECK(err("<box position=\"0 0 0\" size=\"1 1 1\"><box/></box>").find("<box> has no child elements") != std::string::npos);
+  CHECK(err("<box position=\"0 0 0\" size=\"1 1 1\"><box/></box>").find("<box> has no child elements") !=
+        std::string::npos);
   // a heightfield too large for the bounds, before it is stored
   std::string row, rows;
   for (int c = 0; c < 1025; ++c) row += "0 ";
-  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"" + row + ";" + row + "\"/>").find("row 1: 1 rows of 1025 values so far, more than a height field may have") != std::string::npos);
+  CHECK(err("<heightfield position=\"0 0 0\" size=\"1 1\" heights=\"" + row + ";" + row + "\"/>")
+            .find("row 1: 1 rows of 1025 values so far, more than a height field may have") != std::string::npos);
 }
 
 TEST_CASE("a model built in code is checked too") {

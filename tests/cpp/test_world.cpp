@@ -49,7 +49,8 @@ TEST_CASE("continuous rotation runs at the speed cap and positive speed increase
 TEST_CASE("ODE errors become PhysicsError, never exit()") { CHECK_THROWS_AS(ode_error_self_test(), PhysicsError); }
 
 TEST_CASE("two worlds built one after the other step to bit-identical states") {
-  const std::string mods = "<module cell=\"0 0 0\" behaviour=\"spin 1\"/><module cell=\"1 1 0\" behaviour=\"spin -1\"/>";
+  const std::string mods =
+      "<module cell=\"0 0 0\" behaviour=\"spin 1\"/><module cell=\"1 1 0\" behaviour=\"spin -1\"/>";
   World a(robot(mods), 7);
   a.step(500);
   std::uint64_t ha = a.state_hash();
@@ -66,8 +67,8 @@ TEST_CASE("connect: only male initiates, takes 3 s, merges bodies; disconnect ta
                 "infer_connections=\"false\""));
   CHECK(w.connections().empty());
   CHECK(w.stats().bodies == 4);
-  CHECK_FALSE(w.connect(0, 7));   // female
-  CHECK_FALSE(w.connect(1, 0));   // male, but nobody in reach
+  CHECK_FALSE(w.connect(0, 7));  // female
+  CHECK_FALSE(w.connect(1, 0));  // male, but nobody in reach
   REQUIRE(w.connect(1, 4));
   w.step(static_cast<int>(2.9 / w.dt()));
   CHECK(w.connector_state(1, 4) == ConnectorState::connecting);

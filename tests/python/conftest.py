@@ -32,12 +32,13 @@ def data_dir() -> Path:
 def run_cli(*args: str, cwd=None, env=None) -> subprocess.CompletedProcess:
     """Run the installed CLI (python -m ussr.cli) in a subprocess, with `env` added to the environment."""
     env = dict(os.environ, PYTHONWARNINGS="error", **(env or {}))
-    return subprocess.run([sys.executable, "-m", "ussr.cli", *args], capture_output=True, text=True,
-                          cwd=cwd, env=env, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "ussr.cli", *args], capture_output=True, text=True, cwd=cwd, env=env, timeout=300
+    )
 
 
 def robot_xml(modules: str, world: str = "", robot: str = "", run: str = "") -> str:
-    return (f'<ussr version="1"><world {world}/>{run}<robot {robot}>{modules}</robot></ussr>')
+    return f'<ussr version="1"><world {world}/>{run}<robot {robot}>{modules}</robot></ussr>'
 
 
 def one_robot(sim) -> bool:

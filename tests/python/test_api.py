@@ -87,8 +87,9 @@ def test_module_handle_commands():
 
 
 def test_tilt_of_a_level_module():
-    sim = ussr.Simulation(ussr.parse_description(robot_xml('<module cell="1 0 1" orientation="DU"/>',
-                                                           robot='rest="ground"')))
+    sim = ussr.Simulation(
+        ussr.parse_description(robot_xml('<module cell="1 0 1" orientation="DU"/>', robot='rest="ground"'))
+    )
     sim.run(0.5)
     tx, ty, tz = sim.modules[0].tilt
     assert abs(tx) < 1 and abs(ty) < 1 and tz == pytest.approx(90, abs=1)
@@ -99,8 +100,10 @@ def test_model_built_in_python():
     for i, cell in enumerate([(0, 0, 0), (1, 1, 0)]):
         m = ussr.ModuleDef()
         m.name = f"m{i}"
-        m.pose = ussr.Pose(ussr.atron_cell_position(cell) + np.array([0, 0, 0.056]),
-                           ussr.atron_orientation(ussr.atron_cell_orientation(cell)))
+        m.pose = ussr.Pose(
+            ussr.atron_cell_position(cell) + np.array([0, 0, 0.056]),
+            ussr.atron_orientation(ussr.atron_cell_orientation(cell)),
+        )
         model.modules = [*model.modules, m]
     sim = ussr.Simulation(model)
     assert len(sim.world.connections()) == 1
@@ -124,8 +127,9 @@ def test_the_stub_and_the_parameter_reference_follow_the_field_list():
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[2]
-    r = subprocess.run([sys.executable, "scripts/generate_parameters.py", "--check"], cwd=root,
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, "scripts/generate_parameters.py", "--check"], cwd=root, capture_output=True, text=True
+    )
     assert r.returncode == 0, r.stderr
 
 
@@ -146,11 +150,16 @@ def test_a_world_key_set_on_the_params_is_the_world_the_simulation_gets():
 def test_every_world_field_is_a_world_attribute_checked_where_it_is_written():
     fields = [f for f in ussr._core.parameter_fields() if f.key.startswith("world.")]
     assert {"world.dt", "world.contact_surface_layer", "world.partner_range"} <= {f.key for f in fields}
-    model = ussr.parse_description('<ussr><world contact_surface_layer="0.002"/><robot><module cell="0 0 0"/></robot></ussr>')
+    model = ussr.parse_description(
+        '<ussr><world contact_surface_layer="0.002"/><robot><module cell="0 0 0"/></robot></ussr>'
+    )
     assert model.world.contact_surface_layer == 0.002
-    with pytest.raises(ussr.DescriptionError, match=r"s\.xml:2: world\.contact_surface_layer must be in \[0, 0\.01\] m"):
-        ussr.parse_description('<ussr>\n<world contact_surface_layer="1"/><robot><module cell="0 0 0"/></robot></ussr>',
-                               "s.xml")
+    with pytest.raises(
+        ussr.DescriptionError, match=r"s\.xml:2: world\.contact_surface_layer must be in \[0, 0\.01\] m"
+    ):
+        ussr.parse_description(
+            '<ussr>\n<world contact_surface_layer="1"/><robot><module cell="0 0 0"/></robot></ussr>', "s.xml"
+        )
     with pytest.raises(ussr.DescriptionError, match="world.max_contacts must be an integer"):
         ussr.parse_description('<ussr><world max_contacts="2.5"/><robot><module cell="0 0 0"/></robot></ussr>')
 
@@ -177,9 +186,13 @@ def test_every_joint_of_a_module_and_its_proximity_are_reachable():
         assert m.joint_angles[1] == pytest.approx(0.5, abs=0.02)
         with pytest.raises(IndexError):
             m.rotate_to(0.5, joint=2)
-    with ussr.Simulation(ussr.parse_description(
+    with ussr.Simulation(
+        ussr.parse_description(
             '<ussr><world gravity="0"/><robot><module name="a" cell="0 0 0"/><module name="b" cell="2 2 0"/>'
-            '</robot></ussr>'), controllers=False) as sim:
+            "</robot></ussr>"
+        ),
+        controllers=False,
+    ) as sim:
         a = sim.module("a")
         near = [a.proximity(c) for c in range(a.num_connectors)]
         assert -1.0 in near and any(0 <= d < 0.3 for d in near)  # some connectors look at b, others at nothing

@@ -30,8 +30,10 @@ def _param(t):
 @pytest.mark.parametrize("target", [_param(t) for t in TESTED])
 def test_target(target):
     m = SCENARIOS[target.scenario]()
-    assert target.passes(m.value), (f"{target.module}:{target.id}: measured {m.value} {target.unit} ({m.note}), "
-                                    f"target {target.expected}; source: {target.source}")
+    assert target.passes(m.value), (
+        f"{target.module}:{target.id}: measured {m.value} {target.unit} ({m.note}), "
+        f"target {target.expected}; source: {target.source}"
+    )
 
 
 def test_every_firm_and_reference_target_is_tested():
@@ -62,7 +64,10 @@ def test_parameters_from_python_reach_the_model():
     with pytest.raises(ValueError, match="must be in"):
         model.params.set("atron.mass", -1)
     assert [p for p, _ in ussr.embedded_parameter_files()] == [
-        "calibration/parameters/world.toml", "calibration/parameters/atron.toml", "calibration/parameters/mtran.toml"]
+        "calibration/parameters/world.toml",
+        "calibration/parameters/atron.toml",
+        "calibration/parameters/mtran.toml",
+    ]
 
 
 def test_embedded_parameters_are_the_repository_files():
@@ -80,18 +85,37 @@ def test_bad_parameter_file_names_file_and_line(tmp_path):
     assert e.value.line == 3 and "unknown key 'atron.max_torqe'" in str(e.value)
 
 
-@pytest.mark.parametrize("text, where, words", [
-    ('[[target]]\nid = "x"\n', 2, "needs behaviour"),
-    ('[[target]]\nid = "x"\nbehaviour = "b"\nscenario = "nope"\nunit = "s"\nsource = "s"\nfirmness = "REF"\n'
-     'value = 1\ntolerance = 0.1\n', 2, "unknown scenario 'nope'"),
-    ('[[target]]\nid = "x"\nbehaviour = "b"\nscenario = "step_90"\nunit = "s"\nsource = "s"\nfirmness = "SURE"\n'
-     'value = 1\ntolerance = 0.1\n', 2, "firmness must be one of"),
-    ('[[target]]\nid = "x"\nbehaviour = "b"\nscenario = "step_90"\nunit = "s"\nsource = "s"\nfirmness = "REF"\n'
-     'value = 1\n', 2, "numeric tolerance"),
-    ('[[target]]\nid = "x"\nbehaviour = "b"\nscenario = "step_90"\nunit = "s"\nsource = "s"\nfirmness = "REF"\n'
-     'max = 1\nexpect = true\n', 2, "exactly one of"),
-    ('[[target]\n', 1, "TOML"),
-])
+@pytest.mark.parametrize(
+    "text, where, words",
+    [
+        ('[[target]]\nid = "x"\n', 2, "needs behaviour"),
+        (
+            '[[target]]\nid = "x"\nbehaviour = "b"\nscenario = "nope"\nunit = "s"\nsource = "s"\nfirmness = "REF"\n'
+            "value = 1\ntolerance = 0.1\n",
+            2,
+            "unknown scenario 'nope'",
+        ),
+        (
+            '[[target]]\nid = "x"\nbehaviour = "b"\nscenario = "step_90"\nunit = "s"\nsource = "s"\nfirmness = "SURE"\n'
+            "value = 1\ntolerance = 0.1\n",
+            2,
+            "firmness must be one of",
+        ),
+        (
+            '[[target]]\nid = "x"\nbehaviour = "b"\nscenario = "step_90"\nunit = "s"\nsource = "s"\nfirmness = "REF"\n'
+            "value = 1\n",
+            2,
+            "numeric tolerance",
+        ),
+        (
+            '[[target]]\nid = "x"\nbehaviour = "b"\nscenario = "step_90"\nunit = "s"\nsource = "s"\nfirmness = "REF"\n'
+            "max = 1\nexpect = true\n",
+            2,
+            "exactly one of",
+        ),
+        ("[[target]\n", 1, "TOML"),
+    ],
+)
 def test_bad_target_file_names_file_line_and_field(tmp_path, text, where, words):
     (tmp_path / "atron.toml").write_text(text)
     with pytest.raises(ussr.DescriptionError) as e:

@@ -73,15 +73,23 @@ def test_robots_lists_the_bundled_robots():
     assert "8 of 8" in rows["quadruped"] and "4 of 12" in rows["walker"] and "none" in rows["crawler"]
     # columns line up: every row's family starts where the header's does
     col = lines[0].index("family")
-    assert all(line[col:].split()[0] in ("ATRON", "M-TRAN", "ATRON/M-TRAN") for line in lines[1:] if
-               not line.startswith("millipede"))
+    assert all(
+        line[col:].split()[0] in ("ATRON", "M-TRAN", "ATRON/M-TRAN")
+        for line in lines[1:]
+        if not line.startswith("millipede")
+    )
 
 
 def test_a_negative_view_angle_is_a_value_not_an_option(tmp_path):
     from ussr.cli import _join_negative_values
 
     assert _join_negative_values(["render", "f.rec", "--view", "-60,25,1.5", "--png", "a.png"], ("--view",)) == [
-        "render", "f.rec", "--view=-60,25,1.5", "--png", "a.png"]
+        "render",
+        "f.rec",
+        "--view=-60,25,1.5",
+        "--png",
+        "a.png",
+    ]
     r = run_cli("render", str(tmp_path / "none.rec"), "--view", "-60,25,1.5", "--png", str(tmp_path / "a.png"))
     assert "expected one argument" not in r.stderr and "none.rec" in r.stderr
 
@@ -107,11 +115,23 @@ BAD = {
     "not_xml": ("<ussr><robot>", 1, "not well-formed"),
     "wrong_root": ("<robots/>", 1, "unknown root element"),
     "unknown_element": ('<ussr>\n<robot>\n<modul cell="0 0 0"/>\n</robot>\n</ussr>', 3, "unknown element"),
-    "unknown_attribute": ('<ussr>\n<robot>\n<module cell="0 0 0" size="2"/>\n</robot>\n</ussr>', 3, "unknown attribute"),
+    "unknown_attribute": (
+        '<ussr>\n<robot>\n<module cell="0 0 0" size="2"/>\n</robot>\n</ussr>',
+        3,
+        "unknown attribute",
+    ),
     "unknown_type": ('<ussr>\n<robot>\n<module type="Odin" cell="0 0 0"/>\n</robot>\n</ussr>', 3, "known types"),
-    "bad_number": ('<ussr>\n<world\n dt="fast"/>\n<robot><module cell="0 0 0"/></robot></ussr>', 2, "expected a number"),
-    "overlap": ('<ussr>\n<robot>\n<module name="a" cell="0 0 0"/>\n<module name="b" position="0.01 0 0.056"/>\n'
-                '</robot>\n</ussr>', 4, "overlaps"),
+    "bad_number": (
+        '<ussr>\n<world\n dt="fast"/>\n<robot><module cell="0 0 0"/></robot></ussr>',
+        2,
+        "expected a number",
+    ),
+    "overlap": (
+        '<ussr>\n<robot>\n<module name="a" cell="0 0 0"/>\n<module name="b" position="0.01 0 0.056"/>\n'
+        "</robot>\n</ussr>",
+        4,
+        "overlaps",
+    ),
 }
 
 

@@ -47,16 +47,18 @@ def test_snake_tokens_arrive_in_order_with_the_modelled_latency():
     # a 4-byte token takes 2.1 ms at 1920 bytes/s: one 10 ms step per hop, a period of 1 s at the head
     assert sorted(got) == [1, 2, 3]
     for module, tokens in got.items():
-        assert [t[0] for t in tokens] == [0, 1, 2], tokens           # every token, in order
-        assert all(t[1] == module - 1 for t in tokens)              # hop count down the chain
+        assert [t[0] for t in tokens] == [0, 1, 2], tokens  # every token, in order
+        assert all(t[1] == module - 1 for t in tokens)  # hop count down the chain
         assert [t[3] for t in tokens] == [1000 * s + 10 * module for s in range(3)]
     assert counters[0].sent == 3 and counters[3].received == 3
     assert sum(c.dropped for c in counters) == 0
 
 
 def test_a_crashing_controller_leaves_its_module_limp_and_the_run_alive(tmp_path):
-    xml = robot_xml(f'<module name="a" cell="0 0 0" controller="{faulty("crash")} after_ms=500"/>'
-                    '<module name="b" cell="1 1 0" controller="car speed=1"/>')
+    xml = robot_xml(
+        f'<module name="a" cell="0 0 0" controller="{faulty("crash")} after_ms=500"/>'
+        '<module name="b" cell="1 1 0" controller="car speed=1"/>'
+    )
     with ussr.Simulation(write(tmp_path, xml)) as sim:
         sim.run(2.0)
         assert sim.time == pytest.approx(2.0)
@@ -81,8 +83,9 @@ def test_a_hung_controller_is_killed_after_the_turn_timeout(tmp_path):
         os.kill(pid, 0)
 
 
-@pytest.mark.parametrize("mode,expected", [("oversize", "length 65535"), ("badop", "unknown"),
-                                           ("truncated", "truncated")])
+@pytest.mark.parametrize(
+    "mode,expected", [("oversize", "length 65535"), ("badop", "unknown"), ("truncated", "truncated")]
+)
 def test_a_controller_sending_garbage_is_cut_off(tmp_path, mode, expected):
     xml = robot_xml(f'<module name="a" cell="0 0 0" controller="{faulty("garbage")} mode={mode} after_ms=50"/>')
     # a truncated frame, then waiting without using CPU: judged by blocked_timeout
@@ -92,7 +95,9 @@ def test_a_controller_sending_garbage_is_cut_off(tmp_path, mode, expected):
 
 
 def test_strict_mode_fails_the_run_with_exit_status_3(tmp_path):
-    xml = robot_xml(f'<module name="a" cell="0 0 0" controller="{faulty("crash")} after_ms=100"/>', run='<run duration="1"/>')
+    xml = robot_xml(
+        f'<module name="a" cell="0 0 0" controller="{faulty("crash")} after_ms=100"/>', run='<run duration="1"/>'
+    )
     r = run_cli("run", str(write(tmp_path, xml)), "--strict", "--quiet")
     assert r.returncode == 3
     assert "module 'a' (0): controller" in r.stderr and "strict" in r.stderr
@@ -113,8 +118,9 @@ def test_runs_with_controllers_are_bit_identical():
 def test_a_c_source_controller_is_compiled_and_a_supervisor_broadcasts_to_it(tmp_path, monkeypatch):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
     src = CONTROLLERS / "echo.c"
-    xml = robot_xml(f'<module name="a" cell="0 0 0" controller="{src} reply=1"/>'
-                    f'<module name="b" cell="1 1 0" controller="{src}"/>')
+    xml = robot_xml(
+        f'<module name="a" cell="0 0 0" controller="{src} reply=1"/><module name="b" cell="1 1 0" controller="{src}"/>'
+    )
     with ussr.Simulation(write(tmp_path, xml), seed=5) as sim:
         sim.every(1.0, lambda s: s.broadcast(bytes([int(round(s.time))])))
         sim.run(3.5)
@@ -146,9 +152,14 @@ def test_controller_problems_in_a_description_point_at_the_module(tmp_path, monk
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_ctrl_c_stops_the_controllers_and_removes_the_socket(tmp_path, sig):
     env = dict(os.environ, TMPDIR=str(tmp_path))
-    proc = subprocess.Popen([sys.executable, "-m", "ussr.cli", "run", "quadruped", "--duration", "100000",
-                             "--quiet"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=sigint_default)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "ussr.cli", "run", "quadruped", "--duration", "100000", "--quiet"],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=sigint_default,
+    )
     try:
         children = []
         for _ in range(500):  # wait for the 8 controllers
@@ -199,7 +210,10 @@ def test_the_messaging_example_of_the_docs_nudges_the_neighbour(tmp_path, monkey
         logs = [(round(e.time, 3), sim.modules[e.module].name, e.text) for e in sim.logs]
         assert not sim.faults
     # the request of t = 0 wakes b at the next step; its quarter turn takes 1.6 s; the answer a step later
-    assert logs[:3] == [(0.01, "b", "follower: nudged, request 1"), (1.61, "b", "follower: turned to 90"),
-                        (1.62, "a", "leader: answered on connector 7")]
+    assert logs[:3] == [
+        (0.01, "b", "follower: nudged, request 1"),
+        (1.61, "b", "follower: turned to 90"),
+        (1.62, "a", "leader: answered on connector 7"),
+    ]
     assert sum(1 for _, who, text in logs if who == "b" and "nudged" in text) == 4  # at 0, 2, 4, 6 s
     assert [text for _, who, text in logs if "turned" in text] == [f"follower: turned to {d}" for d in (90, 180, 270)]

@@ -58,7 +58,8 @@ def test_golden_hash_of_a_fixed_scene(name):
     golden = json.loads((DATA / "golden_hashes.json").read_text())
     assert golden_hash(name) == golden[name], (
         f"the trajectory of {name} changed; if the change is intended, rerun "
-        "`python tests/python/test_determinism.py --record` and say why in the commit")
+        "`python tests/python/test_determinism.py --record` and say why in the commit"
+    )
 
 
 if __name__ == "__main__" and sys.argv[1:] == ["--record"]:

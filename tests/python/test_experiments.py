@@ -47,10 +47,19 @@ def test_the_reward_is_horizontal_displacement_over_the_period():
 
 
 def test_learner_arguments_follow_the_spec():
-    spec = TrialSpec("x", "quadruped", strategy="normal", alpha=0.1, epsilon=0.2, q0=(0.1, 0, 0),
-                     disabled_labels=("body",), fixed=(("leg_fl", 2),))
+    spec = TrialSpec(
+        "x",
+        "quadruped",
+        strategy="normal",
+        alpha=0.1,
+        epsilon=0.2,
+        q0=(0.1, 0, 0),
+        disabled_labels=("body",),
+        fixed=(("leg_fl", 2),),
+    )
     assert learner_args(spec, ["leg"], "leg_fr") == (
-        "strategy=normal alpha=0.1 epsilon=0.2 mode=action reward=radio period_ms=7000 q0=0.1,0,0")
+        "strategy=normal alpha=0.1 epsilon=0.2 mode=action reward=radio period_ms=7000 q0=0.1,0,0"
+    )
     assert learner_args(spec, ["body"], "hip").endswith("disabled=1")
     assert learner_args(spec, ["leg"], "leg_fl") == "strategy=normal alpha=0 epsilon=0 q0=0,0,1"
     # the learner's default (any) is left out of the 127-byte argument string; the other is passed
@@ -66,19 +75,32 @@ def test_explore_other_never_repeats_the_greedy_action_when_exploring():
     # no module ever picks it; with any, a third of the picks would
     picks = {}
     for explore in ("other", "any"):
-        spec = TrialSpec("t", "two-wheeler", strategy="normal", seed=3, minutes=0.5, alpha=0.0, epsilon=1.0,
-                         q0=(1.0, 0.0, 0.0), explore=explore)
+        spec = TrialSpec(
+            "t",
+            "two-wheeler",
+            strategy="normal",
+            seed=3,
+            minutes=0.5,
+            alpha=0.0,
+            epsilon=1.0,
+            q0=(1.0, 0.0, 0.0),
+            explore=explore,
+        )
         table = run_trial(spec)
         assert json.loads(table.schema.metadata[b"ussr.explore"]) == explore
-        picks[explore] = [a for m, a in zip(table.column("module").to_pylist(), table.column("action").to_pylist())
-                          if m >= 0]
+        picks[explore] = [
+            a for m, a in zip(table.column("module").to_pylist(), table.column("action").to_pylist()) if m >= 0
+        ]
     assert len(picks["other"]) == 3 * 5 and 0 not in picks["other"] and {1, 2} <= set(picks["other"])
     assert 0 in picks["any"]
 
 
 def test_preferred_controllers_convergence_and_transitions():
-    cols = {"iteration": [1, 1, 2, 2, 3, 3, 4, 4], "module": [0, 1] * 4,
-            "q": [[0, 1, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 1], [0, 0, 1], [0, 0, 1], [0, 0, 1]]}
+    cols = {
+        "iteration": [1, 1, 2, 2, 3, 3, 4, 4],
+        "module": [0, 1] * 4,
+        "q": [[0, 1, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 1], [0, 0, 1], [0, 0, 1], [0, 0, 1]],
+    }
     pref = report.preferred(cols, [0, 1])
     assert pref == {1: (1, 0), 2: (1, 2), 3: (2, 2), 4: (2, 2)}
     assert report.convergence_time(pref, {(2, 2)}, 7.0) == 21.0
@@ -107,17 +129,17 @@ def test_table2_censors_controllers_preferred_one_or_two_iterations():
 
 
 def test_convergence_needs_the_optimum_to_stay_after_the_initialisation():
-    X, O = (0,), (1,)
-    pref = dict(enumerate([X, O, O, X, O, O, O, O]))
-    assert report.settle_time(pref, {O}, 7.0, hold=14.0) == 7.0    # 2 iterations: the first visit
-    assert report.settle_time(pref, {O}, 7.0, hold=21.0) == 28.0   # reached at 7 s and left: not yet
-    assert report.settle_time(pref, {O}, 7.0, hold=None) == 28.0   # to the end of the trial
-    assert report.settle_time(pref, {O}, 7.0, hold=35.0) is None   # cut off by the end: not seen to stay
-    assert report.settle_time(dict(enumerate([O, O, X])), {O}, 7.0, hold=None) is None
+    X, Y = (0,), (1,)
+    pref = dict(enumerate([X, Y, Y, X, Y, Y, Y, Y]))
+    assert report.settle_time(pref, {Y}, 7.0, hold=14.0) == 7.0  # 2 iterations: the first visit
+    assert report.settle_time(pref, {Y}, 7.0, hold=21.0) == 28.0  # reached at 7 s and left: not yet
+    assert report.settle_time(pref, {Y}, 7.0, hold=None) == 28.0  # to the end of the trial
+    assert report.settle_time(pref, {Y}, 7.0, hold=35.0) is None  # cut off by the end: not seen to stay
+    assert report.settle_time(dict(enumerate([Y, Y, X])), {Y}, 7.0, hold=None) is None
     # at the optimum from the start, during the initialisation phase: converged at its end, not at 0
-    start = dict(enumerate([O] * 6))
-    assert report.convergence_time(start, {O}, 7.0) == 0.0
-    assert report.settle_time(start, {O}, 7.0, hold=14.0, start=3) == 21.0
+    start = dict(enumerate([Y] * 6))
+    assert report.convergence_time(start, {Y}, 7.0) == 0.0
+    assert report.settle_time(start, {Y}, 7.0, hold=14.0, start=3) == 21.0
     assert report.init_iterations({"q0": None}) == 3 and report.init_iterations({"q0": [0.1, 0, 0]}) == 0
     # the reward criterion: windows of the initialisation phase left out, and the stay
     t = np.arange(1, 11) * 7.0
@@ -169,8 +191,15 @@ def test_unknown_experiment_is_a_clear_error():
 
 
 def _choices(table, module):
-    return [(it, a) for it, m, a in zip(table.column("iteration").to_pylist(), table.column("module").to_pylist(),
-                                        table.column("action").to_pylist()) if m == module]
+    return [
+        (it, a)
+        for it, m, a in zip(
+            table.column("iteration").to_pylist(),
+            table.column("module").to_pylist(),
+            table.column("action").to_pylist(),
+        )
+        if m == module
+    ]
 
 
 def test_the_reward_spreads_over_ir_from_one_module():
@@ -197,8 +226,17 @@ def test_gait_table_mode_learns_one_entry_per_row():
 def test_mtran_modules_learn_one_gait_table_per_actuator():
     from ussr.experiments import run_trial
 
-    spec = TrialSpec("t", "mtran-mini-walker", strategy="accelerated", seed=2, minutes=0.15, period=1.5,
-                     alpha=0.0333, epsilon=0.04, mode="table")
+    spec = TrialSpec(
+        "t",
+        "mtran-mini-walker",
+        strategy="accelerated",
+        seed=2,
+        minutes=0.15,
+        period=1.5,
+        alpha=0.0333,
+        epsilon=0.04,
+        mode="table",
+    )
     table = run_trial(spec)
     cols = (table.column(c).to_pylist() for c in ("module", "row", "joint", "q"))
     mine = [(r, j, len(q)) for m, r, j, q in zip(*cols) if m == 0]
@@ -211,8 +249,18 @@ def test_mtran_modules_learn_one_gait_table_per_actuator():
 def test_mtran_gait_table_moves_both_joints_to_their_set_points():
     from ussr.learning.trial import build_model
 
-    spec = TrialSpec("t", "mtran-mini-walker", strategy="normal", seed=3, minutes=1.0, period=1.5,
-                     mode="table", q0=(0.0, 0.0, 1.0), alpha=0.0, epsilon=0.0)  # greedy on +30 degrees
+    spec = TrialSpec(
+        "t",
+        "mtran-mini-walker",
+        strategy="normal",
+        seed=3,
+        minutes=1.0,
+        period=1.5,
+        mode="table",
+        q0=(0.0, 0.0, 1.0),
+        alpha=0.0,
+        epsilon=0.0,
+    )  # greedy on +30 degrees
     with Simulation(build_model(spec), seed=3) as sim:
         start = sim.joint_angles.copy()
         sim.run(1.2)
@@ -224,15 +272,18 @@ def test_mtran_gait_table_moves_both_joints_to_their_set_points():
 RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
 
 
-@pytest.mark.parametrize("name,minutes,pattern", [
-    ("quadruped", 60.0, "quadruped-*-s1*.parquet"),
-    ("physical", 30.0, "*-s[12]*.parquet"),
-    ("morphology", 60.0, "*-s1.parquet"),
-    ("gait-table", 60.0, "*-s[12].parquet"),
-    ("mtran-gait-table", 120.0, "*-s[12].parquet"),
-    ("module-loss", 233.33333333333334, "*-s[12].parquet"),
-    ("reconfiguration", 116.66666666666667, "*-s[12].parquet"),
-])
+@pytest.mark.parametrize(
+    "name,minutes,pattern",
+    [
+        ("quadruped", 60.0, "quadruped-*-s1*.parquet"),
+        ("physical", 30.0, "*-s[12]*.parquet"),
+        ("morphology", 60.0, "*-s1.parquet"),
+        ("gait-table", 60.0, "*-s[12].parquet"),
+        ("mtran-gait-table", 120.0, "*-s[12].parquet"),
+        ("module-loss", 233.33333333333334, "*-s[12].parquet"),
+        ("reconfiguration", 116.66666666666667, "*-s[12].parquet"),
+    ],
+)
 def test_analysis_of_committed_trials(tmp_path, name, minutes, pattern):
     """Each experiment's analysis remakes its report and figures from stored trial tables."""
     import importlib
@@ -263,7 +314,9 @@ def test_a_trial_records_its_provenance_and_a_world_preset_changes_the_parameter
     ase = TrialSpec("t", "two-wheeler", strategy="accelerated", seed=2, minutes=0.25, world_preset="ussr-ase")
     model = build_model(ase)
     assert model.world.dt == 0.01 and model.world.linear_velocity_factor == 0.5
-    assert json.loads(run_trial(ase).schema.metadata[b"ussr.provenance"])["parameters_sha256"] != prov["parameters_sha256"]
+    assert (
+        json.loads(run_trial(ase).schema.metadata[b"ussr.provenance"])["parameters_sha256"] != prov["parameters_sha256"]
+    )
     with pytest.raises(ValueError, match="unknown world preset 'nope'"):
         build_model(TrialSpec("t", "two-wheeler", world_preset="nope"))
 
@@ -275,11 +328,16 @@ def test_gait_table_specs_follow_table_1_and_the_paper_s_gait_tables():
     assert EXPERIMENTS["gait-table"] is gait_table
     specs = gait_table.specs(**gait_table.FULL, seed=1)
     settings = {(s.robot, s.strategy) for s in specs}
-    assert settings == {(r, s) for r in ("snake-7", "millipede-2", "millipede-3", "quadruped-limited")
-                        for s in ("accelerated", "random")}
+    assert settings == {
+        (r, s)
+        for r in ("snake-7", "millipede-2", "millipede-3", "quadruped-limited")
+        for s in ("accelerated", "random")
+    }
     assert len(specs) == 10 * 8 and len({s.key for s in specs}) == len(specs)
-    assert all(s.mode == "table" and s.alpha == 0.1 and s.epsilon == 0.04 and s.period == 7.0 and s.minutes == 60.0
-               for s in specs)
+    assert all(
+        s.mode == "table" and s.alpha == 0.1 and s.epsilon == 0.04 and s.period == 7.0 and s.minutes == 60.0
+        for s in specs
+    )
     # seed-major: a stopped run has as many trials of every robot and strategy
     assert {(s.robot, s.strategy) for s in specs[:8]} == settings and {s.seed for s in specs[:8]} == {1}
     quick = gait_table.specs(**gait_table.QUICK, seed=1, quick=True)
@@ -376,7 +434,7 @@ def test_a_fall_is_a_tilt_held_above_the_limit():
     tilt[10:15] = 90.0  # a stumble: shorter than FALL_HOLD
     assert fall_time(t, tilt) is None
     n = int(np.ceil(FALL_HOLD / PERIOD))
-    tilt[40:40 + n] = 80.0
+    tilt[40 : 40 + n] = 80.0
     assert fall_time(t, tilt) == t[40]
 
 
@@ -410,16 +468,32 @@ def test_scalability_counts_hips_that_drive_the_robot_its_way():
     assert len(full) == 90 and {dict(s.robot_params)["legs"] for s in full} == set(range(4, 37, 4))
     assert full[0].key == "millipede-legs4-accelerated-s1"
     # four hips (two left, two right) and a spine module whose actions do not count
-    labels = {0: "leg hip left pair0", 1: "leg hip right pair0", 2: "leg hip left pair1", 3: "leg hip right pair1",
-              4: "body spine pair0"}
-    plan = {1: (L, R, L, R), 2: (L, R, L, L), 3: (R, L, R, L), 4: (HOME_STOP, R, L, R), 5: (R, R, R, R),
-            6: (HOME_STOP,) * 4}
+    labels = {
+        0: "leg hip left pair0",
+        1: "leg hip right pair0",
+        2: "leg hip left pair1",
+        3: "leg hip right pair1",
+        4: "body spine pair0",
+    }
+    plan = {
+        1: (L, R, L, R),
+        2: (L, R, L, L),
+        3: (R, L, R, L),
+        4: (HOME_STOP, R, L, R),
+        5: (R, R, R, R),
+        6: (HOME_STOP,) * 4,
+    }
     cols = {"iteration": [], "module": [], "labels": [], "q": []}
     for it, acts in plan.items():
         for m, a in enumerate(acts + (L,)):
             q = [0.0, 0.0, 0.0]
             q[a] = 1.0
-            cols["iteration"].append(it), cols["module"].append(m), cols["labels"].append(labels[m]), cols["q"].append(q)
+            (
+                cols["iteration"].append(it),
+                cols["module"].append(m),
+                cols["labels"].append(labels[m]),
+                cols["q"].append(q),
+            )
     share = sc.contributing(cols)
     assert share == {1: 1.0, 2: 0.75, 3: 1.0, 4: 0.75, 5: 0.5, 6: 0.0}  # 3: all backwards, also coherent
     assert sc.converge_and_diverge(share) == (7.0, 1)

@@ -89,37 +89,52 @@ def test_compile_controller_for_the_host_builds_the_process(tmp_path):
 
 
 def test_a_program_that_does_not_fit_fails_with_the_numbers(tmp_path):
-    ram = write(tmp_path, "ram.c", '#include "ussr/ussr.h"\nstatic uint8_t buf[5000];\n'
-                "int main(void) { ussr_init(); buf[ussr_module_id()] = 1; return buf[7]; }\n")
+    ram = write(
+        tmp_path,
+        "ram.c",
+        '#include "ussr/ussr.h"\nstatic uint8_t buf[5000];\n'
+        "int main(void) { ussr_init(); buf[ussr_module_id()] = 1; return buf[7]; }\n",
+    )
     r = run_cli("compile-controller", str(ram), "--target", "atmega128", "-o", str(tmp_path / "ram.elf"))
     assert r.returncode == 3
     assert "does not fit the atmega128" in r.stderr and "RAM" in r.stderr and "of 4096 bytes" in r.stderr
     assert not (tmp_path / "ram.elf").exists()
-    flash = write(tmp_path, "flash.c", '#include "ussr/ussr.h"\nstatic const uint8_t table[140000] = {1};\n'
-                  "int main(void) { ussr_init(); return table[ussr_module_id()]; }\n")
+    flash = write(
+        tmp_path,
+        "flash.c",
+        '#include "ussr/ussr.h"\nstatic const uint8_t table[140000] = {1};\n'
+        "int main(void) { ussr_init(); return table[ussr_module_id()]; }\n",
+    )
     r = run_cli("compile-controller", str(flash), "--target", "cortex-m3", "-o", str(tmp_path / "flash.elf"))
     assert r.returncode == 3
     assert re.search(r"does not fit the cortex-m3: flash \d+ of 131072 bytes", r.stderr), r.stderr
 
 
 def test_double_heap_and_missing_os_are_reported(tmp_path):
-    src = write(tmp_path, "port.c", '#include <stdlib.h>\n#include "ussr/ussr.h"\n'
-                "static float* volatile keep;\n"
-                "int main(void) {\n"
-                "  double gain = 0.5;\n"
-                "  ussr_init();\n"
-                "  keep = malloc(16);\n"
-                "  keep[0] = (float)(gain * ussr_module_id());\n"
-                "  for (;;) ussr_delay(1000);\n"
-                "}\n")
+    src = write(
+        tmp_path,
+        "port.c",
+        '#include <stdlib.h>\n#include "ussr/ussr.h"\n'
+        "static float* volatile keep;\n"
+        "int main(void) {\n"
+        "  double gain = 0.5;\n"
+        "  ussr_init();\n"
+        "  keep = malloc(16);\n"
+        "  keep[0] = (float)(gain * ussr_module_id());\n"
+        "  for (;;) ussr_delay(1000);\n"
+        "}\n",
+    )
     avr = build_firmware(src, "atmega128", tmp_path / "a.elf")
     assert any("line 5" in w and "'double' is 32 bits" in w for w in avr.warnings), avr.warnings
     assert any("heap (malloc" in w for w in avr.warnings), avr.warnings
     arm = build_firmware(src, "cortex-m3", tmp_path / "b.elf")
     assert any("double-precision" in w and "__aeabi_dmul" in w for w in arm.warnings), arm.warnings
     # what an MCU without an operating system lacks: files
-    files = write(tmp_path, "files.c", '#include <stdio.h>\n#include "ussr/ussr.h"\n'
-                  'int main(void) { ussr_init(); return fopen("x", "r") != 0; }\n')
+    files = write(
+        tmp_path,
+        "files.c",
+        '#include <stdio.h>\n#include "ussr/ussr.h"\nint main(void) { ussr_init(); return fopen("x", "r") != 0; }\n',
+    )
     r = run_cli("compile-controller", str(files), "--target", "atmega128", "-o", str(tmp_path / "f.elf"))
     assert r.returncode == 3 and "undefined reference to `fopen'" in r.stderr
     assert "no operating system" in r.stderr
@@ -128,8 +143,14 @@ def test_double_heap_and_missing_os_are_reported(tmp_path):
 
 
 def test_compile_errors_name_the_file_and_line(tmp_path):
-    r = run_cli("compile-controller", str(DATA / "controllers" / "broken.c"), "--target", "cortex-m3",
-                "-o", str(tmp_path / "x.elf"))
+    r = run_cli(
+        "compile-controller",
+        str(DATA / "controllers" / "broken.c"),
+        "--target",
+        "cortex-m3",
+        "-o",
+        str(tmp_path / "x.elf"),
+    )
     assert r.returncode == 3 and "cannot compile" in r.stderr and re.search(r"broken\.c:\d+", r.stderr)
     r = run_cli("compile-controller", "nosuch", "--target", "atmega128")
     assert r.returncode == 3 and "not a bundled controller" in r.stderr and "learner" in r.stderr
@@ -196,8 +217,11 @@ def test_fil_reports_the_firmwares_exit_status_and_stack_overflow(tmp_path, capf
 
 def test_fil_controllers_that_cannot_run_are_description_errors(tmp_path):
     write(tmp_path, "text.elf", "not firmware")
-    for program, reason in [("fil:nosuch", "not a bundled controller"), ("fil:gone.elf", "no such file"),
-                            ("fil:text.elf", "not an AVR ELF file")]:
+    for program, reason in [
+        ("fil:nosuch", "not a bundled controller"),
+        ("fil:gone.elf", "no such file"),
+        ("fil:text.elf", "not an AVR ELF file"),
+    ]:
         xml = robot_xml(f'<module name="a" cell="0 0 0" controller="{program}"/>')
         with pytest.raises(ussr.DescriptionError, match=reason) as e:
             ussr.Simulation(write(tmp_path, "bad.xml", xml))
@@ -206,10 +230,11 @@ def test_fil_controllers_that_cannot_run_are_description_errors(tmp_path):
 
 def test_the_local_transport_keeps_time_with_the_boards_timer(tmp_path):
     fw = build_firmware(PROBE, "atmega128", tmp_path / "probe.elf", transport="local")
-    r = subprocess.run([str(BRIDGE), "--standalone", "2000", str(fw.elf)], capture_output=True, text=True,
-                       timeout=60, check=False)
+    r = subprocess.run(
+        [str(BRIDGE), "--standalone", "2000", str(fw.elf)], capture_output=True, text=True, timeout=60, check=False
+    )
     assert r.returncode == 0, r.stderr
-    lines = [line[len("ussr: "):] for line in r.stderr.splitlines() if line.startswith("ussr: ")]
+    lines = [line[len("ussr: ") :] for line in r.stderr.splitlines() if line.startswith("ussr: ")]
     # Timer1 at 1 kHz under simavr: each wait ends on its millisecond
     assert lines == ["start", "done", "t=250", "t=500", "t=750", "t=1000"]
     # and the CPU sleeps while it waits (also in the endless wait after t=1000)
@@ -234,8 +259,10 @@ def test_the_learners_firmware_learns_like_its_host_build(mode, rows):
     host_logs, host_rewards = learning_run(False, "two-wheeler", 22.0, mode)
     fil_logs, fil_rewards = learning_run(True, "two-wheeler", 22.0, mode)
     # per module, in the order each logged them (lines of different modules in one step may interleave)
-    host_actions, fil_actions = (sorted(((m, re.search(r"it=(\d+) .*a=(\d)", t).groups()) for m, t in logs),
-                                        key=lambda x: x[0]) for logs in (host_logs, fil_logs))
+    host_actions, fil_actions = (
+        sorted(((m, re.search(r"it=(\d+) .*a=(\d)", t).groups()) for m, t in logs), key=lambda x: x[0])
+        for logs in (host_logs, fil_logs)
+    )
     # it=0..3 on each of the 3 modules, one line per table row
     assert len(host_rewards) == 3 and len(host_actions) == 3 * 4 * rows
     assert fil_actions == host_actions

@@ -98,8 +98,11 @@ def test_the_reward_is_eq5_over_the_step_and_driving_earns_it():
 
 def test_action_modes_per_module_kind():
     # ATRON: velocity, a fraction of the joint's maximum speed (pi/3 rad/s for a plain ATRON)
-    env = UssrEnv(ussr.parse_description('<ussr version="1"><world gravity="0"/><robot>'
-                                          '<module name="a" cell="0 0 0"/></robot></ussr>'))
+    env = UssrEnv(
+        ussr.parse_description(
+            '<ussr version="1"><world gravity="0"/><robot><module name="a" cell="0 0 0"/></robot></ussr>'
+        )
+    )
     env.reset(seed=1)
     env.step(np.array([1.0], np.float32))  # up to speed
     before = env.sim.world.joint_angle(0)
@@ -133,7 +136,7 @@ def test_max_tilt_terminates_and_a_reward_function_replaces_eq5():
     # the wheels of a driving two-wheeler turn over: two of its three modules tilt
     env = UssrEnv("two-wheeler", max_tilt=30, reward=progress_x)
     _, info = env.reset(seed=1)
-    for k in range(200):
+    for k in range(200):  # noqa: B007 (k is read after the loop)
         x = info["center_of_mass"][0]
         _, r, term, trunc, info = env.step(DRIVE)
         assert r == pytest.approx((info["center_of_mass"][0] - x) / env.control_period, abs=1e-12)
@@ -211,8 +214,7 @@ def test_bad_arguments_give_clear_errors():
 
 def test_example_trains_in_quick_mode():
     pytest.importorskip("cma")
-    out = subprocess.run([sys.executable, str(EXAMPLE), "--quick"], capture_output=True, text=True,
-                         timeout=300)
+    out = subprocess.run([sys.executable, str(EXAMPLE), "--quick"], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
     lines = out.stdout.splitlines()
     assert lines[1].startswith("gen") and lines[2].split()[0] == "1" and lines[3].split()[0] == "2"

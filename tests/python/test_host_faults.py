@@ -242,12 +242,21 @@ def test_fuzzed_traffic_never_crashes_the_simulator(tmp_path):
             thread.join(5)
         assert sim.time == pytest.approx(0.2)
         # either the junk happened to be valid commands (then the turn ended or timed out), or it was cut off
-        assert all(e.fault for e in sim.events if e.kind != ussr.HostEventKind.connected and e.kind != ussr.HostEventKind.log)
+        assert all(
+            e.fault for e in sim.events if e.kind != ussr.HostEventKind.connected and e.kind != ussr.HostEventKind.log
+        )
 
 
 def test_a_log_line_of_any_bytes_is_kept_as_printable_text(tmp_path):
-    hostile = [b"\xff\xfe ok", b"\x1b[2J\x1b[Hcleared", b"a\r\nussr-run: error: forged", "Grüße ✓".encode(),
-               b"\xc0\xaf overlong", b"\xed\xa0\x80 surrogate", b"\xc2\x85 C1"]
+    hostile = [
+        b"\xff\xfe ok",
+        b"\x1b[2J\x1b[Hcleared",
+        b"a\r\nussr-run: error: forged",
+        "Grüße ✓".encode(),
+        b"\xc0\xaf overlong",
+        b"\xed\xa0\x80 surrogate",
+        b"\xc2\x85 C1",
+    ]
 
     def client(w):
         w.welcome()
@@ -264,6 +273,13 @@ def test_a_log_line_of_any_bytes_is_kept_as_printable_text(tmp_path):
         logs = [e.text for e in sim.logs]
     thread.join(5)
     assert not errors and not sim.faults
-    assert logs == ["\\xff\\xfe ok", "\\x1b[2J\\x1b[Hcleared", "a\\x0d\\x0aussr-run: error: forged", "Grüße ✓",
-                    "\\xc0\\xaf overlong", "\\xed\\xa0\\x80 surrogate", "\\xc2\\x85 C1"]
+    assert logs == [
+        "\\xff\\xfe ok",
+        "\\x1b[2J\\x1b[Hcleared",
+        "a\\x0d\\x0aussr-run: error: forged",
+        "Grüße ✓",
+        "\\xc0\\xaf overlong",
+        "\\xed\\xa0\\x80 surrogate",
+        "\\xc2\\x85 C1",
+    ]
     assert (tmp_path / "r.rec").exists()  # the recording was written whole

@@ -3,7 +3,6 @@
 default for TCP, process groups, death with the simulator, stdin, stale socket folders, and hung
 or blocked turns judged the same on a loaded machine."""
 
-import os
 import signal
 import subprocess
 import sys
@@ -58,6 +57,7 @@ def wait_for_file(path: Path, timeout: float = 20.0) -> str:
 
 # ---- tokens ----------------------------------------------------------------------------------
 
+
 def test_an_external_controller_needs_the_token(tmp_path):
     desc = tmp_path / "robot.xml"
     desc.write_text(ONE.format("idle"))
@@ -69,8 +69,11 @@ def test_an_external_controller_needs_the_token(tmp_path):
             if (tmp_path / "sim.sock").exists():
                 break
             time.sleep(0.01)
-        for name, kw in [("no token", dict(module=0, token=b"")), ("guess", dict(token=b"guess")),
-                         ("module and guess", dict(module=0, token=b"secreT"))]:
+        for name, kw in [
+            ("no token", dict(module=0, token=b"")),
+            ("guess", dict(token=b"guess")),
+            ("module and guess", dict(module=0, token=b"secreT")),
+        ]:
             w = WireController(endpoint, **kw)
             replies[name] = w.welcome()
             w.close()
@@ -142,6 +145,7 @@ def test_a_bad_token_argument_is_refused(tmp_path):
 
 # ---- processes ---------------------------------------------------------------------------------
 
+
 def test_a_hung_controllers_children_are_killed_with_it(tmp_path):
     hang = faulty_program("hang")
     ctrl = script(tmp_path, "ctrl.sh", f"sleep 300 &\necho $! > {tmp_path}/child.pid\nexec {hang} after_ms=100\n")
@@ -181,8 +185,12 @@ def test_controllers_die_with_a_killed_simulator_and_its_folder_is_cleaned_up_la
     desc = tmp_path / "robot.xml"
     desc.write_text(ONE.format(ctrl))
     # the controller hangs in its first turn, so the simulator waits for it when it is killed
-    proc = subprocess.Popen([sys.executable, "-m", "ussr", "run", str(desc), "--quiet", "--turn-timeout", "1000"],
-                            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "ussr", "run", str(desc), "--quiet", "--turn-timeout", "1000"],
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     try:
         ctrl_pid = int(wait_for_file(tmp_path / "ctrl.pid"))
         folders = []
@@ -213,19 +221,27 @@ def test_a_live_runs_folder_is_never_removed(tmp_path):
 
 # ---- turns judged the same under load ------------------------------------------------------------
 
+
 def test_a_controller_waiting_inside_its_turn_is_judged_blocked(tmp_path):
     # a launched controller that waits without using CPU: the CPU-time limit never trips, the
     # blocked limit does
     ctrl = tmp_path / "ctrl.py"
-    ctrl.write_text(f"#!{sys.executable}\n" + "\n".join([
-        "import os, sys, time",
-        f"sys.path.insert(0, {str(HERE)!r})",
-        "from wire import WireController",
-        "w = WireController(os.environ['USSR_SOCKET'], int(os.environ['USSR_MODULE']),",
-        "                   token=os.environ['USSR_TOKEN'].encode())",
-        "assert 'module' in w.welcome()",
-        "w.tick()",
-        "time.sleep(120)"]) + "\n")
+    ctrl.write_text(
+        f"#!{sys.executable}\n"
+        + "\n".join(
+            [
+                "import os, sys, time",
+                f"sys.path.insert(0, {str(HERE)!r})",
+                "from wire import WireController",
+                "w = WireController(os.environ['USSR_SOCKET'], int(os.environ['USSR_MODULE']),",
+                "                   token=os.environ['USSR_TOKEN'].encode())",
+                "assert 'module' in w.welcome()",
+                "w.tick()",
+                "time.sleep(120)",
+            ]
+        )
+        + "\n"
+    )
     ctrl.chmod(0o755)
     desc = tmp_path / "robot.xml"
     desc.write_text(ONE.format(ctrl))

@@ -20,21 +20,27 @@ def import_graph(root: Path, missing: list = None) -> dict[str, set[str]]:
         package = parts[-1] == "__init__"
         modules[".".join(parts[:-1] if package else parts)] = (p, package)
     # compiled extensions (ussr._core): leaves that can be imported, with nothing to read
-    leaves = {".".join([*p.relative_to(root.parent).parts[:-1], p.name.split(".")[0]])
-              for p in [*root.rglob("*.so"), *root.rglob("*.pyd")]}
+    leaves = {
+        ".".join([*p.relative_to(root.parent).parts[:-1], p.name.split(".")[0]])
+        for p in [*root.rglob("*.so"), *root.rglob("*.pyd")]
+    }
     graph = {m: set() for m in modules}
     for name, (path, package) in modules.items():
         tree = ast.parse(path.read_text())
-        typing_only = {id(n) for b in ast.walk(tree) if isinstance(b, ast.If) and "TYPE_CHECKING" in ast.dump(b.test)
-                       for n in ast.walk(b)}
+        typing_only = {
+            id(n)
+            for b in ast.walk(tree)
+            if isinstance(b, ast.If) and "TYPE_CHECKING" in ast.dump(b.test)
+            for n in ast.walk(b)
+        }
         for node in ast.walk(tree):
             if id(node) in typing_only:
                 continue
             targets = []
             if isinstance(node, ast.ImportFrom):
-                base = name.split(".")[:None if package else -1]
+                base = name.split(".")[: None if package else -1]
                 if node.level > 1:
-                    base = base[:len(base) - (node.level - 1)]
+                    base = base[: len(base) - (node.level - 1)]
                 where = ".".join(base + [node.module] if node.module else base) if node.level else node.module
                 targets = [where] + [f"{where}.{a.name}" for a in node.names]
                 if node.level and where not in modules and where not in leaves and missing is not None:
@@ -92,14 +98,21 @@ def test_there_is_no_import_circle():
 def test_the_layers_import_downwards():
     graph = import_graph(PACKAGE)
     # the learner's trials and their store, below the sweeps (Dask), below the paper's experiments
-    for low, high in (("ussr.learning", "ussr.sweeps"), ("ussr.learning", "ussr.experiments"),
-                      ("ussr.sweeps", "ussr.experiments"), ("ussr.toolchain", "ussr.controllers"),
-                      ("ussr.toolchain", "ussr.firmware"), ("ussr.firmware", "ussr.controllers"),
-                      # Eq. 5 below both the trials and the Gymnasium environment, which runs no trial
-                      ("ussr.reward", "ussr.learning.trial"), ("ussr.reward", "ussr.gym"),
-                      ("ussr.learning", "ussr.gym"), ("ussr.gym", "ussr.learning.trial"),
-                      # the recorder takes a world, a host and a scheduler, not a Simulation
-                      ("ussr.recording", "ussr.sim")):
+    for low, high in (
+        ("ussr.learning", "ussr.sweeps"),
+        ("ussr.learning", "ussr.experiments"),
+        ("ussr.sweeps", "ussr.experiments"),
+        ("ussr.toolchain", "ussr.controllers"),
+        ("ussr.toolchain", "ussr.firmware"),
+        ("ussr.firmware", "ussr.controllers"),
+        # Eq. 5 below both the trials and the Gymnasium environment, which runs no trial
+        ("ussr.reward", "ussr.learning.trial"),
+        ("ussr.reward", "ussr.gym"),
+        ("ussr.learning", "ussr.gym"),
+        ("ussr.gym", "ussr.learning.trial"),
+        # the recorder takes a world, a host and a scheduler, not a Simulation
+        ("ussr.recording", "ussr.sim"),
+    ):
         for m in [m for m in graph if m == low or m.startswith(low + ".")]:
             assert reaches(graph, m, high) == [], f"{m} imports {high}"
 

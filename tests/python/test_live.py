@@ -5,7 +5,6 @@ Chromium, real physics and controller processes; steering logged and replayed to
 Nothing here depends on how fast the machine is: conditions are waited for with generous timeouts, and
 the pause test reads the simulated time twice with a wait in between."""
 
-import asyncio
 import json
 import os
 import re
@@ -31,9 +30,13 @@ TIMEOUT = 120.0  # wall seconds any awaited condition may take on a loaded machi
 def start_run(tmp_path: Path, *args: str):
     """`ussr run ... --view --no-browser` in a subprocess; returns it and the URL it printed."""
     with open(tmp_path / "stderr.txt", "w") as err:  # the child keeps its own copy
-        proc = subprocess.Popen([sys.executable, "-m", "ussr.cli", "run", *args, "--view", "--no-browser", "--quiet",
-                                 "--json"], stdout=subprocess.PIPE, stderr=err, text=True,
-                                env=dict(os.environ, PYTHONWARNINGS="error"))
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "ussr.cli", "run", *args, "--view", "--no-browser", "--quiet", "--json"],
+            stdout=subprocess.PIPE,
+            stderr=err,
+            text=True,
+            env=dict(os.environ, PYTHONWARNINGS="error"),
+        )
     deadline = time.monotonic() + TIMEOUT
     while time.monotonic() < deadline:
         m = re.search(r"live view on (\S+)\n", (tmp_path / "stderr.txt").read_text())
@@ -99,8 +102,9 @@ def test_the_live_page_in_chromium_watches_pauses_steps_inspects_and_steers(tmp_
             assert point is not None, "leg_fl is not visible"
             b.click(point["x"], point["y"])
             wait_for(b, "ussrViewer.live.state().selected === 4", "the click to select leg_fl")
-            text = wait_for(b, "/\\d+\\.\\d deg/.test(ussrViewer.live.panelText()) && ussrViewer.live.panelText()",
-                            "the panel")
+            text = wait_for(
+                b, "/\\d+\\.\\d deg/.test(ussrViewer.live.panelText()) && ussrViewer.live.panelText()", "the panel"
+            )
             assert "leg_fl" in text and "ATRON" in text and "walker" in text and "hip_front #7" in text
 
             # steer from the panel: a push, a radio packet
@@ -121,15 +125,18 @@ def test_the_live_page_in_chromium_watches_pauses_steps_inspects_and_steers(tmp_
             # bad messages get error replies and change nothing
             b.evaluate("ussrViewer.live.send({action: 'launch', module: 4})")
             b.evaluate("ussrViewer.live.send({action: 'push', module: 99, force: [1, 0, 0]})")
-            errors = wait_for(b, "ussrViewer.live.state().errors.length >= 2 && ussrViewer.live.state().errors",
-                              "the error replies")
+            errors = wait_for(
+                b, "ussrViewer.live.state().errors.length >= 2 && ussrViewer.live.state().errors", "the error replies"
+            )
             assert "unknown action 'launch'" in errors[0]
             assert "'module' must be an index in [0, 8)" in errors[1]
             done = live_state(b)["done"]
             assert [d["action"] for d in done] == ["push", "radio"] and done[0]["step"] == step + 1
 
             # as fast as possible to the end
-            b.evaluate("const p = document.getElementById('pace'); p.value = 'max'; p.dispatchEvent(new Event('change'))")
+            b.evaluate(
+                "const p = document.getElementById('pace'); p.value = 'max'; p.dispatchEvent(new Event('change'))"
+            )
             b.evaluate("document.getElementById('play').click()")
             out, _ = proc.communicate(timeout=TIMEOUT)
             assert b.errors == []
@@ -197,13 +204,23 @@ def test_watching_changes_nothing_and_bad_messages_get_errors_while_the_run_goes
         plain = sim.state_hash()
     with ussr.Simulation("quadruped", seed=1) as sim:
         view = sim.view(realtime=None, open_browser=False)
-        bad = ["{not json", json.dumps([1, 2]), {"action": "explode"}, {"action": "push", "module": 8, "force": [1, 0, 0]},
-               {"action": "push", "module": "0", "force": [1, 0, 0]}, {"action": "step", "steps": 0},
-               {"action": "speed", "realtime": -1}]
+        bad = [
+            "{not json",
+            json.dumps([1, 2]),
+            {"action": "explode"},
+            {"action": "push", "module": 8, "force": [1, 0, 0]},
+            {"action": "push", "module": "0", "force": [1, 0, 0]},
+            {"action": "step", "steps": 0},
+            {"action": "speed", "realtime": -1},
+        ]
         client = Client(view.url, bad)
         sim.run(1.0)
-        late = [{"action": "push", "module": 0, "force": [500, 0, 0]}, {"action": "radio", "module": 4, "text": "x" * 200},
-                {"action": "connect", "module": 0, "connector": 8}, {"action": "radio", "module": 0, "hex": "zz"}]
+        late = [
+            {"action": "push", "module": 0, "force": [500, 0, 0]},
+            {"action": "radio", "module": 4, "text": "x" * 200},
+            {"action": "connect", "module": 0, "connector": 8},
+            {"action": "radio", "module": 0, "hex": "zz"},
+        ]
         for m in late:  # checked in full by the simulation loop: errors too, nothing applied
             client.ws.send(json.dumps(m))
         sim.run(1.0)
@@ -212,10 +229,19 @@ def test_watching_changes_nothing_and_bad_messages_get_errors_while_the_run_goes
         assert sim.state_hash() == plain and sim.steering == []
     errors = [m["message"] for m in client.of("error")]
     assert len(errors) == len(bad) + len(late), errors
-    for want in ("not valid JSON", 'a JSON object with an "action"', "unknown action 'explode'",
-                 "'module' must be an index in [0, 8), got 8", "got '0'", "'steps' must be an integer",
-                 "'realtime' must be a factor", "a push is at most 50 N", "a radio packet is 1 to 128 bytes",
-                 "'connector' must be an integer in [0, 8)", "'hex' must be a string of hex digits"):
+    for want in (
+        "not valid JSON",
+        'a JSON object with an "action"',
+        "unknown action 'explode'",
+        "'module' must be an index in [0, 8), got 8",
+        "got '0'",
+        "'steps' must be an integer",
+        "'realtime' must be a factor",
+        "a push is at most 50 N",
+        "a radio packet is 1 to 128 bytes",
+        "'connector' must be an integer in [0, 8)",
+        "'hex' must be a string of hex digits",
+    ):
         assert any(want in e for e in errors), (want, errors)
     frames = client.of("frame")
     assert len(frames) >= 3 and frames[-1]["t"] == pytest.approx(2.0) and not frames[-1]["running"]
@@ -230,8 +256,11 @@ def test_the_server_wants_its_token_and_its_own_host_name():
             page = r.read().decode()
             assert r.headers["Content-Type"].startswith("text/html") and r.headers["Referrer-Policy"] == "no-referrer"
         assert "<title>ussr live: two-wheeler.xml" in page and "ussrViewer" in page
-        for url, want in ((base, "missing or wrong token"), (base + "?token=nope", "missing or wrong token"),
-                          (view.url.replace("/?", "/other?"), "not found")):
+        for url, want in (
+            (base, "missing or wrong token"),
+            (base + "?token=nope", "missing or wrong token"),
+            (view.url.replace("/?", "/other?"), "not found"),
+        ):
             with pytest.raises(urllib.error.HTTPError) as e:
                 urllib.request.urlopen(url, timeout=30)
             assert want in e.value.read().decode()
@@ -242,6 +271,7 @@ def test_the_server_wants_its_token_and_its_own_host_name():
 
         from websockets.exceptions import InvalidStatus
         from websockets.sync.client import connect
+
         with pytest.raises(InvalidStatus) as e:
             with connect(base.replace("http://", "ws://") + "ws?token=wrong"):
                 pass
@@ -277,7 +307,12 @@ def test_a_steered_run_replays_to_the_same_state_and_the_recording_keeps_the_act
             return sim.state_hash(), list(sim.steering)
 
     h, log = steered(record=tmp_path / "s.rec")
-    assert [(e["step"], e["action"]) for e in log] == [(50, "push"), (50, "radio"), (127, "disconnect"), (127, "connect")]
+    assert [(e["step"], e["action"]) for e in log] == [
+        (50, "push"),
+        (50, "radio"),
+        (127, "disconnect"),
+        (127, "connect"),
+    ]
     assert log[2]["ok"] is True and log[3]["ok"] is False
     path = ussr.steering.save_steering(tmp_path / "log.json", log)
     assert steered(str(path))[0] == h
@@ -287,10 +322,14 @@ def test_a_steered_run_replays_to_the_same_state_and_the_recording_keeps_the_act
     assert ussr.recording.load_recording(tmp_path / "s.rec").events["steering"] == log
 
     with ussr.Simulation("quadruped", seed=3) as sim:
-        for bad, want in (([{"action": "push", "module": 4, "name": "hip_front", "force": [1, 0, 0], "step": 3}],
-                           "module 4 is 'leg_fl', not 'hip_front'"),
-                          ([{"action": "push", "module": 4, "force": [1, 0, 0]}], "'step' must be a non-negative"),
-                          ({"action": "push"}, "expected a JSON list")):
+        for bad, want in (
+            (
+                [{"action": "push", "module": 4, "name": "hip_front", "force": [1, 0, 0], "step": 3}],
+                "module 4 is 'leg_fl', not 'hip_front'",
+            ),
+            ([{"action": "push", "module": 4, "force": [1, 0, 0]}], "'step' must be a non-negative"),
+            ({"action": "push"}, "expected a JSON list"),
+        ):
             with pytest.raises(SteeringError, match=re.escape(want)):
                 sim.steer(bad)
         (tmp_path / "bad.json").write_text("[{")

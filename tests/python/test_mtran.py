@@ -41,8 +41,9 @@ def test_mtran_module_from_python():
     for i, cell in enumerate([(0, 0, 0), (2, 0, 0)]):
         m = ussr.ModuleDef()
         m.name, m.type = f"m{i}", "MTRAN"
-        m.pose = ussr.Pose(ussr.mtran_cell_position(cell, "+x+y") + np.array([0, 0, 0.0335]),
-                           ussr.mtran_orientation("+x+y"))
+        m.pose = ussr.Pose(
+            ussr.mtran_cell_position(cell, "+x+y") + np.array([0, 0, 0.0335]), ussr.mtran_orientation("+x+y")
+        )
         model.modules = [*model.modules, m]
     sim = ussr.Simulation(model)
     latches = [(c.module_a, c.connector_a, c.module_b, c.connector_b) for c in sim.world.connections()]
@@ -56,16 +57,17 @@ def test_mtran_module_from_python():
     sim.run(2.0)
     assert sim.world.joint_angle(0, 1) == pytest.approx(math.radians(90), abs=math.radians(0.3))
     with pytest.raises(ussr.DescriptionError, match="outside its range"):
-        ussr.parse_description(
-            '<ussr><robot><module type="MTRAN" cell="0 0 0" joint_deg="0 95"/></robot></ussr>')
+        ussr.parse_description('<ussr><robot><module type="MTRAN" cell="0 0 0" joint_deg="0 95"/></robot></ussr>')
 
 
 def test_the_host_speaks_the_mtran_family_and_sensor_block(tmp_path):
     from test_host_faults import start
     from wire import TICK
 
-    xml = ('<ussr version="1"><world gravity="0"/><robot><module name="m" type="MTRAN" cell="0 0 0" '
-           'controller="idle"/></robot></ussr>')
+    xml = (
+        '<ussr version="1"><world gravity="0"/><robot><module name="m" type="MTRAN" cell="0 0 0" '
+        'controller="idle"/></robot></ussr>'
+    )
     seen = {}
 
     def client(w):
@@ -93,7 +95,9 @@ def test_the_host_speaks_the_mtran_family_and_sensor_block(tmp_path):
     assert not sim.faults
 
 
-@pytest.mark.parametrize("robot, metres", [("mtran-caterpillar", 0.8), ("mtran-walker", 0.8), ("mtran-mini-walker", 0.4)])
+@pytest.mark.parametrize(
+    "robot, metres", [("mtran-caterpillar", 0.8), ("mtran-walker", 0.8), ("mtran-mini-walker", 0.4)]
+)
 def test_the_bundled_mtran_robots_move_with_their_gait_controllers(robot, metres):
     r = run_cli("run", robot, "--json", "--quiet")
     assert r.returncode == 0, r.stderr
@@ -103,8 +107,7 @@ def test_the_bundled_mtran_robots_move_with_their_gait_controllers(robot, metres
 
 
 def test_the_gait_controller_refuses_a_bad_period_and_holds(tmp_path):
-    xml = ('<ussr><robot><module name="a" type="MTRAN" cell="0 0 0" controller="gait a0=30 period_ms=0"/>'
-           '</robot></ussr>')
+    xml = '<ussr><robot><module name="a" type="MTRAN" cell="0 0 0" controller="gait a0=30 period_ms=0"/></robot></ussr>'
     (tmp_path / "g.xml").write_text(xml)
     with ussr.Simulation(str(tmp_path / "g.xml")) as sim:
         sim.run(1.0)

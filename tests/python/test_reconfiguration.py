@@ -110,8 +110,11 @@ def test_trial_events_name_known_kinds_and_modules():
 def test_the_experiment_places_its_events_at_iteration_ends():
     specs = reconfiguration.specs(1, reconfiguration.FULL["minutes"], seed=1)
     assert [s.strategy for s in specs] == ["accelerated", "random"]
-    assert specs[0].events == ((1750.0, "reconfigure", ""), (3500.0, "fault", "leg_fl"),
-                               (5250.0, "reactivate", "leg_fl"))
+    assert specs[0].events == (
+        (1750.0, "reconfigure", ""),
+        (3500.0, "fault", "leg_fl"),
+        (5250.0, "reactivate", "leg_fl"),
+    )
     assert specs[0].extra == "reconf=0o4,7o4,7o6,1t-90"
     assert TrialSpec(**{**specs[0].__dict__}).key == specs[0].key
 
@@ -143,8 +146,10 @@ def test_the_car_descriptions_latches_are_those_the_script_predicts():
     def latches(name):
         with Simulation(name, controllers=False) as sim:
             names = [m.name for m in sim.modules]
-            return {frozenset(((names[c.module_a], c.connector_a), (names[c.module_b], c.connector_b)))
-                    for c in sim.world.connections()}
+            return {
+                frozenset(((names[c.module_a], c.connector_a), (names[c.module_b], c.connector_b)))
+                for c in sim.world.connections()
+            }
 
     eight = latches("eight")
     source = (Path(__file__).parents[2] / "cpp/controllers/bundled/eight2car.c").read_text()

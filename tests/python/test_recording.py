@@ -179,13 +179,22 @@ def test_bad_recording_files_are_clear_errors(tmp_path):
         tmp_path / "missing.rec": "no such recording file",
         tmp_path / "text.rec": "not a ZIP archive",
         _rewrite(good, tmp_path / "nohead.rec", lambda n, d: None if n == "header.json" else d): "no header.json",
-        _rewrite(good, tmp_path / "json.rec", lambda n, d: b"{oops" if n == "events.json" else d):
-            "events.json: not valid JSON",
-        _rewrite(good, tmp_path / "ver.rec", lambda n, d: d.replace(b'"version": 1', b'"version": 9')
-                 if n == "header.json" else d): "version 9 is not supported",
-        _rewrite(good, tmp_path / "frames.rec", lambda n, d: d.replace(b'"frames": 6', b'"frames": 7')
-                 if n == "header.json" else d): r"time.npy: shape \(6,\), expected \(7,\) from header.json",
-        _rewrite(good, tmp_path / "npy.rec", lambda n, d: d[:60] if n == "part_pos.npy" else d): "part_pos.npy: not a .npy array header",
+        _rewrite(
+            good, tmp_path / "json.rec", lambda n, d: b"{oops" if n == "events.json" else d
+        ): "events.json: not valid JSON",
+        _rewrite(
+            good,
+            tmp_path / "ver.rec",
+            lambda n, d: d.replace(b'"version": 1', b'"version": 9') if n == "header.json" else d,
+        ): "version 9 is not supported",
+        _rewrite(
+            good,
+            tmp_path / "frames.rec",
+            lambda n, d: d.replace(b'"frames": 6', b'"frames": 7') if n == "header.json" else d,
+        ): r"time.npy: shape \(6,\), expected \(7,\) from header.json",
+        _rewrite(
+            good, tmp_path / "npy.rec", lambda n, d: d[:60] if n == "part_pos.npy" else d
+        ): "part_pos.npy: not a .npy array header",
     }
     for path, message in cases.items():
         with pytest.raises(RecordingError, match=message):
@@ -245,8 +254,11 @@ def test_a_header_claiming_huge_arrays_is_refused_before_allocating(tmp_path):
     bad = _rewrite(good, tmp_path / "huge.rec", claim)
     tracemalloc.start()
     try:
-        with pytest.raises(RecordingError, match=r"time.npy: 8 bytes of data after the header at offset 128, "
-                                                 r"shape \(1000000000000,\) needs 8000000000000"):
+        with pytest.raises(
+            RecordingError,
+            match=r"time.npy: 8 bytes of data after the header at offset 128, "
+            r"shape \(1000000000000,\) needs 8000000000000",
+        ):
             load_recording(bad)
         peak = tracemalloc.get_traced_memory()[1]
     finally:
@@ -270,9 +282,9 @@ def _central_size(data: bytes, member: str, size: int) -> bytes:
     b = bytearray(data)
     i = b.index(b"PK\x01\x02")  # the first central directory entry
     while True:
-        name_len = int.from_bytes(b[i + 28:i + 30], "little")
-        if b[i + 46:i + 46 + name_len] == member.encode():
-            b[i + 24:i + 28] = size.to_bytes(4, "little")
+        name_len = int.from_bytes(b[i + 28 : i + 30], "little")
+        if b[i + 46 : i + 46 + name_len] == member.encode():
+            b[i + 24 : i + 28] = size.to_bytes(4, "little")
             return bytes(b)
         i = b.index(b"PK\x01\x02", i + 46)
 
@@ -285,28 +297,43 @@ def test_a_member_claiming_more_than_deflate_can_make_is_refused(tmp_path):
         load_recording(bad)
 
 
-@pytest.mark.parametrize("member, change, message", [
-    ("header.json", lambda h: "[" * 100_000, "header.json: nested too deeply"),
-    ("events.json", lambda e: '{"logs": ' + "[" * 100_000, "events.json: nested too deeply"),
-    ("header.json", lambda h: h | {"fps": "25"}, "'fps' must be a positive number, got '25'"),
-    ("header.json", lambda h: h | {"frames": 6.5}, "'frames' must be an integer >= 1, got 6.5"),
-    ("header.json", lambda h: h | {"modules": "abc"}, "missing list 'modules'"),
-    ("header.json", lambda h: h | {"description": "x"}, "'description' must be an object"),
-    ("header.json", lambda h: h | {"modules": [dict(h["modules"][0], parts=5)] + h["modules"][1:]},
-     r"modules\[0\]: 'parts' and 'connectors' must be lists"),
-    ("header.json", lambda h: h | {"modules": [dict(h["modules"][0], first_part=99)] + h["modules"][1:]},
-     r"modules\[0\]: 'first_part' and 'first_joint' must be 0 and 0"),
-    ("header.json", lambda h: h | {"shapes": [dict(h["shapes"][0], faces=[[0, 1, 10**6]])]},
-     r"shapes\[0\]: 'faces' must be lists of indices"),
-    ("events.json", lambda e: e | {"logs": [[0.1, 999, "hi"]]}, r"events.json: logs\[0\]: expected \[t, m, s\]"),
-    ("events.json", lambda e: e | {"connections": [[0.1, "connect", 0, 1]]}, r"connections\[0\]: expected"),
-    ("events.json", lambda e: e | {"learning": [[float("nan"), 0, 1, 0, 0, 0.0]]}, r"learning\[0\]: expected"),
-    ("part_pos.npy", lambda d: _npy_header("<f8", (6, 8, 3)) + bytes(6 * 8 * 24),
-     "part_pos.npy: dtype float64, expected float32"),
-    ("time.npy", lambda d: _npy_header("|O", (6,)) + bytes(6 * 8), "time.npy: dtype object"),
-    ("time.npy", lambda d: d[:10] + b"\x00\xff" + d[12:], "time.npy: not a .npy array header"),
-    ("time.npy", lambda d: d[:-8] + np.float64(np.nan).tobytes(), "time.npy: times are not finite and increasing"),
-])
+@pytest.mark.parametrize(
+    "member, change, message",
+    [
+        ("header.json", lambda h: "[" * 100_000, "header.json: nested too deeply"),
+        ("events.json", lambda e: '{"logs": ' + "[" * 100_000, "events.json: nested too deeply"),
+        ("header.json", lambda h: h | {"fps": "25"}, "'fps' must be a positive number, got '25'"),
+        ("header.json", lambda h: h | {"frames": 6.5}, "'frames' must be an integer >= 1, got 6.5"),
+        ("header.json", lambda h: h | {"modules": "abc"}, "missing list 'modules'"),
+        ("header.json", lambda h: h | {"description": "x"}, "'description' must be an object"),
+        (
+            "header.json",
+            lambda h: h | {"modules": [dict(h["modules"][0], parts=5)] + h["modules"][1:]},
+            r"modules\[0\]: 'parts' and 'connectors' must be lists",
+        ),
+        (
+            "header.json",
+            lambda h: h | {"modules": [dict(h["modules"][0], first_part=99)] + h["modules"][1:]},
+            r"modules\[0\]: 'first_part' and 'first_joint' must be 0 and 0",
+        ),
+        (
+            "header.json",
+            lambda h: h | {"shapes": [dict(h["shapes"][0], faces=[[0, 1, 10**6]])]},
+            r"shapes\[0\]: 'faces' must be lists of indices",
+        ),
+        ("events.json", lambda e: e | {"logs": [[0.1, 999, "hi"]]}, r"events.json: logs\[0\]: expected \[t, m, s\]"),
+        ("events.json", lambda e: e | {"connections": [[0.1, "connect", 0, 1]]}, r"connections\[0\]: expected"),
+        ("events.json", lambda e: e | {"learning": [[float("nan"), 0, 1, 0, 0, 0.0]]}, r"learning\[0\]: expected"),
+        (
+            "part_pos.npy",
+            lambda d: _npy_header("<f8", (6, 8, 3)) + bytes(6 * 8 * 24),
+            "part_pos.npy: dtype float64, expected float32",
+        ),
+        ("time.npy", lambda d: _npy_header("|O", (6,)) + bytes(6 * 8), "time.npy: dtype object"),
+        ("time.npy", lambda d: d[:10] + b"\x00\xff" + d[12:], "time.npy: not a .npy array header"),
+        ("time.npy", lambda d: d[:-8] + np.float64(np.nan).tobytes(), "time.npy: times are not finite and increasing"),
+    ],
+)
 def test_crafted_members_are_recording_errors_naming_the_place(tmp_path, member, change, message):
     good = _good(tmp_path)
 

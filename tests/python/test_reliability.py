@@ -15,25 +15,55 @@ from conftest import DATA, run_cli
 M = '<module name="a" cell="0 0 0"/>'
 # (description, line of the error or None for a file-level one, words of the error)
 CASES = {
-    "far_position": ('<ussr>\n<robot>\n<module name="a" position="1e9 0 0.1"/>\n</robot>\n</ussr>', 3,
-                     "more than 10000 m from the origin"),
+    "far_position": (
+        '<ussr>\n<robot>\n<module name="a" position="1e9 0 0.1"/>\n</robot>\n</ussr>',
+        3,
+        "more than 10000 m from the origin",
+    ),
     "far_cell": ('<ussr>\n<robot>\n<module name="a" cell="1e10 0 0"/>\n</robot>\n</ussr>', 3, "from the origin"),
-    "far_offset": ('<ussr>\n<robot offset="1e9 0 0">\n<module name="a" cell="0 0 0"/>\n</robot>\n</ussr>', 3,
-                   "from the origin"),
-    "huge_gravity": (f'<ussr><world gravity="1e300"/><robot>{M}</robot></ussr>', 1,
-                     "world.gravity must be in [-1000, 1000] m/s^2"),
+    "far_offset": (
+        '<ussr>\n<robot offset="1e9 0 0">\n<module name="a" cell="0 0 0"/>\n</robot>\n</ussr>',
+        3,
+        "from the origin",
+    ),
+    "huge_gravity": (
+        f'<ussr><world gravity="1e300"/><robot>{M}</robot></ussr>',
+        1,
+        "world.gravity must be in [-1000, 1000] m/s^2",
+    ),
     "tiny_dt": (f'<ussr><world dt="1e-9"/><robot>{M}</robot></ussr>', 1, "world.dt must be in [1e-06, 0.05] s"),
     "tinier_dt": (f'<ussr><world dt="1e-300"/><robot>{M}</robot></ussr>', 1, "world.dt must be in"),
-    "huge_seed": (f'<ussr>\n<run seed="1e300"/>\n<robot>{M}</robot></ussr>', 2, "seed: expected an integer in [0, 2^53]"),
-    "seed_2_64": (f'<ussr>\n<run seed="18446744073709551616"/>\n<robot>{M}</robot></ussr>', 2, "seed: expected an integer"),
-    "world_in_module": ('<ussr>\n<robot>\n<module cell="0 0 0">\n<world/>\n</module>\n</robot>\n</ussr>', 4,
-                        "<world> inside <module>"),
-    "duplicate_attribute": ('<ussr>\n<robot>\n<module cell="0 0 0" cell="2 0 0"/>\n</robot>\n</ussr>', 3,
-                            "attribute 'cell' given twice"),
-    "atron_mtran_6cm": ('<ussr>\n<robot>\n<module name="a" cell="0 0 0"/>\n'
-                        '<module name="m" type="MTRAN" position="0.06 0 0.056"/>\n</robot>\n</ussr>', 4, "overlaps"),
-    "parameters_dev_zero": (f'<ussr>\n<parameters file="/dev/zero"/>\n<robot>{M}</robot></ussr>', 2,
-                            "not a regular file"),
+    "huge_seed": (
+        f'<ussr>\n<run seed="1e300"/>\n<robot>{M}</robot></ussr>',
+        2,
+        "seed: expected an integer in [0, 2^53]",
+    ),
+    "seed_2_64": (
+        f'<ussr>\n<run seed="18446744073709551616"/>\n<robot>{M}</robot></ussr>',
+        2,
+        "seed: expected an integer",
+    ),
+    "world_in_module": (
+        '<ussr>\n<robot>\n<module cell="0 0 0">\n<world/>\n</module>\n</robot>\n</ussr>',
+        4,
+        "<world> inside <module>",
+    ),
+    "duplicate_attribute": (
+        '<ussr>\n<robot>\n<module cell="0 0 0" cell="2 0 0"/>\n</robot>\n</ussr>',
+        3,
+        "attribute 'cell' given twice",
+    ),
+    "atron_mtran_6cm": (
+        '<ussr>\n<robot>\n<module name="a" cell="0 0 0"/>\n'
+        '<module name="m" type="MTRAN" position="0.06 0 0.056"/>\n</robot>\n</ussr>',
+        4,
+        "overlaps",
+    ),
+    "parameters_dev_zero": (
+        f'<ussr>\n<parameters file="/dev/zero"/>\n<robot>{M}</robot></ussr>',
+        2,
+        "not a regular file",
+    ),
 }
 
 
@@ -64,8 +94,13 @@ def test_a_fifo_or_a_device_is_refused_without_reading_it(tmp_path):
 def test_sigterm_stops_a_long_run_at_once(tmp_path):
     # a 1 us step: 1000 s of simulated time are a billion steps, far more than the test waits for
     (tmp_path / "slow.xml").write_text(f'<ussr><world dt="1e-6"/><run duration="1000"/><robot>{M}</robot></ussr>')
-    p = subprocess.Popen([sys.executable, "-m", "ussr.cli", "run", "slow.xml", "--quiet"], cwd=tmp_path,
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(
+        [sys.executable, "-m", "ussr.cli", "run", "slow.xml", "--quiet"],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     time.sleep(3.0)  # usually well into the run; on a slow machine the signal may come during startup
     assert p.poll() is None  # a billion steps: it cannot have ended by itself
     p.send_signal(signal.SIGTERM)
@@ -94,11 +129,17 @@ def _hostile_page(tmp_path):
     from ussr.viewer.page import build_page
 
     cells = ("0 0 0", "1 1 0", "2 0 0")
-    xml = "<ussr><robot>" + "".join(
-        f'<module name="{n.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")}" cell="{c}"/>'
-        for n, c in zip(HOSTILE_NAMES, cells)) + "</robot></ussr>"
-    with ussr.Simulation(ussr._core.parse_description(xml, "hostile.xml"), controllers=False,
-                         record=tmp_path / "h.rec"):
+    xml = (
+        "<ussr><robot>"
+        + "".join(
+            f'<module name="{n.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")}" cell="{c}"/>'
+            for n, c in zip(HOSTILE_NAMES, cells)
+        )
+        + "</robot></ussr>"
+    )
+    with ussr.Simulation(
+        ussr._core.parse_description(xml, "hostile.xml"), controllers=False, record=tmp_path / "h.rec"
+    ):
         pass
     return build_page(load_recording(tmp_path / "h.rec"))
 
@@ -132,7 +173,7 @@ def test_the_replay_page_of_hostile_module_names_starts_in_a_browser(tmp_path):
 NOT_UTF8 = {
     "ours": (b'<ussr>\n<robot>\n<module name="a" type="ATRON rubber\xb1\x96" cell="0 0 0"/>\n</robot>\n</ussr>', 3),
     "name": (b'<ussr>\n<robot>\n<module name="\xff" cell="0 0 0"/>\n</robot>\n</ussr>', 3),
-    "legacy": (b'<MODULES>\n<MODULE>\n<ID>0</ID>\n<TYPE>ATRON</TYPE>\n<NAME>a\xd2</NAME>\n</MODULE>\n</MODULES>', 5),
+    "legacy": (b"<MODULES>\n<MODULE>\n<ID>0</ID>\n<TYPE>ATRON</TYPE>\n<NAME>a\xd2</NAME>\n</MODULE>\n</MODULES>", 5),
     "surrogate": (b'<ussr>\n<robot>\n<module name="\xed\xa0\x80" cell="0 0 0"/>\n</robot>\n</ussr>', 3),
 }
 
@@ -153,6 +194,8 @@ def test_text_that_is_not_utf8_is_a_description_error_with_its_line(tmp_path, ca
 def test_a_latin1_file_that_says_so_still_loads(tmp_path):
     import ussr
 
-    (tmp_path / "l1.xml").write_bytes(b'<?xml version="1.0" encoding="ISO-8859-1"?>\n'
-                                      b'<ussr><robot><module name="caf\xe9" cell="0 0 0"/></robot></ussr>')
+    (tmp_path / "l1.xml").write_bytes(
+        b'<?xml version="1.0" encoding="ISO-8859-1"?>\n'
+        b'<ussr><robot><module name="caf\xe9" cell="0 0 0"/></robot></ussr>'
+    )
     assert [m.name for m in ussr._core.load_description(str(tmp_path / "l1.xml")).modules] == ["caf\u00e9"]

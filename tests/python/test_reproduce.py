@@ -36,8 +36,15 @@ def test_sections_run_into_one_tree_with_an_index_and_resume(tmp_path, monkeypat
 
 def test_every_section_of_the_paper_has_its_experiment():
     assert [(s, n) for s, n, _ in rep.sections()] == [
-        ("6.1", "quadruped"), ("6.2", "morphology"), ("6.3", "physical"), ("6.4", "gait-table"),
-        ("6.5", "mtran-gait-table"), ("6.6", "reconfiguration"), ("6.7", "module-loss"), ("6.8", "scalability")]
+        ("6.1", "quadruped"),
+        ("6.2", "morphology"),
+        ("6.3", "physical"),
+        ("6.4", "gait-table"),
+        ("6.5", "mtran-gait-table"),
+        ("6.6", "reconfiguration"),
+        ("6.7", "module-loss"),
+        ("6.8", "scalability"),
+    ]
 
 
 def test_an_unknown_section_is_a_clear_error(tmp_path):

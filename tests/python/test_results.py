@@ -39,8 +39,10 @@ def test_load_reads_old_files_whose_settings_are_only_metadata(tmp_path):
         pq.write_table(t.select(keep).replace_schema_metadata(t.schema.metadata), f)
     with pytest.warns(ussr.results.ResultsWarning):  # no manifest, so no checksums
         t = ussr.results.load(folder.parent)
-    assert set(zip(t.column("seed").to_pylist(), t.column("strategy").to_pylist())) == {(1, "accelerated"),
-                                                                                         (2, "random")}
+    assert set(zip(t.column("seed").to_pylist(), t.column("strategy").to_pylist())) == {
+        (1, "accelerated"),
+        (2, "random"),
+    }
     with pytest.warns(ussr.results.ResultsWarning):
         df = ussr.results.load_pandas(folder.parent)
     means = df[df.module == -1].groupby("strategy").reward.mean()

@@ -21,7 +21,7 @@ PAPER_MODULES = {
     "bipedal": 6,
     "tripedal": 7,
     "quadrupedal": 8,
-    "crawler": 8,            # also Sect. 6.6, Fig. 14 (8 modules)
+    "crawler": 8,  # also Sect. 6.6, Fig. 14 (8 modules)
     "walker": 12,
     # Sect. 6.1: the 8-module quadrupedal with four active legs
     "quadruped": 8,
@@ -87,8 +87,7 @@ def check_stands(sim: ussr.Simulation, seconds: float) -> None:
     for _ in range(int(round(seconds / 0.5))):
         sim.run(0.5)
         # an ATRON centre's height above the ground or the terrain under it
-        under = [max(0.0, ussr.terrain_height(sim.model.terrain, x, y))
-                 for x, y, _ in sim.module_positions[atron]]
+        under = [max(0.0, ussr.terrain_height(sim.model.terrain, x, y)) for x, y, _ in sim.module_positions[atron]]
         lowest = min(lowest, (sim.module_positions[atron, 2] - under).min() if atron.any() else np.inf)
         assert (sim.part_positions[:, 2] > 0).all(), "a part is below the ground"
     pos1 = sim.module_positions
@@ -104,6 +103,7 @@ def check_stands(sim: ussr.Simulation, seconds: float) -> None:
 
 
 # ---- the bundled robots ----------------------------------------------------------------------------
+
 
 def test_every_bundled_robot_has_a_paper_module_count():
     missing = sorted(set(ussr.bundled_robots()) - set(PAPER_MODULES))
@@ -155,8 +155,7 @@ def test_bundled_millipedes_are_the_generators_shape():
         model = ussr.load(f"millipede-{pairs}")
         generated = ussr.parse_description(millipede_pairs_xml(pairs))
         assert [m.name for m in model.modules] == [m.name for m in generated.modules]
-        np.testing.assert_allclose([m.pose.pos for m in model.modules],
-                                   [m.pose.pos for m in generated.modules])
+        np.testing.assert_allclose([m.pose.pos for m in model.modules], [m.pose.pos for m in generated.modules])
         assert [m.labels for m in model.modules] == [m.labels for m in generated.modules]
 
 
@@ -177,8 +176,11 @@ def test_limb_loss_module_is_m4_a_lower_limb_with_one_latch():
 def test_crawler_reconfiguration_plan_gives_the_quadruped():
     """docs/robots.md: open three latches of leg_br, turn hip_back to -90 degrees. Without gravity, so only
     the geometry is tested; the result must be crawler-quadruped.xml, on quadrupedal.xml's cells."""
-    text = ussr.find_description("crawler").read_text().replace(
-        '<world ground="concrete"/>', '<world ground="concrete" gravity="0"/>')
+    text = (
+        ussr.find_description("crawler")
+        .read_text()
+        .replace('<world ground="concrete"/>', '<world ground="concrete" gravity="0"/>')
+    )
     with ussr.Simulation(ussr.parse_description(text, "crawler-no-gravity.xml"), controllers=False) as sim:
         for module, connector in (("hip_front", 4), ("leg_br", 4), ("leg_br", 6)):
             assert sim.module(module).disconnect(connector), (module, connector)
@@ -188,21 +190,29 @@ def test_crawler_reconfiguration_plan_gives_the_quadruped():
         sim.run(6.0)
         assert sim.module("hip_back").joint_angle == pytest.approx(math.radians(-90), abs=0.01)
         after = sim.module_positions.copy()
-        latches = {(sim.modules[c.module_a].name, c.connector_a, sim.modules[c.module_b].name, c.connector_b)
-                   for c in sim.world.connections()}
+        latches = {
+            (sim.modules[c.module_a].name, c.connector_a, sim.modules[c.module_b].name, c.connector_b)
+            for c in sim.world.connections()
+        }
     with ussr.Simulation("crawler-quadruped", controllers=False) as target:
         want = target.module_positions.copy()
-        want_latches = {(target.modules[c.module_a].name, c.connector_a, target.modules[c.module_b].name,
-                         c.connector_b) for c in target.world.connections()}
+        want_latches = {
+            (target.modules[c.module_a].name, c.connector_a, target.modules[c.module_b].name, c.connector_b)
+            for c in target.world.connections()
+        }
     pairs = lambda p: np.linalg.norm(p[:, None] - p[None], axis=2)  # noqa: E731
     np.testing.assert_allclose(pairs(after), pairs(want), atol=1e-4)
     assert latches == want_latches
     quadrupedal = ussr.load("quadrupedal")
-    np.testing.assert_allclose([m.pose.pos for m in ussr.load("crawler-quadruped").modules],
-                               [m.pose.pos for m in quadrupedal.modules], atol=1e-9)
+    np.testing.assert_allclose(
+        [m.pose.pos for m in ussr.load("crawler-quadruped").modules],
+        [m.pose.pos for m in quadrupedal.modules],
+        atol=1e-9,
+    )
 
 
 # ---- the parametric millipede (Sect. 6.8) ------------------------------------------------------------
+
 
 @pytest.mark.parametrize("legs", [4, 20, 36])
 def test_millipede_counts_connection_and_standing(legs):
@@ -246,11 +256,14 @@ def test_cli_runs_a_millipede():
     assert s["modules"] == 50 and s["description"] == "millipede(legs=20)"
 
 
-@pytest.mark.parametrize("args, words", [
-    (("millipede", "--legs", "6"), "multiple of 4 from 4 to 36"),
-    (("millipede", "--legs", "40"), "multiple of 4 from 4 to 36"),
-    (("snake", "--legs", "8"), "applies only to the generated robots"),
-])
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (("millipede", "--legs", "6"), "multiple of 4 from 4 to 36"),
+        (("millipede", "--legs", "40"), "multiple of 4 from 4 to 36"),
+        (("snake", "--legs", "8"), "applies only to the generated robots"),
+    ],
+)
 def test_cli_bad_legs_is_one_line(args, words):
     r = run_cli("run", *args, "--duration", "0.1")
     assert r.returncode == 2 and r.stdout == ""

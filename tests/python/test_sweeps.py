@@ -54,20 +54,23 @@ def test_the_documented_example_spec_loads():
     assert len(sweep.trial_specs()) == 5 * 4 and sweep.grid == {"alpha": (0.05, 0.1, 0.2, 0.4)}
 
 
-@pytest.mark.parametrize("text, message", [
-    ('experiment = "x"\nrobot = "two-wheeler"\nalpah = 0.1\n', "unknown parameter 'alpah'"),
-    ('experiment = "x"\nrobot = "two-wheeler"\n[grid]\nalpha = [0.1, 2.0]\n', "[grid] alpha[1] must be <= 1"),
-    ('experiment = "x"\nrobot = "two-wheeler"\n[grid]\nalpha = 0.1\n', "[grid] alpha must be a non-empty list"),
-    ('experiment = "x"\nrobot = "two-wheeler"\nalpha = 0.1\n[grid]\nalpha = [0.2]\n', "both at the top level"),
-    ('experiment = "x"\nrobot = "two-wheeler"\nstrategy = "greedy"\n', "strategy must be one of"),
-    ('experiment = "x"\nrobot = "two-wheeler"\nexplore = "others"\n', "explore must be one of any, other"),
-    ('experiment = "x"\nrobot = "two-wheeler"\ntrials = 0\n', "'trials' must be an integer >= 1"),
-    ('experiment = "x"\nrobot = "two-wheeler"\nminutes = "long"\n', "minutes must be a number"),
-    ('experiment = "a b"\nrobot = "two-wheeler"\n', "'experiment' must be a name"),
-    ('experiment = "x"\n', "no robot"),
-    ('experiment = "x"\nrobot = "no-such-robot"\n', "no-such-robot"),
-    ('experiment = "x"\nrobot = [\n', "not valid TOML"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ('experiment = "x"\nrobot = "two-wheeler"\nalpah = 0.1\n', "unknown parameter 'alpah'"),
+        ('experiment = "x"\nrobot = "two-wheeler"\n[grid]\nalpha = [0.1, 2.0]\n', "[grid] alpha[1] must be <= 1"),
+        ('experiment = "x"\nrobot = "two-wheeler"\n[grid]\nalpha = 0.1\n', "[grid] alpha must be a non-empty list"),
+        ('experiment = "x"\nrobot = "two-wheeler"\nalpha = 0.1\n[grid]\nalpha = [0.2]\n', "both at the top level"),
+        ('experiment = "x"\nrobot = "two-wheeler"\nstrategy = "greedy"\n', "strategy must be one of"),
+        ('experiment = "x"\nrobot = "two-wheeler"\nexplore = "others"\n', "explore must be one of any, other"),
+        ('experiment = "x"\nrobot = "two-wheeler"\ntrials = 0\n', "'trials' must be an integer >= 1"),
+        ('experiment = "x"\nrobot = "two-wheeler"\nminutes = "long"\n', "minutes must be a number"),
+        ('experiment = "a b"\nrobot = "two-wheeler"\n', "'experiment' must be a name"),
+        ('experiment = "x"\n', "no robot"),
+        ('experiment = "x"\nrobot = "no-such-robot"\n', "no-such-robot"),
+        ('experiment = "x"\nrobot = [\n', "not valid TOML"),
+    ],
+)
 def test_bad_specs_are_clear_errors(text, message):
     with pytest.raises(Exception) as e:
         sweeps.parse_sweep(text, "bad.toml")
@@ -100,11 +103,12 @@ def test_a_sweep_on_two_local_workers_writes_every_trial(two_worker_sweep):
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout) == {"sweep": "tw-sweep", "out": str(d / "out"), "trials": 4, "done": 4, "failed": 0}
     tables = _tables(d / "out")
-    assert sorted(tables) == sorted(f"two-wheeler-{s}-s{k}-epsilon0.2.parquet"
-                                    for s in ("accelerated", "random") for k in (5, 6))
+    assert sorted(tables) == sorted(
+        f"two-wheeler-{s}-s{k}-epsilon0.2.parquet" for s in ("accelerated", "random") for k in (5, 6)
+    )
     for t in tables.values():
         modules = t.column("module").to_pylist()
-        assert modules.count(-1) == 10            # one reward row per 1.5 s iteration
+        assert modules.count(-1) == 10  # one reward row per 1.5 s iteration
         assert modules.count(0) == modules.count(1) >= 9
     manifest = json.loads((d / "out" / "manifest.json").read_text())
     assert manifest["sweep"]["experiment"] == "tw-sweep" and manifest["failed"] == []
@@ -132,11 +136,13 @@ def test_a_rerun_with_other_settings_in_the_same_directory_is_refused(two_worker
 
 
 def test_a_killed_worker_loses_no_finished_trial_and_its_trial_runs_again(tmp_path, capsys):
-    specs = [TrialSpec("kill", "two-wheeler", strategy="accelerated", seed=s, minutes=1.0, period=1.5)
-             for s in range(4)]
+    specs = [
+        TrialSpec("kill", "two-wheeler", strategy="accelerated", seed=s, minutes=1.0, period=1.5) for s in range(4)
+    ]
     store = sweeps.ResultStore(tmp_path)
     killed = []
     with sweeps.Backend(workers=2) as backend:
+
         def kill_a_busy_worker(spec, path):
             if killed:
                 return
@@ -150,7 +156,7 @@ def test_a_killed_worker_loses_no_finished_trial_and_its_trial_runs_again(tmp_pa
     assert "a worker died during trial" in capsys.readouterr().err
     assert sorted(p.name for p in (tmp_path / "trials").glob("*")) == sorted(f"{s.key}.parquet" for s in specs)
     key, mtime = killed[0]
-    assert (tmp_path / "trials" / f"{key}.parquet").stat().st_mtime_ns == mtime   # written once
+    assert (tmp_path / "trials" / f"{key}.parquet").stat().st_mtime_ns == mtime  # written once
     for s in specs:
         assert pq.read_table(store.path(s)).num_rows > 0
 
@@ -170,8 +176,7 @@ def test_an_interrupted_sweep_resumes_with_only_what_is_missing(tmp_path):
     spec = tmp_path / "spec.toml"
     spec.write_text(SPEC.replace("minutes = 0.25", "minutes = 0.4"))
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "ussr.cli", "sweep", str(spec), "--workers", "1", "--out", str(out),
-           "--no-progress"]
+    cmd = [sys.executable, "-m", "ussr.cli", "sweep", str(spec), "--workers", "1", "--out", str(out), "--no-progress"]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=sigint_default)
     deadline = time.monotonic() + 120
     while not list((out / "trials").glob("*.parquet")) and time.monotonic() < deadline:
@@ -185,7 +190,7 @@ def test_an_interrupted_sweep_resumes_with_only_what_is_missing(tmp_path):
     manifest = json.loads((out / "manifest.json").read_text())
     assert sum(t["status"] == "done" for t in manifest["trials"]) == len(first)
     for name in first:
-        pq.read_table(out / "trials" / name)   # finished results are readable
+        pq.read_table(out / "trials" / name)  # finished results are readable
     r = run_cli("sweep", str(spec), "--workers", "2", "--out", str(out), "--no-progress")
     assert r.returncode == 0, r.stderr
     after = {p.name: p.stat().st_mtime_ns for p in (out / "trials").glob("*.parquet")}
@@ -199,7 +204,7 @@ def test_trials_can_be_recorded_for_the_viewer(tmp_path):
     paths, failed = sweeps.run([spec], tmp_path, workers=1, progress=False, record=True)
     assert not failed and len(paths) == 1
     rec = load_recording(tmp_path / "recordings" / f"{spec.key}.rec")
-    assert rec.frames == 6 * 25 + 1   # 6 simulated seconds at 25 frames per second, both ends
+    assert rec.frames == 6 * 25 + 1  # 6 simulated seconds at 25 frames per second, both ends
 
 
 def _tiny(seeds=(1, 2)):
@@ -212,8 +217,8 @@ def test_a_damaged_or_unchecked_trial_file_is_moved_aside_and_run_again(tmp_path
     specs = _tiny((1, 2, 3))
     paths, _ = sweeps.run(specs, tmp_path, workers=1, progress=False)
     good = {p.name: pq.read_table(p) for p in paths}
-    _silently_corrupt(paths[0])             # reads, with other values
-    paths[1].unlink()                       # missing
+    _silently_corrupt(paths[0])  # reads, with other values
+    paths[1].unlink()  # missing
     manifest = json.loads((tmp_path / "manifest.json").read_text())
     del manifest["checksums"][f"trials/{paths[2].name}"]  # there, but not on record
     (tmp_path / "manifest.json").write_text(json.dumps(manifest))
@@ -221,7 +226,10 @@ def test_a_damaged_or_unchecked_trial_file_is_moved_aside_and_run_again(tmp_path
     again, failed = sweeps.run(specs, tmp_path, workers=1, progress=False)
     err = capsys.readouterr().err
     assert not failed and again == paths
-    assert f"trial file {paths[0]}: its SHA-256 differs" in err and f"moved to {tmp_path / 'corrupt' / paths[0].name}" in err
+    assert (
+        f"trial file {paths[0]}: its SHA-256 differs" in err
+        and f"moved to {tmp_path / 'corrupt' / paths[0].name}" in err
+    )
     assert f"trial file {paths[2]}: no checksum for it in the manifest" in err
     assert sorted(p.name for p in (tmp_path / "corrupt").iterdir()) == [paths[0].name, paths[2].name]
     for p in paths:  # rerun: the same tables as the first time (a trial depends only on its spec)
@@ -241,7 +249,8 @@ def test_a_directory_from_before_checksums_is_adopted_with_a_warning(tmp_path, c
     assert sweeps.run(specs, tmp_path, workers=1, progress=False)[0] == paths  # done: nothing runs
     assert "1 trial files in" in capsys.readouterr().err and paths[0].stat().st_mtime_ns == mtime
     assert json.loads((tmp_path / "manifest.json").read_text())["checksums"] == {
-        f"trials/{paths[0].name}": sha256_file(paths[0])}
+        f"trials/{paths[0].name}": sha256_file(paths[0])
+    }
 
 
 GRID = """
@@ -284,8 +293,19 @@ def test_a_changed_grid_is_refused_and_replace_moves_the_old_trials_aside(tmp_pa
 
 def test_an_experiment_rerun_with_other_settings_is_refused(tmp_path):
     out = str(tmp_path / "exp")
-    args = ("experiment", "two-wheeler", "--trials", "1", "--minutes", "0.25", "--workers", "1", "--out", out,
-            "--no-progress")
+    args = (
+        "experiment",
+        "two-wheeler",
+        "--trials",
+        "1",
+        "--minutes",
+        "0.25",
+        "--workers",
+        "1",
+        "--out",
+        out,
+        "--no-progress",
+    )
     r = run_cli(*args)
     assert r.returncode == 0, r.stderr
     r = run_cli(*args, "--seed", "7")  # other seeds: the old trials would stay beside the new ones

@@ -21,7 +21,7 @@ from ussr.viewer.page import page_data
 
 def describe(tmp_path, terrain: str, robot: str = '<module cell="0 0 0"/>'):
     path = tmp_path / "t.xml"
-    path.write_text(f'<ussr>\n<terrain>\n{terrain}\n</terrain>\n<robot>{robot}</robot></ussr>\n')
+    path.write_text(f"<ussr>\n<terrain>\n{terrain}\n</terrain>\n<robot>{robot}</robot></ussr>\n")
     return path
 
 
@@ -41,10 +41,13 @@ def heightfield(file: str, extra: str = "") -> str:
 
 # ---- height field data -------------------------------------------------------------------------
 
+
 def test_height_fields_read_the_same_from_inline_rows_csv_npy_and_png(tmp_path):
     grid = np.array([[0, 10, 20, 30], [40, 50, 60, 70], [80, 90, 100, 255]], np.uint8)
     metres = grid / 255.0 * 0.05
-    (tmp_path / "h.csv").write_text("# heights [m]\n\n" + "\n".join(",".join(repr(float(v)) for v in row) for row in metres))
+    (tmp_path / "h.csv").write_text(
+        "# heights [m]\n\n" + "\n".join(",".join(repr(float(v)) for v in row) for row in metres)
+    )
     np.save(tmp_path / "h.npy", metres)
     np.save(tmp_path / "f.npy", np.asfortranarray(metres))
     np.save(tmp_path / "i.npy", grid.astype(np.int16))
@@ -52,10 +55,16 @@ def test_height_fields_read_the_same_from_inline_rows_csv_npy_and_png(tmp_path):
     Image.fromarray(grid.astype(np.uint16) * 257).save(tmp_path / "h16.png")  # 16-bit, 65535 = white
     Image.fromarray(np.stack([grid, np.full_like(grid, 255)], axis=2), mode="LA").save(tmp_path / "la.png")
     inline = "; ".join(" ".join(repr(float(v)) for v in row) for row in metres)
-    sources = [f'<heightfield position="1 2 0.01" size="0.4 0.3" heights="{inline}"/>', heightfield("h.csv"),
-               heightfield("h.npy"), heightfield("f.npy"), heightfield("i.npy", 'height_scale="0.000196078431372549"'),
-               heightfield("h.png", 'height_scale="0.05"'), heightfield("h16.png", 'height_scale="0.05"'),
-               heightfield("la.png", 'height_scale="0.05"')]
+    sources = [
+        f'<heightfield position="1 2 0.01" size="0.4 0.3" heights="{inline}"/>',
+        heightfield("h.csv"),
+        heightfield("h.npy"),
+        heightfield("f.npy"),
+        heightfield("i.npy", 'height_scale="0.000196078431372549"'),
+        heightfield("h.png", 'height_scale="0.05"'),
+        heightfield("h16.png", 'height_scale="0.05"'),
+        heightfield("la.png", 'height_scale="0.05"'),
+    ]
     for src in sources:
         t = load(tmp_path, src).terrain[0]
         assert t.shape == ussr.TerrainShape.heightfield and (t.rows, t.cols) == (3, 4), src
@@ -89,7 +98,9 @@ def test_bad_height_field_files_are_one_line_errors_naming_the_file(tmp_path):
         heightfield("text.png", 'height_scale="1"'): "file 'text.png': not a PNG image",
         heightfield("cut.png", 'height_scale="1"'): "file 'cut.png': not a readable PNG image",
         heightfield("rgb.png", 'height_scale="1"'): "file 'rgb.png': not a readable PNG image (libpng: a colour image",
-        heightfield("wide.png", 'height_scale="1"'): "a 2000 x 3 image, larger than a height field may be (at most 1024",
+        heightfield(
+            "wide.png", 'height_scale="1"'
+        ): "a 2000 x 3 image, larger than a height field may be (at most 1024",
         heightfield("many.png", 'height_scale="1"'): "600 x 600 samples, more than a height field may have",
         heightfield("ok.png"): "an image needs height_scale",
         heightfield("cube.npy"): "a height field needs a 2-D array",
@@ -120,16 +131,16 @@ def test_bad_terrain_attributes_are_one_line_errors_naming_element_and_attribute
         '<box position="0 0 0" size="1 1 1" yaw_deg="10" rotation="1 0 0 0"/>': "<box> give yaw_deg or rotation",
         '<box position="0 0 0" size="1 1 1" rotation="1 1 0 0"/>': "<box> rotation: not a unit quaternion",
         '<box position="0 0 0" size="1 1 1" height="1"/>': "<box>: unknown attribute 'height' (allowed: name, "
-                                                             "position, yaw_deg, material, friction, size, rotation)",
+        "position, yaw_deg, material, friction, size, rotation)",
         '<slope position="0 0 0" width="1" angle_deg="10"/>': '<slope> needs length="METRES"',
-        '<slope position="0 0 0" length="1e9" width="1" angle_deg="10"/>': "<slope> length: expected a length in (0, 1000]",
-        '<slope position="0 0 0" length="1" width="1" angle_deg="10" height="1"/>': "give exactly one of angle_deg and height",
-        '<steps position="0 0 0" count="0" rise="1" run="1" width="1"/>': "<steps> count: expected an integer in [1, 1000]",
+        '<slope position="0 0 0" length="1e9" width="1" angle_deg="10"/>': "<slope> length: expected a length in (0, 1000]",  # noqa: E501
+        '<slope position="0 0 0" length="1" width="1" angle_deg="10" height="1"/>': "give exactly one of angle_deg and height",  # noqa: E501
+        '<steps position="0 0 0" count="0" rise="1" run="1" width="1"/>': "<steps> count: expected an integer in [1, 1000]",  # noqa: E501
         '<steps position="0 0 0" count="900" rise="2" run="0.1" width="1"/>': "<steps> are 90 m long and 1800 m high",
         '<heightfield position="0 0 0" size="1 1" heights="0 0; 0 0" height_scale="0"/>': "<heightfield> height_scale",
         '<heightfield position="0 0 0" size="1 1" heights="0 0; 0 0" thickness="-1"/>': "<heightfield> thickness",
         '<heightfield position="0 0 0" size="1 1" heights="0 0; 0 2000"/>': "height 2000 m at row 1, column 1",
-        '<box position="0 0 0" size="1 1 1" material="lava"/>': "<box> material: unknown ground material 'lava'; known:",
+        '<box position="0 0 0" size="1 1 1" material="lava"/>': "<box> material: unknown ground material 'lava'; known:",  # noqa: E501
         '<box position="0 0 1e5" size="1 1 1"/>': "<box> position: more than 10000 m from the origin",
         "<rock/>": "unknown element <rock> in <terrain> (expected <box>, <slope>, <steps> or <heightfield>)",
     }
@@ -138,7 +149,9 @@ def test_bad_terrain_attributes_are_one_line_errors_naming_element_and_attribute
         assert want in msg and "\n" not in msg, (src, msg)
     # a <parameters> after <terrain>, and attributes of <terrain> itself
     with pytest.raises(ussr.DescriptionError, match="<parameters> must come before <world>, <comm>, <terrain>"):
-        ussr.parse_description('<ussr><terrain/><parameters file="x.toml"/><robot><module cell="0 0 0"/></robot></ussr>')
+        ussr.parse_description(
+            '<ussr><terrain/><parameters file="x.toml"/><robot><module cell="0 0 0"/></robot></ussr>'
+        )
     with pytest.raises(ussr.DescriptionError, match="<terrain>: unknown attribute 'size'"):
         ussr.parse_description('<ussr><terrain size="1"/><robot><module cell="0 0 0"/></robot></ussr>')
     # on the command line: one line, exit status 2
@@ -149,8 +162,10 @@ def test_bad_terrain_attributes_are_one_line_errors_naming_element_and_attribute
 def test_huge_height_fields_are_refused_before_they_are_stored(tmp_path):
     row = " ".join(["0"] * 513)
     msg = error(tmp_path, f'<heightfield position="0 0 0" size="1 1" heights="{"; ".join([row] * 513)}"/>')
-    assert ("<heightfield> heights: row 512: 512 rows of 513 values so far, more than a height field may have "
-            "(at most 1024 along a side and 262144 in all)") in msg
+    assert (
+        "<heightfield> heights: row 512: 512 rows of 513 values so far, more than a height field may have "
+        "(at most 1024 along a side and 262144 in all)"
+    ) in msg
     # several fields of the largest size: at most four together
     np.save(tmp_path / "full.npy", np.zeros((512, 512), np.float32))
     msg = error(tmp_path, "\n".join([heightfield("full.npy")] * 5))
@@ -166,11 +181,13 @@ def test_huge_height_fields_are_refused_before_they_are_stored(tmp_path):
 
 # ---- the core's view of it -----------------------------------------------------------------------
 
+
 def test_robots_rest_on_the_terrain_under_them_and_pieces_take_the_grounds_material(tmp_path):
     m = ussr.parse_description(
         '<ussr><world ground="ice" friction="0.05"/><terrain>'
         '<box position="0 0 0.025" size="0.3 0.3 0.05"/><box position="3 0 0.5" size="1 1 1" friction="0.4"/></terrain>'
-        '<robot name="a"><module cell="0 0 0"/></robot><robot name="b"><module cell="20 0 0"/></robot></ussr>')
+        '<robot name="a"><module cell="0 0 0"/></robot><robot name="b"><module cell="20 0 0"/></robot></ussr>'
+    )
     assert m.modules[0].pose.pos[2] == pytest.approx(0.05 + 0.056)  # 1 mm above the box
     assert m.modules[1].pose.pos[2] == pytest.approx(0.056)  # off the terrain: on the ground, as ever
     assert [(t.material.name, t.material.friction) for t in m.terrain] == [("ice", 0.05), ("ice", 0.4)]
@@ -180,6 +197,7 @@ def test_robots_rest_on_the_terrain_under_them_and_pieces_take_the_grounds_mater
 
 
 # ---- recording and pages -------------------------------------------------------------------------
+
 
 def test_the_recording_carries_the_terrain_to_the_replay_and_live_pages(tmp_path):
     rec_path = tmp_path / "q.rec"
@@ -200,25 +218,34 @@ def test_the_recording_carries_the_terrain_to_the_replay_and_live_pages(tmp_path
     assert data["terrain"] == rec.terrain
     # a height field's samples go along
     hf = tmp_path / "hf.rec"
-    with ussr.Simulation(describe(tmp_path, '<heightfield position="0 0 0" size="1 1" heights="0 0.01; 0.02 0.03"/>'),
-                         controllers=False, record=hf) as sim:
+    with ussr.Simulation(
+        describe(tmp_path, '<heightfield position="0 0 0" size="1 1" heights="0 0.01; 0.02 0.03"/>'),
+        controllers=False,
+        record=hf,
+    ) as sim:
         sim.run(0.1)
     t = load_recording(hf).terrain[0]
     assert (t["shape"], t["rows"], t["cols"], t["heights"]) == ("heightfield", 2, 2, [0, 0.01, 0.02, 0.03])
 
 
-@pytest.mark.parametrize("change, message", [
-    (lambda t: t.__setitem__("shape", "cone"), "terrain[0]: needs a 'shape' of box, heightfield, wedge"),
-    (lambda t: t.__setitem__("pos", [0, 0]), "terrain[0]: 'pos' must be 3 finite numbers"),
-    (lambda t: t.__setitem__("size", [1, 0, 1]), "terrain[0]: 'size' must be positive"),
-    (lambda t: t.update(shape="heightfield", rows=2, cols=2, heights=[0, 0, 0]),
-     "terrain[0]: 'heights' must be 2 x 2 finite numbers"),
-    (lambda t: t.update(shape="heightfield", rows=10**6, cols=10**6, heights=[]), "terrain[0]: 'rows' and 'cols'"),
-])
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (lambda t: t.__setitem__("shape", "cone"), "terrain[0]: needs a 'shape' of box, heightfield, wedge"),
+        (lambda t: t.__setitem__("pos", [0, 0]), "terrain[0]: 'pos' must be 3 finite numbers"),
+        (lambda t: t.__setitem__("size", [1, 0, 1]), "terrain[0]: 'size' must be positive"),
+        (
+            lambda t: t.update(shape="heightfield", rows=2, cols=2, heights=[0, 0, 0]),
+            "terrain[0]: 'heights' must be 2 x 2 finite numbers",
+        ),
+        (lambda t: t.update(shape="heightfield", rows=10**6, cols=10**6, heights=[]), "terrain[0]: 'rows' and 'cols'"),
+    ],
+)
 def test_damaged_terrain_in_a_recording_is_a_recording_error(tmp_path, change, message):
     good = tmp_path / "good.rec"
-    with ussr.Simulation(describe(tmp_path, '<box position="0 0 -0.5" size="1 1 1"/>'), controllers=False,
-                         record=good) as sim:
+    with ussr.Simulation(
+        describe(tmp_path, '<box position="0 0 -0.5" size="1 1 1"/>'), controllers=False, record=good
+    ) as sim:
         sim.run(0.1)
     bad = tmp_path / "bad.rec"
     with zipfile.ZipFile(good) as src, zipfile.ZipFile(bad, "w") as dst:
@@ -234,6 +261,7 @@ def test_damaged_terrain_in_a_recording_is_a_recording_error(tmp_path, change, m
 
 
 # ---- the bundled quadruped on its slope, with its controllers --------------------------------------
+
 
 def test_the_quadruped_walks_up_its_slope_with_its_controllers():
     with ussr.Simulation("quadruped-slope", seed=1) as sim:
@@ -259,11 +287,14 @@ def test_the_replay_page_draws_every_kind_of_piece(tmp_path):
     from test_viewer import pixels
     from ussr.viewer import Browser, write_page
 
-    scene = describe(tmp_path, '''
+    scene = describe(
+        tmp_path,
+        """
       <box position="0.2 0.25 0.02" size="0.2 0.2 0.04" rotation="0.9238795 0 0 0.3826834" material="wood"/>
       <slope position="-0.2 0 0" yaw_deg="180" length="0.3" width="0.3" angle_deg="15" material="wood"/>
       <steps position="0 -0.2 0" yaw_deg="-90" count="3" rise="0.01" run="0.08" width="0.3" material="wood"/>
-      <heightfield position="0.3 -0.2 0" size="0.3 0.3" heights="0 0.02 0; 0.02 0.04 0.02; 0 0.02 0" material="wood"/>''')
+      <heightfield position="0.3 -0.2 0" size="0.3 0.3" heights="0 0.02 0; 0.02 0.04 0.02; 0 0.02 0" material="wood"/>""",  # noqa: E501
+    )
     with ussr.Simulation(scene, controllers=False, record=tmp_path / "s.rec"):
         pass
     page = write_page(load_recording(tmp_path / "s.rec"), tmp_path / "s.html")

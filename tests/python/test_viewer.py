@@ -34,7 +34,9 @@ def pixels(png: bytes) -> np.ndarray:
 def atron_pixels(img: np.ndarray) -> tuple[float, float]:
     """Shares of the image in ATRON blue (north halves) and ATRON red (south halves)."""
     r, g, b = img[..., 0], img[..., 1], img[..., 2]
-    return float(np.mean((b > 120) & (b > r + 60) & (b > g + 40))), float(np.mean((r > 120) & (r > g + 70) & (r > b + 70)))
+    return float(np.mean((b > 120) & (b > r + 60) & (b > g + 40))), float(
+        np.mean((r > 120) & (r > g + 70) & (r > b + 70))
+    )
 
 
 def test_page_loads_without_errors_and_draws_every_module(moving, tmp_path):
@@ -71,8 +73,10 @@ def test_the_page_shows_the_controllers_log_lines_at_their_times(tmp_path, monke
         assert b.evaluate("getComputedStyle(document.getElementById('log')).display") == "none"
         b.evaluate("ussrViewer.seek(1.7)")
         assert b.evaluate("document.getElementById('log').textContent").split("\n") == [
-            "[0.01 s] b: follower: nudged, request 1", "[1.61 s] b: follower: turned to 90",
-            "[1.62 s] a: leader: answered on connector 7"]
+            "[0.01 s] b: follower: nudged, request 1",
+            "[1.61 s] b: follower: turned to 90",
+            "[1.62 s] a: leader: answered on connector 7",
+        ]
         assert b.errors == []
 
 
@@ -88,14 +92,41 @@ def test_pictures_are_not_blank_and_show_the_motion(moving):
 
 def test_render_writes_a_picture_and_a_video(moving, tmp_path):
     png, mp4 = tmp_path / "tw.png", tmp_path / "tw.mp4"
-    r = run_cli("render", str(moving), "--png", str(png), "--time", "2", "--mp4", str(mp4), "--start", "1",
-                "--end", "1.4", "--size", "320x240")
+    r = run_cli(
+        "render",
+        str(moving),
+        "--png",
+        str(png),
+        "--time",
+        "2",
+        "--mp4",
+        str(mp4),
+        "--start",
+        "1",
+        "--end",
+        "1.4",
+        "--size",
+        "320x240",
+    )
     assert r.returncode == 0, r.stderr
     img = pixels(png.read_bytes())
     assert img.shape == (240, 320, 3) and min(atron_pixels(img)) > 0.002
-    probe = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-show_entries",
-                            "stream=codec_name,width,height,nb_read_frames", "-of", "json", str(mp4)],
-                           capture_output=True, text=True, check=True)
+    probe = subprocess.run(
+        [
+            "ffprobe",
+            "-v",
+            "error",
+            "-count_frames",
+            "-show_entries",
+            "stream=codec_name,width,height,nb_read_frames",
+            "-of",
+            "json",
+            str(mp4),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     stream = json.loads(probe.stdout)["streams"][0]
     assert (stream["codec_name"], stream["width"], stream["height"]) == ("h264", 320, 240)
     assert int(stream["nb_read_frames"]) == 11  # 1.0, 1.04, ..., 1.4 s
@@ -114,7 +145,12 @@ def test_missing_tools_and_bad_options_are_clear_errors(moving, tmp_path, monkey
         ("USSR_CHROMIUM", "no-such-chromium", lambda: render_png(rec, tmp_path / "x.png"), "no such executable"),
         ("USSR_FFMPEG", "no-such-ffmpeg", lambda: render_mp4(rec, tmp_path / "x.mp4"), "apt-get install ffmpeg"),
         ("USSR_THREE_DIR", str(tmp_path), lambda: write_page(rec, tmp_path / "x.html"), "apt-get install libjs-three"),
-        (None, None, lambda: render_png(rec, tmp_path / "x.png", t=9), r"--time 9 s is outside the recording \(0 to 3 s\)"),
+        (
+            None,
+            None,
+            lambda: render_png(rec, tmp_path / "x.png", t=9),
+            r"--time 9 s is outside the recording \(0 to 3 s\)",
+        ),
         (None, None, lambda: render_mp4(rec, tmp_path / "x.mp4", start=2, end=1), "must be after --start"),
         (None, None, lambda: Browser(10, 10), "at least 16 x 16"),
     ]

@@ -15,8 +15,17 @@ from ussr._core import protocol as P
 
 HELLO, WELCOME, REFUSE, TICK, PACKET = P.OP_HELLO, P.OP_WELCOME, P.OP_REFUSE, P.OP_TICK, P.OP_PACKET
 SLEEP, ROTATE_TO, ROTATE_CONTINUOUS, STOP, CONNECT, DISCONNECT, SEND, LOG, SENSE, BYE = (
-    P.OP_SLEEP, P.OP_ROTATE_TO, P.OP_ROTATE_CONTINUOUS, P.OP_STOP, P.OP_CONNECT, P.OP_DISCONNECT, P.OP_SEND,
-    P.OP_LOG, P.OP_SENSE, P.OP_BYE)
+    P.OP_SLEEP,
+    P.OP_ROTATE_TO,
+    P.OP_ROTATE_CONTINUOUS,
+    P.OP_STOP,
+    P.OP_CONNECT,
+    P.OP_DISCONNECT,
+    P.OP_SEND,
+    P.OP_LOG,
+    P.OP_SENSE,
+    P.OP_BYE,
+)
 VERSION = P.VERSION
 ANY_MODULE = P.ANY_MODULE
 RADIO = P.CHANNEL_RADIO
@@ -34,14 +43,23 @@ def decoded(result: tuple) -> dict:
     return fields
 
 
-def atron_block(angle: float, flags: int, connected: int, nearby: int, latch: int = 0, speed: float = 0.5,
-                tilt=(3, -4, 5), proximity: bytes = b"") -> bytes:
+def atron_block(
+    angle: float,
+    flags: int,
+    connected: int,
+    nearby: int,
+    latch: int = 0,
+    speed: float = 0.5,
+    tilt=(3, -4, 5),
+    proximity: bytes = b"",
+) -> bytes:
     """An ATRON sensor block of a TICK."""
     return P.encode_atron_sensors(angle, speed, flags, connected, latch, nearby, list(tilt), proximity)
 
 
-def mtran_block(angle, speed, flags: int, connected: int, latch: int, nearby: int, tilt,
-                proximity: bytes = b"") -> bytes:
+def mtran_block(
+    angle, speed, flags: int, connected: int, latch: int, nearby: int, tilt, proximity: bytes = b""
+) -> bytes:
     """An M-TRAN sensor block of a TICK (angle and speed: one value per joint)."""
     return P.encode_mtran_sensors(list(angle), list(speed), flags, connected, latch, nearby, list(tilt), proximity)
 
@@ -49,8 +67,14 @@ def mtran_block(angle, speed, flags: int, connected: int, latch: int, nearby: in
 class WireController:
     """One controller connection; methods mirror the protocol's opcodes."""
 
-    def __init__(self, endpoint: str, module: int = ANY_MODULE, version: int = VERSION, timeout: float = 10.0,
-                 token: bytes = b"wire-test"):
+    def __init__(
+        self,
+        endpoint: str,
+        module: int = ANY_MODULE,
+        version: int = VERSION,
+        timeout: float = 10.0,
+        token: bytes = b"wire-test",
+    ):
         if endpoint.startswith("tcp:"):
             host, port = endpoint[4:].rsplit(":", 1)
             self.sock = socket.create_connection((host, int(port)), timeout=timeout)
@@ -95,9 +119,18 @@ class WireController:
         assert op == WELCOME, op
         w = decoded(P.decode_welcome(p))
         self.family, self.connectors = w["family"], w["connectors"]
-        return dict(version=w["version"], module=w["module"], count=w["module_count"], seed=w["seed"],
-                    time_ms=w["time"], family=w["family"], connectors=w["connectors"], joints=w["joints"],
-                    name=w["name"].decode(), args=w["args"].decode())
+        return dict(
+            version=w["version"],
+            module=w["module"],
+            count=w["module_count"],
+            seed=w["seed"],
+            time_ms=w["time"],
+            family=w["family"],
+            connectors=w["connectors"],
+            joints=w["joints"],
+            name=w["name"].decode(),
+            args=w["args"].decode(),
+        )
 
     def tick(self) -> dict:
         """Read a TICK and its packets; the sensor block decoded for the WELCOME's family (an M-TRAN's
@@ -118,9 +151,21 @@ class WireController:
             assert op2 == PACKET
             k = decoded(P.decode_packet(q))
             packets.append((k["channel"], k["data"]))
-        return dict(op=TICK, time_ms=t["time"], angle=s["angle"], speed=s["speed"], flags=s["flags"],
-                    rotating=bool(rotating), connected=s["connected"], nearby=s["nearby"], moving=s["latch"],
-                    tilt=s["tilt"], packets=packets, proximity=s["proximity"], block=t["sensors"])
+        return dict(
+            op=TICK,
+            time_ms=t["time"],
+            angle=s["angle"],
+            speed=s["speed"],
+            flags=s["flags"],
+            rotating=bool(rotating),
+            connected=s["connected"],
+            nearby=s["nearby"],
+            moving=s["latch"],
+            tilt=s["tilt"],
+            packets=packets,
+            proximity=s["proximity"],
+            block=t["sensors"],
+        )
 
     def sleep(self, wake_ms: int, flags: int = 0) -> None:
         self.raw(P.encode_sleep(wake_ms, flags))

@@ -49,8 +49,8 @@ enum { HOME_STOP = 0, RIGHT_ROTATE = 1, LEFT_ROTATE = 2, ACTIONS = 3 };
 static UssrLearner learners[MAX_JOINTS * MAX_ROWS];
 static float setpoints[USSR_LEARN_MAX_ACTIONS];
 static uint8_t rows = 1, joints = 1, mtran = 0, n_choices = ACTIONS, table_mode = 0, ir_mode = 0, continuous = 0;
-static float home[MAX_JOINTS];             /* initial joint angles [rad] */
-static float plan[3];                      /* action mode: waypoints relative to home [rad] */
+static float home[MAX_JOINTS]; /* initial joint angles [rad] */
+static float plan[3];          /* action mode: waypoints relative to home [rad] */
 static uint8_t plan_len = 0, plan_next = 0;
 static int8_t plan_dir = 0;
 
@@ -85,7 +85,7 @@ static void on_message(uint8_t channel, const uint8_t* data, uint8_t size) {
   } else if (size == 8 && data[0] == 'S' && ir_mode) {
     /* a newer time-step, from the supervisor or a neighbour */
     uint16_t step = get_u16(data + 2);
-    if ((int16_t)(step - iteration) <= 0) return;  /* not newer (wrap-safe) */
+    if ((int16_t)(step - iteration) <= 0) return; /* not newer (wrap-safe) */
     iteration = step, learning_state = data[1], reward = get_f32(data + 4), pending = 1;
     paused = (uint8_t)!learning_state;
   } else if (size == 1 && data[0] == 'D') {
@@ -122,7 +122,7 @@ static void start_action(uint8_t a) {
     atron_rotate_to_rad(home[0], 0);
     return;
   }
-  plan_dir = a == RIGHT_ROTATE ? -1 : 1;  /* right = clockwise = negative */
+  plan_dir = a == RIGHT_ROTATE ? -1 : 1; /* right = clockwise = negative */
   if (continuous) {
     atron_rotate_continuous((float)plan_dir);
     return;
@@ -198,7 +198,8 @@ static void beacon(void) {
 static void leave_robot(void) {
   uint8_t c, j;
   for (c = 0; c < ussr_connector_count(); ++c)
-    if (mtran ? mtran_is_connected(c) : atron_is_connected(c)) (void)(mtran ? mtran_disconnect(c) : atron_disconnect(c));
+    if (mtran ? mtran_is_connected(c) : atron_is_connected(c))
+      (void)(mtran ? mtran_disconnect(c) : atron_disconnect(c));
   for (j = 0; j < joints; ++j) (void)(mtran ? mtran_stop(j) : atron_stop());
   ussr_log("learner: detached");
   ussr_set_message_handler(0);
@@ -247,8 +248,7 @@ int main(void) {
   continuous = ussr_arg_is("turn", "continuous");
   fault_rad = (float)ussr_arg_int("fault_deg", 90) * (PI_F / 180.0f);
   reconf_at = (uint32_t)ussr_arg_int("reconf_at", 0);
-  if (ussr_arg_copy("reconf", script, sizeof script) >= 0 &&
-      (mtran || ussr_reconf_load(&reconf, script) < 0)) {
+  if (ussr_arg_copy("reconf", script, sizeof script) >= 0 && (mtran || ussr_reconf_load(&reconf, script) < 0)) {
     ussr_log("learner: bad reconf script (ATRON only), ignored");
     reconf_at = 0;
   }
@@ -266,16 +266,17 @@ int main(void) {
   n_learners = (uint8_t)(joints * rows);
   have_q0 = ussr_arg_floats("q0", q0, USSR_LEARN_MAX_ACTIONS) == n_choices;
   for (r = 0; r < n_learners; ++r)
-    ussr_learn_init(&learners[r], n_choices, strategy, alpha, epsilon, explore, have_q0 ? q0 : 0,
-                    ussr_random_u32);
+    ussr_learn_init(&learners[r], n_choices, strategy, alpha, epsilon, explore, have_q0 ? q0 : 0, ussr_random_u32);
   ussr_set_message_handler(on_message);
 
   /* move first, log after: on an MCU the log lines take time the joints should not wait for */
   start = ussr_time_ms();
   next_beacon = start + BEACON_MS;
-  if (table_mode) apply_row(0);
-  else start_action(learners[0].current);
-  for (r = 0; r < n_learners; ++r) log_learner(r, &learners[r]);  /* it=0: the first choices */
+  if (table_mode)
+    apply_row(0);
+  else
+    start_action(learners[0].current);
+  for (r = 0; r < n_learners; ++r) log_learner(r, &learners[r]); /* it=0: the first choices */
   for (;;) {
     uint32_t now = ussr_time_ms(), wake = USSR_FOREVER;
     if (detach) leave_robot();
@@ -288,7 +289,7 @@ int main(void) {
     }
     if (reconfiguring) {
       uint8_t st = ussr_reconf_poll(&reconf, &wake);
-      pending = 0;  /* no learning meanwhile */
+      pending = 0; /* no learning meanwhile */
       if (st == USSR_RECONF_DONE || st == USSR_RECONF_FAILED) {
         /* learning goes on from the new shape: home is the quadrant the joint stands at */
         reconfiguring = 0, resumed = 1;
@@ -321,8 +322,10 @@ int main(void) {
       if (!paused) {
         for (r = 0; r < n_learners; ++r) ussr_learn_reward(&learners[r], reward, ussr_random_u32);
         start = now, row = 0;
-        if (table_mode) apply_row(0);
-        else start_action(learners[0].current);
+        if (table_mode)
+          apply_row(0);
+        else
+          start_action(learners[0].current);
         for (r = 0; r < n_learners; ++r) log_learner(r, &learners[r]);
       }
     }
@@ -332,8 +335,10 @@ int main(void) {
     } else if (resumed) {
       /* learning goes on: the iteration restarts with the action it had */
       resumed = 0, start = now, row = 0;
-      if (table_mode) apply_row(0);
-      else start_action(learners[0].current);
+      if (table_mode)
+        apply_row(0);
+      else
+        start_action(learners[0].current);
     }
     if (table_mode && !paused) {
       /* rows in turn, each for period / rows, until the next reward */

@@ -12,17 +12,17 @@
 #include "ussr/ussr.h"
 
 /* the time left until deadline [ms], 0 once it has passed */
-static uint32_t left(uint32_t deadline) {
-  return deadline > ussr_time_ms() ? deadline - ussr_time_ms() : 0;
-}
+static uint32_t left(uint32_t deadline) { return deadline > ussr_time_ms() ? deadline - ussr_time_ms() : 0; }
 
 int main(void) {
   int8_t dir = 0, late = 0, s;
   int16_t home;
   uint32_t period, end;
   if (ussr_init() != USSR_OK) return 2;
-  if (ussr_arg_is("action", "right")) dir = -1;
-  else if (ussr_arg_is("action", "left")) dir = 1;
+  if (ussr_arg_is("action", "right"))
+    dir = -1;
+  else if (ussr_arg_is("action", "left"))
+    dir = 1;
   else if (ussr_arg_has("action") && !ussr_arg_is("action", "home"))
     ussr_log("walker: unknown action, holding at home");
   period = (uint32_t)ussr_arg_int("period_ms", 7000);

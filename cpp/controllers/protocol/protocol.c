@@ -116,31 +116,40 @@ int8_t ussr_frame_peek(const uint8_t* data, uint16_t n, uint16_t* length) {
 
 const char* ussr_status_text(int8_t status) {
   switch (status) {
-    case USSR_OK: return "ok";
-    case USSR_E_SPACE: return "the buffer is too small";
-    case USSR_E_SHORT: return "the payload ends inside a field";
-    case USSR_E_FRAME: return "the frame length is not in 1..192";
-    case USSR_E_LONG: return "bytes are left after the last field";
-    case USSR_E_LIMIT: return "a length or count is out of its range";
-    case USSR_E_OPCODE: return "the opcode is unknown or not the expected one";
-    case USSR_E_OTHER_VERSION: return "another protocol version";
-    default: return "unknown status";
+    case USSR_OK:
+      return "ok";
+    case USSR_E_SPACE:
+      return "the buffer is too small";
+    case USSR_E_SHORT:
+      return "the payload ends inside a field";
+    case USSR_E_FRAME:
+      return "the frame length is not in 1..192";
+    case USSR_E_LONG:
+      return "bytes are left after the last field";
+    case USSR_E_LIMIT:
+      return "a length or count is out of its range";
+    case USSR_E_OPCODE:
+      return "the opcode is unknown or not the expected one";
+    case USSR_E_OTHER_VERSION:
+      return "another protocol version";
+    default:
+      return "unknown status";
   }
 }
 
 /* the opcode table: each row of USSR_MESSAGES with the fixed bytes of its payload's fields */
-#define FIXED_P(Type, member, FIELDS, doc) FIXED_##member = USSR_X_FIXED(FIELDS), VARIABLE_##member = 0 FIELDS(NO_F, NO_A, IS_B, 0),
+#define FIXED_P(Type, member, FIELDS, doc) \
+  FIXED_##member = USSR_X_FIXED(FIELDS), VARIABLE_##member = 0 FIELDS(NO_F, NO_A, IS_B, 0),
 #define NO_F(T, kind, name, doc)
 #define NO_A(T, kind, name, count, doc)
 #define IS_B(T, size, name, max, doc) | 1
 enum { USSR_PAYLOADS(FIXED_P, FIXED_P) FIXED_none = 0 };
-#define INFO_M(NAME, name, op, direction, Type, member, check, doc) {op, direction, FIXED_##member, VARIABLE_##member, #NAME},
+#define INFO_M(NAME, name, op, direction, Type, member, check, doc) \
+  {op, direction, FIXED_##member, VARIABLE_##member, #NAME},
 #define INFO_E(NAME, name, op, direction, doc) {op, direction, 0, 0, #NAME},
 static const UssrOpcodeInfo opcodes[] = {USSR_MESSAGES(INFO_M, INFO_E)};
 
-const UssrOpcodeInfo* ussr_opcode_at(uint8_t i) {
-  return i < sizeof opcodes / sizeof opcodes[0] ? &opcodes[i] : 0;
-}
+const UssrOpcodeInfo* ussr_opcode_at(uint8_t i) { return i < sizeof opcodes / sizeof opcodes[0] ? &opcodes[i] : 0; }
 
 const UssrOpcodeInfo* ussr_opcode_info(uint8_t op) {
   const UssrOpcodeInfo* e;
@@ -180,22 +189,25 @@ enum { W_U8 = 1, W_I8 = 1, W_U16 = 2, W_U32 = 4, W_F32 = 4, W_VERSION = VERSION 
 #if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
 #error "the wire codec copies little-endian members byte for byte: reverse them for a big-endian target"
 #endif
-#define AT(T, member) (uint8_t) offsetof(T, member)
+#define AT(T, member) (uint8_t)offsetof(T, member)
 #define LAYOUT_F(T, kind, name, doc) W_##kind, AT(T, name),
-#define LAYOUT_A(T, kind, name, count, doc) W_##kind * (count), AT(T, name),
+#define LAYOUT_A(T, kind, name, count, doc) W_##kind*(count), AT(T, name),
 #define LAYOUT_B(T, size, name, max, doc) STRING, AT(T, size), AT(T, name), max,
 /* a V payload is its one number: offset 0 */
 #define LAYOUT_V(T, kind, name, doc) W_##kind, 0,
 /* every struct's offsets fit a byte */
 #define SMALL(T, what) typedef char what##_fits_a_byte[sizeof(T) < 256 ? 1 : -1];
 
-#define PAYLOAD_P(Type, member, FIELDS_, doc) \
-  static FIELDS payload_##member[] = {FIELDS_(LAYOUT_F, LAYOUT_A, LAYOUT_B, Type) END}; SMALL(Type, member)
-#define PAYLOAD_V(ctype, member, FIELDS_, doc) static FIELDS payload_##member[] = {FIELDS_(LAYOUT_V, LAYOUT_A, LAYOUT_B, 0) END};
+#define PAYLOAD_P(Type, member, FIELDS_, doc)                                           \
+  static FIELDS payload_##member[] = {FIELDS_(LAYOUT_F, LAYOUT_A, LAYOUT_B, Type) END}; \
+  SMALL(Type, member)
+#define PAYLOAD_V(ctype, member, FIELDS_, doc) \
+  static FIELDS payload_##member[] = {FIELDS_(LAYOUT_V, LAYOUT_A, LAYOUT_B, 0) END};
 USSR_PAYLOADS(PAYLOAD_P, PAYLOAD_V)
 static FIELDS no_fields[] = {END};
-#define BLOCK(NAME, name, Type, FIELDS_, label, doc) \
-  static FIELDS block_##name[] = {FIELDS_(LAYOUT_F, LAYOUT_A, LAYOUT_B, Type) END}; SMALL(Type, name)
+#define BLOCK(NAME, name, Type, FIELDS_, label, doc)                                \
+  static FIELDS block_##name[] = {FIELDS_(LAYOUT_F, LAYOUT_A, LAYOUT_B, Type) END}; \
+  SMALL(Type, name)
 USSR_FAMILIES(BLOCK)
 static FIELDS block_connectors[] = {USSR_FIELDS_CONNECTORS(LAYOUT_F, LAYOUT_A, LAYOUT_B, UssrConnectorSensors) END};
 
@@ -227,15 +239,20 @@ static int8_t walk(UssrCursor* c, const uint8_t* f, void* m, uint8_t out) {
       }
       /* the size in its range, then its bytes: copied out, or skipped (they stay in the payload) */
       if (c->status != USSR_OK) break;
-      if (*at > max) fail(c, USSR_E_LIMIT);
-      else if (out) ussr_put_bytes(c, data, *at);
-      else if (room(c, *at, USSR_E_SHORT)) c->pos = (uint16_t)(c->pos + *at);
+      if (*at > max)
+        fail(c, USSR_E_LIMIT);
+      else if (out)
+        ussr_put_bytes(c, data, *at);
+      else if (room(c, *at, USSR_E_SHORT))
+        c->pos = (uint16_t)(c->pos + *at);
       f += 4;
     } else {
       /* a member's bytes are its wire bytes (see the byte order check above) */
       const uint8_t w = kind == VERSION ? 2 : kind;
-      if (out) ussr_put_bytes(c, at, w);
-      else ussr_get_bytes(c, at, w);
+      if (out)
+        ussr_put_bytes(c, at, w);
+      else
+        ussr_get_bytes(c, at, w);
       /* another version may lay out the rest differently: stop after its version */
       if (kind == VERSION && c->status == USSR_OK && (at[0] | at[1] << 8) != USSR_PROTOCOL_VERSION)
         return USSR_E_OTHER_VERSION;
@@ -289,7 +306,7 @@ static int8_t decode(const uint8_t* f, const uint8_t* p, uint16_t n, void* m) {
 }
 
 /* ussr_encode_<name> and ussr_decode_<name> of every row: nothing is written if the check fails */
-#define CODEC_M(NAME, name, op, direction, Type, member, check, doc)  \
+#define CODEC_M(NAME, name, op, direction, Type, member, check, doc) \
   int8_t ussr_encode_##name(UssrCursor* c, const Type* m) {          \
     const int8_t s = check_##check(m, USSR_OK);                      \
     if (s == USSR_OK) return encode(c, op, payload_##member, m);     \
@@ -299,8 +316,8 @@ static int8_t decode(const uint8_t* f, const uint8_t* p, uint16_t n, void* m) {
   int8_t ussr_decode_##name(const uint8_t* p, uint16_t n, Type* m) { \
     return check_##check(m, decode(payload_##member, p, n, m));      \
   }
-#define CODEC_E(NAME, name, op, direction, doc)                                       \
-  int8_t ussr_encode_##name(UssrCursor* c) { return encode(c, op, no_fields, 0); }     \
+#define CODEC_E(NAME, name, op, direction, doc)                                    \
+  int8_t ussr_encode_##name(UssrCursor* c) { return encode(c, op, no_fields, 0); } \
   int8_t ussr_decode_##name(const uint8_t* p, uint16_t n) { return decode(no_fields, p, n, 0); }
 USSR_MESSAGES(CODEC_M, CODEC_E)
 
@@ -317,22 +334,28 @@ int8_t ussr_decode_message(const uint8_t* frame, uint16_t length, UssrMessage* m
   m->op = frame[0];
   switch (m->op) {
 #define DECODE_M(NAME, name, op, direction, Type, member, check, doc) \
-  case op: return ussr_decode_##name(p, n, &m->u.member);
+  case op:                                                            \
+    return ussr_decode_##name(p, n, &m->u.member);
 #define DECODE_E(NAME, name, op, direction, doc) \
-  case op: return ussr_decode_##name(p, n);
+  case op:                                       \
+    return ussr_decode_##name(p, n);
     USSR_MESSAGES(DECODE_M, DECODE_E)
-    default: return USSR_E_OPCODE;
+    default:
+      return USSR_E_OPCODE;
   }
 }
 
 int8_t ussr_encode_message(UssrCursor* c, const UssrMessage* m) {
   switch (m->op) {
 #define ENCODE_M(NAME, name, op, direction, Type, member, check, doc) \
-  case op: return ussr_encode_##name(c, &m->u.member);
+  case op:                                                            \
+    return ussr_encode_##name(c, &m->u.member);
 #define ENCODE_E(NAME, name, op, direction, doc) \
-  case op: return ussr_encode_##name(c);
+  case op:                                       \
+    return ussr_encode_##name(c);
     USSR_MESSAGES(ENCODE_M, ENCODE_E)
-    default: return USSR_E_OPCODE;
+    default:
+      return USSR_E_OPCODE;
   }
 }
 
@@ -360,9 +383,10 @@ const char* ussr_family_name(uint8_t family) {
 }
 
 /* every family's connectors fit the masks, and USSR_MAX_SENSOR_BYTES is the largest block */
-#define FITS(NAME, name, Type, FIELDS_, label, doc)                                                  \
-  typedef char name##_connectors_fit[USSR_##NAME##_CONNECTORS <= USSR_MAX_CONNECTORS ? 1 : -1];      \
-  typedef char name##_block_fits[USSR_##NAME##_SENSOR_BYTES + USSR_##NAME##_CONNECTORS <= USSR_MAX_SENSOR_BYTES ? 1 : -1];
+#define FITS(NAME, name, Type, FIELDS_, label, doc)                                             \
+  typedef char name##_connectors_fit[USSR_##NAME##_CONNECTORS <= USSR_MAX_CONNECTORS ? 1 : -1]; \
+  typedef char                                                                                  \
+      name##_block_fits[USSR_##NAME##_SENSOR_BYTES + USSR_##NAME##_CONNECTORS <= USSR_MAX_SENSOR_BYTES ? 1 : -1];
 USSR_FAMILIES(FITS)
 
 int8_t ussr_check_sensors(uint8_t family, uint8_t connectors, uint8_t n) {
@@ -375,11 +399,14 @@ int8_t ussr_check_sensors(uint8_t family, uint8_t connectors, uint8_t n) {
 
 /* a block: the family's fields f from m, then the connector part and its proximity (the hand-written
  * part of a block: its count is the module's connectors, and only a block that long has it) */
-static int8_t encode_block(UssrCursor* c, const uint8_t* f, const void* m, const UssrConnectorSensors* k, uint8_t family) {
+static int8_t encode_block(UssrCursor* c, const uint8_t* f, const void* m, const UssrConnectorSensors* k,
+                           uint8_t family) {
   put_fields(c, f, m);
   put_fields(c, block_connectors, k);
-  if (k->proximity_count > ussr_family_connectors(family)) fail(c, USSR_E_LIMIT);
-  else ussr_put_bytes(c, k->proximity, k->proximity_count);
+  if (k->proximity_count > ussr_family_connectors(family))
+    fail(c, USSR_E_LIMIT);
+  else
+    ussr_put_bytes(c, k->proximity, k->proximity_count);
   return c->status;
 }
 
@@ -408,11 +435,11 @@ static int8_t decode_block(const uint8_t* f, const uint8_t* p, uint8_t n, uint8_
 }
 
 /* ussr_encode_<name>_sensors and ussr_decode_<name>_sensors of every family */
-#define BLOCK_CODEC(NAME, name, Type, FIELDS_, label, doc)                                              \
-  int8_t ussr_encode_##name##_sensors(UssrCursor* c, const Type* s) {                                  \
-    return encode_block(c, block_##name, s, &s->connectors, USSR_FAMILY_##NAME);                        \
-  }                                                                                                     \
-  int8_t ussr_decode_##name##_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, Type* s) {       \
-    return decode_block(block_##name, p, n, USSR_FAMILY_##NAME, connectors, s, &s->connectors);         \
+#define BLOCK_CODEC(NAME, name, Type, FIELDS_, label, doc)                                        \
+  int8_t ussr_encode_##name##_sensors(UssrCursor* c, const Type* s) {                             \
+    return encode_block(c, block_##name, s, &s->connectors, USSR_FAMILY_##NAME);                  \
+  }                                                                                               \
+  int8_t ussr_decode_##name##_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, Type* s) { \
+    return decode_block(block_##name, p, n, USSR_FAMILY_##NAME, connectors, s, &s->connectors);   \
   }
 USSR_FAMILIES(BLOCK_CODEC)

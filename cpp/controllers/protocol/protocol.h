@@ -20,34 +20,34 @@ extern "C" {
 
 /* ---- version and limits ------------------------------------------------------------------ */
 
-#define USSR_PROTOCOL_VERSION 2    /* bumped on any incompatible change (2: HELLO carries a token) */
-#define USSR_MAX_FRAME 192         /* largest frame, opcode and payload [bytes] */
-#define USSR_MAX_PACKET 128        /* largest IR or radio packet payload [bytes] */
-#define USSR_MAX_NAME 31           /* longest module name in WELCOME [bytes] */
-#define USSR_MAX_ARGS 127          /* longest controller argument string in WELCOME [bytes] */
-#define USSR_MAX_LOG 160           /* longest LOG text the SDK sends [bytes] */
-#define USSR_ANY_MODULE 0xFFFF     /* HELLO module id: take the first module nobody has claimed */
-#define USSR_MAX_TOKEN 32          /* longest HELLO token [bytes] */
-#define USSR_MAX_TURN_FRAMES 1024  /* most command frames in one turn (a bound on a flood) */
-#define USSR_CHANNEL_RADIO 0xFF    /* channel number of the radio broadcast (IR channels = connectors) */
-#define USSR_MAX_CONNECTORS 8      /* most connectors of any family (one bit each in the masks) */
+#define USSR_PROTOCOL_VERSION 2   /* bumped on any incompatible change (2: HELLO carries a token) */
+#define USSR_MAX_FRAME 192        /* largest frame, opcode and payload [bytes] */
+#define USSR_MAX_PACKET 128       /* largest IR or radio packet payload [bytes] */
+#define USSR_MAX_NAME 31          /* longest module name in WELCOME [bytes] */
+#define USSR_MAX_ARGS 127         /* longest controller argument string in WELCOME [bytes] */
+#define USSR_MAX_LOG 160          /* longest LOG text the SDK sends [bytes] */
+#define USSR_ANY_MODULE 0xFFFF    /* HELLO module id: take the first module nobody has claimed */
+#define USSR_MAX_TOKEN 32         /* longest HELLO token [bytes] */
+#define USSR_MAX_TURN_FRAMES 1024 /* most command frames in one turn (a bound on a flood) */
+#define USSR_CHANNEL_RADIO 0xFF   /* channel number of the radio broadcast (IR channels = connectors) */
+#define USSR_MAX_CONNECTORS 8     /* most connectors of any family (one bit each in the masks) */
 
 /* SLEEP flags */
-#define USSR_SLEEP_WAKE_ON_PACKET 0x01  /* wake before the deadline when a packet arrives */
-#define USSR_SLEEP_WAKE_ON_IDLE 0x02    /* wake before the deadline once no joint turns and no latch moves */
+#define USSR_SLEEP_WAKE_ON_PACKET 0x01 /* wake before the deadline when a packet arrives */
+#define USSR_SLEEP_WAKE_ON_IDLE 0x02   /* wake before the deadline once no joint turns and no latch moves */
 
 /* SENSE bits */
-#define USSR_SENSE_PROXIMITY 0x01       /* append one proximity byte per connector to the sensor block */
+#define USSR_SENSE_PROXIMITY 0x01 /* append one proximity byte per connector to the sensor block */
 
 /* module families (WELCOME), their connectors and joints */
 #define USSR_FAMILY_ATRON 1
 #define USSR_FAMILY_MTRAN 2
-#define USSR_ATRON_CONNECTORS 8         /* an ATRON's connectors */
-#define USSR_ATRON_ROTATING 0x01        /* the joint is moving under a command */
-#define USSR_MTRAN_CONNECTORS 6         /* an M-TRAN's connectors */
-#define USSR_MTRAN_JOINTS 2             /* an M-TRAN's joints */
-#define USSR_MTRAN_ROTATING_0 0x01      /* joint 0 (north block) is moving under a command */
-#define USSR_MTRAN_ROTATING_1 0x02      /* joint 1 (south block) is moving under a command */
+#define USSR_ATRON_CONNECTORS 8    /* an ATRON's connectors */
+#define USSR_ATRON_ROTATING 0x01   /* the joint is moving under a command */
+#define USSR_MTRAN_CONNECTORS 6    /* an M-TRAN's connectors */
+#define USSR_MTRAN_JOINTS 2        /* an M-TRAN's joints */
+#define USSR_MTRAN_ROTATING_0 0x01 /* joint 0 (north block) is moving under a command */
+#define USSR_MTRAN_ROTATING_1 0x02 /* joint 1 (south block) is moving under a command */
 
 /* ---- the message table ------------------------------------------------------------------------
  * Session: C (the controller) connects and sends HELLO; S (the simulator) answers WELCOME (or
@@ -69,53 +69,54 @@ extern "C" {
  *                                  decoded, name points into the payload)
  * T is whatever an expansion needs (the struct, a prefix); doc is for people and the bindings. */
 
-#define USSR_FIELDS_HELLO(F, A, B, T)                                                                \
-  F(T, VERSION, version, "the sender's USSR_PROTOCOL_VERSION")                                      \
-  F(T, U16, module, "module id asked for, or USSR_ANY_MODULE")                                      \
+#define USSR_FIELDS_HELLO(F, A, B, T)                          \
+  F(T, VERSION, version, "the sender's USSR_PROTOCOL_VERSION") \
+  F(T, U16, module, "module id asked for, or USSR_ANY_MODULE") \
   B(T, token_size, token, USSR_MAX_TOKEN, "the module's secret (USSR_TOKEN): no other process can claim it")
 
-#define USSR_FIELDS_WELCOME(F, A, B, T)                                                              \
-  F(T, VERSION, version, "the sender's USSR_PROTOCOL_VERSION")                                      \
-  F(T, U16, module, "this module's index")                                                          \
-  F(T, U16, module_count, "modules in the simulation")                                              \
-  F(T, U32, seed, "the controller's random seed")                                                   \
-  F(T, U32, time, "simulated time [ms]")                                                            \
-  F(T, U8, family, "USSR_FAMILY_*")                                                                 \
-  F(T, U8, connectors, "connector count (<= the family's, <= USSR_MAX_CONNECTORS)")                 \
-  F(T, U8, joints, "joint count")                                                                   \
-  B(T, name_size, name, USSR_MAX_NAME, "module name")                                               \
+#define USSR_FIELDS_WELCOME(F, A, B, T)                                             \
+  F(T, VERSION, version, "the sender's USSR_PROTOCOL_VERSION")                      \
+  F(T, U16, module, "this module's index")                                          \
+  F(T, U16, module_count, "modules in the simulation")                              \
+  F(T, U32, seed, "the controller's random seed")                                   \
+  F(T, U32, time, "simulated time [ms]")                                            \
+  F(T, U8, family, "USSR_FAMILY_*")                                                 \
+  F(T, U8, connectors, "connector count (<= the family's, <= USSR_MAX_CONNECTORS)") \
+  F(T, U8, joints, "joint count")                                                   \
+  B(T, name_size, name, USSR_MAX_NAME, "module name")                               \
   B(T, args_size, args, USSR_MAX_ARGS, "controller arguments")
 
 #define USSR_FIELDS_STRING(F, A, B, T) B(T, size, text, 0xff, "the text")
 
-#define USSR_FIELDS_TICK(F, A, B, T)                                                                 \
-  F(T, U32, time, "simulated time [ms]")                                                            \
-  F(T, U8, packets, "PACKET frames that follow")                                                    \
+#define USSR_FIELDS_TICK(F, A, B, T)             \
+  F(T, U32, time, "simulated time [ms]")         \
+  F(T, U8, packets, "PACKET frames that follow") \
   B(T, sensor_size, sensors, 0xff, "the family's sensor block (USSR_FAMILIES)")
 
-#define USSR_FIELDS_PACKET(F, A, B, T)                                                               \
-  F(T, U8, channel, "IR channel (connector) or USSR_CHANNEL_RADIO")                                 \
+#define USSR_FIELDS_PACKET(F, A, B, T)                              \
+  F(T, U8, channel, "IR channel (connector) or USSR_CHANNEL_RADIO") \
   B(T, size, data, USSR_MAX_PACKET, "the packet's bytes")
 
-#define USSR_FIELDS_SLEEP(F, A, B, T)                                                                \
-  F(T, U32, wake, "wake time [ms] (<= now: the next step)")                                         \
+#define USSR_FIELDS_SLEEP(F, A, B, T)                       \
+  F(T, U32, wake, "wake time [ms] (<= now: the next step)") \
   F(T, U8, flags, "USSR_SLEEP_*")
 
-#define USSR_FIELDS_ROTATE_TO(F, A, B, T)                                                            \
-  F(T, U8, joint, "joint index")                                                                    \
-  F(T, F32, angle, "target [rad, any finite value, wrapped]")                                       \
+#define USSR_FIELDS_ROTATE_TO(F, A, B, T)                     \
+  F(T, U8, joint, "joint index")                              \
+  F(T, F32, angle, "target [rad, any finite value, wrapped]") \
   F(T, I8, dir, "0 shortest, 1 positive, -1 negative")
 
-#define USSR_FIELDS_ROTATE_CONTINUOUS(F, A, B, T)                                                    \
-  F(T, U8, joint, "joint index")                                                                    \
+#define USSR_FIELDS_ROTATE_CONTINUOUS(F, A, B, T) \
+  F(T, U8, joint, "joint index")                  \
   F(T, F32, speed, "[fraction of the maximum, -1..1]")
 
-#define USSR_FIELDS_VALUE(F, A, B, T) F(T, U8, value, "a joint (STOP), a connector (CONNECT, DISCONNECT) or USSR_SENSE_* bits (SENSE)")
+#define USSR_FIELDS_VALUE(F, A, B, T) \
+  F(T, U8, value, "a joint (STOP), a connector (CONNECT, DISCONNECT) or USSR_SENSE_* bits (SENSE)")
 
 /* The payloads: P(Type, member, FIELDS, doc) is the struct Type of the fields FIELDS, called
  * member in UssrMessage's union; V(ctype, member, FIELDS, doc) a payload of one number, a ctype
  * member of the union (FIELDS has one F of that type). */
-#define USSR_PAYLOADS(P, V)                                                                          \
+#define USSR_PAYLOADS(P, V)                                                                         \
   P(UssrHello, hello, USSR_FIELDS_HELLO, "HELLO: the controller's first frame")                     \
   P(UssrWelcome, welcome, USSR_FIELDS_WELCOME, "WELCOME: the module's facts")                       \
   P(UssrString, text, USSR_FIELDS_STRING, "REFUSE (why the session was refused), LOG (a log line)") \
@@ -123,7 +124,8 @@ extern "C" {
   P(UssrPacket, packet, USSR_FIELDS_PACKET, "PACKET (inbound) and SEND (outbound)")                 \
   P(UssrSleep, sleep, USSR_FIELDS_SLEEP, "SLEEP: the end of a controller's turn")                   \
   P(UssrRotateTo, rotate_to, USSR_FIELDS_ROTATE_TO, "ROTATE_TO: move a joint to an angle")          \
-  P(UssrRotateContinuous, rotate_continuous, USSR_FIELDS_ROTATE_CONTINUOUS, "ROTATE_CONTINUOUS: turn a joint at a speed") \
+  P(UssrRotateContinuous, rotate_continuous, USSR_FIELDS_ROTATE_CONTINUOUS,                         \
+    "ROTATE_CONTINUOUS: turn a joint at a speed")                                                   \
   V(uint8_t, value, USSR_FIELDS_VALUE, "STOP, CONNECT, DISCONNECT, SENSE: one u8")
 
 /* The messages, in opcode order: M(NAME, name, op, direction, Type, member, check, doc) is
@@ -131,24 +133,27 @@ extern "C" {
  * by the simulator), with the payload Type (member of UssrMessage's union), encoded by
  * ussr_encode_<name>(cursor, const Type*) and decoded by ussr_decode_<name>(payload, n, Type*);
  * check is none, or the rule check_<check> of protocol.c beyond the field list (the message's
- * status from the message and the status of its fields). E(NAME, name, op, direction, doc) is a message without payload,
- * ussr_encode_<name>(cursor) and ussr_decode_<name>(payload, n). */
-#define USSR_MESSAGES(M, E)                                                                          \
-  M(HELLO, hello, 0x01, USSR_TO_SIMULATOR, UssrHello, hello, none, "the controller's first frame")     \
-  M(WELCOME, welcome, 0x02, USSR_TO_CONTROLLER, UssrWelcome, welcome, welcome, "the module's facts") \
-  M(REFUSE, refuse, 0x03, USSR_TO_CONTROLLER, UssrString, text, none, "why the session was refused; the simulator then closes") \
-  M(TICK, tick, 0x10, USSR_TO_CONTROLLER, UssrTick, tick, none, "the start of a turn: time, the PACKETs that follow, the sensors") \
-  M(PACKET, packet, 0x11, USSR_TO_CONTROLLER, UssrPacket, packet, none, "an inbound message (0..USSR_MAX_PACKET bytes)") \
-  M(SLEEP, sleep, 0x20, USSR_TO_SIMULATOR, UssrSleep, sleep, none, "ends the controller's turn")       \
-  M(ROTATE_TO, rotate_to, 0x21, USSR_TO_SIMULATOR, UssrRotateTo, rotate_to, none, "move a joint to an angle") \
-  M(ROTATE_CONTINUOUS, rotate_continuous, 0x22, USSR_TO_SIMULATOR, UssrRotateContinuous, rotate_continuous, none, \
-    "turn a joint at a speed")                                                                      \
-  M(STOP, stop, 0x23, USSR_TO_SIMULATOR, uint8_t, value, none, "stop a joint and hold it")             \
-  M(CONNECT, connect, 0x24, USSR_TO_SIMULATOR, uint8_t, value, none, "start latching a connector")     \
-  M(DISCONNECT, disconnect, 0x25, USSR_TO_SIMULATOR, uint8_t, value, none, "start unlatching a connector") \
+ * status from the message and the status of its fields). E(NAME, name, op, direction, doc) is a message without
+ * payload, ussr_encode_<name>(cursor) and ussr_decode_<name>(payload, n). */
+#define USSR_MESSAGES(M, E)                                                                                          \
+  M(HELLO, hello, 0x01, USSR_TO_SIMULATOR, UssrHello, hello, none, "the controller's first frame")                   \
+  M(WELCOME, welcome, 0x02, USSR_TO_CONTROLLER, UssrWelcome, welcome, welcome, "the module's facts")                 \
+  M(REFUSE, refuse, 0x03, USSR_TO_CONTROLLER, UssrString, text, none,                                                \
+    "why the session was refused; the simulator then closes")                                                        \
+  M(TICK, tick, 0x10, USSR_TO_CONTROLLER, UssrTick, tick, none,                                                      \
+    "the start of a turn: time, the PACKETs that follow, the sensors")                                               \
+  M(PACKET, packet, 0x11, USSR_TO_CONTROLLER, UssrPacket, packet, none,                                              \
+    "an inbound message (0..USSR_MAX_PACKET bytes)")                                                                 \
+  M(SLEEP, sleep, 0x20, USSR_TO_SIMULATOR, UssrSleep, sleep, none, "ends the controller's turn")                     \
+  M(ROTATE_TO, rotate_to, 0x21, USSR_TO_SIMULATOR, UssrRotateTo, rotate_to, none, "move a joint to an angle")        \
+  M(ROTATE_CONTINUOUS, rotate_continuous, 0x22, USSR_TO_SIMULATOR, UssrRotateContinuous, rotate_continuous, none,    \
+    "turn a joint at a speed")                                                                                       \
+  M(STOP, stop, 0x23, USSR_TO_SIMULATOR, uint8_t, value, none, "stop a joint and hold it")                           \
+  M(CONNECT, connect, 0x24, USSR_TO_SIMULATOR, uint8_t, value, none, "start latching a connector")                   \
+  M(DISCONNECT, disconnect, 0x25, USSR_TO_SIMULATOR, uint8_t, value, none, "start unlatching a connector")           \
   M(SEND, send, 0x26, USSR_TO_SIMULATOR, UssrPacket, packet, send, "an outbound message (1..USSR_MAX_PACKET bytes)") \
-  M(LOG, log, 0x27, USSR_TO_SIMULATOR, UssrString, text, none, "a line of the controller's log")       \
-  M(SENSE, sense, 0x28, USSR_TO_SIMULATOR, uint8_t, value, none, "the optional sensors to include in TICK") \
+  M(LOG, log, 0x27, USSR_TO_SIMULATOR, UssrString, text, none, "a line of the controller's log")                     \
+  M(SENSE, sense, 0x28, USSR_TO_SIMULATOR, uint8_t, value, none, "the optional sensors to include in TICK")          \
   E(BYE, bye, 0x30, USSR_TO_SIMULATOR | USSR_TO_CONTROLLER, "the sender is leaving")
 
 /* The sensor block of TICK: the family's fields, then the connector part every family shares, then,
@@ -156,24 +161,24 @@ extern "C" {
  * X(NAME, name, Type, FIELDS, label, doc): the family USSR_FAMILY_NAME (USSR_NAME_CONNECTORS
  * connectors), its block Type (with the connector part as its member connectors), encoded by
  * ussr_encode_<name>_sensors and decoded by ussr_decode_<name>_sensors. */
-#define USSR_FIELDS_CONNECTORS(F, A, B, T)                                                           \
-  F(T, U8, connected, "bit c: connector c connected")                                               \
-  F(T, U8, latch, "bit c: latch c connecting or disconnecting")                                     \
-  F(T, U8, nearby, "bit c: connected, or a compatible connector within reach of c")                 \
+#define USSR_FIELDS_CONNECTORS(F, A, B, T)                                          \
+  F(T, U8, connected, "bit c: connector c connected")                               \
+  F(T, U8, latch, "bit c: latch c connecting or disconnecting")                     \
+  F(T, U8, nearby, "bit c: connected, or a compatible connector within reach of c") \
   A(T, I8, tilt, 3, "tilt x, y, z [deg] (an M-TRAN's: its link's)")
 
-#define USSR_FIELDS_ATRON(F, A, B, T)                                                                \
-  F(T, F32, angle, "joint angle [rad, (-pi, pi]]")                                                  \
-  F(T, F32, speed, "joint speed [rad/s]")                                                           \
+#define USSR_FIELDS_ATRON(F, A, B, T)              \
+  F(T, F32, angle, "joint angle [rad, (-pi, pi]]") \
+  F(T, F32, speed, "joint speed [rad/s]")          \
   F(T, U8, flags, "USSR_ATRON_ROTATING")
 
-#define USSR_FIELDS_MTRAN(F, A, B, T)                                                                \
-  A(T, F32, angle, USSR_MTRAN_JOINTS, "joint angles [rad, -pi/2..pi/2]")                            \
-  A(T, F32, speed, USSR_MTRAN_JOINTS, "joint speeds [rad/s]")                                       \
+#define USSR_FIELDS_MTRAN(F, A, B, T)                                    \
+  A(T, F32, angle, USSR_MTRAN_JOINTS, "joint angles [rad, -pi/2..pi/2]") \
+  A(T, F32, speed, USSR_MTRAN_JOINTS, "joint speeds [rad/s]")            \
   F(T, U8, flags, "USSR_MTRAN_ROTATING_0, USSR_MTRAN_ROTATING_1")
 
-#define USSR_FAMILIES(X)                                                                             \
-  X(ATRON, atron, UssrAtronSensors, USSR_FIELDS_ATRON, "ATRON", "an ATRON's sensor block")          \
+#define USSR_FAMILIES(X)                                                                   \
+  X(ATRON, atron, UssrAtronSensors, USSR_FIELDS_ATRON, "ATRON", "an ATRON's sensor block") \
   X(MTRAN, mtran, UssrMtranSensors, USSR_FIELDS_MTRAN, "M-TRAN", "an M-TRAN's sensor block")
 
 /* ---- what the tables expand to (the USSR_X_* helpers are the table's, not an API) ---------------- */
@@ -193,14 +198,16 @@ extern "C" {
 #define USSR_X_BYTES_VERSION 2
 /* FIELDS(USSR_X_SIZE_F, USSR_X_SIZE_A, USSR_X_SIZE_B, 0): "+ n" for each field's fixed bytes */
 #define USSR_X_SIZE_F(T, kind, name, doc) +USSR_X_BYTES_##kind
-#define USSR_X_SIZE_A(T, kind, name, count, doc) +USSR_X_BYTES_##kind * (count)
+#define USSR_X_SIZE_A(T, kind, name, count, doc) +USSR_X_BYTES_##kind*(count)
 #define USSR_X_SIZE_B(T, size, name, max, doc) +1
 #define USSR_X_FIXED(FIELDS) (0 FIELDS(USSR_X_SIZE_F, USSR_X_SIZE_A, USSR_X_SIZE_B, 0))
 #define USSR_X_MAX(a, b) ((a) > (b) ? (a) : (b))
 /* a field as a struct member */
 #define USSR_X_MEMBER_F(T, kind, name, doc) USSR_X_CTYPE_##kind name;
 #define USSR_X_MEMBER_A(T, kind, name, count, doc) USSR_X_CTYPE_##kind name[count];
-#define USSR_X_MEMBER_B(T, size, name, max, doc) uint8_t size; const uint8_t* name;
+#define USSR_X_MEMBER_B(T, size, name, max, doc) \
+  uint8_t size;                                  \
+  const uint8_t* name;
 #define USSR_X_MEMBERS(FIELDS) FIELDS(USSR_X_MEMBER_F, USSR_X_MEMBER_A, USSR_X_MEMBER_B, 0)
 
 /* the sensor block sizes, without proximity [bytes]: 6, 15 and 23; the largest with it: 29 */
@@ -220,13 +227,13 @@ typedef enum { USSR_MESSAGES(USSR_X_ENUM_M, USSR_X_ENUM_E) } UssrOpcode;
 /* ---- status codes ------------------------------------------------------------------------ */
 
 typedef enum {
-  USSR_OK = 0,            /* success */
-  USSR_E_SPACE = -1,      /* the buffer is too small for the value or frame */
-  USSR_E_SHORT = -2,      /* the input ended inside a value or frame */
-  USSR_E_FRAME = -3,      /* a frame length is zero or above USSR_MAX_FRAME */
-  USSR_E_LONG = -4,       /* bytes are left after the message's last field */
-  USSR_E_LIMIT = -5,      /* a length or count field is above its limit (or a required one is 0) */
-  USSR_E_OPCODE = -6,     /* the opcode is unknown, or not the message this decoder reads */
+  USSR_OK = 0,              /* success */
+  USSR_E_SPACE = -1,        /* the buffer is too small for the value or frame */
+  USSR_E_SHORT = -2,        /* the input ended inside a value or frame */
+  USSR_E_FRAME = -3,        /* a frame length is zero or above USSR_MAX_FRAME */
+  USSR_E_LONG = -4,         /* bytes are left after the message's last field */
+  USSR_E_LIMIT = -5,        /* a length or count field is above its limit (or a required one is 0) */
+  USSR_E_OPCODE = -6,       /* the opcode is unknown, or not the message this decoder reads */
   USSR_E_OTHER_VERSION = -7 /* the message is of another protocol version: only its version was read */
 } UssrStatus;
 
@@ -237,10 +244,10 @@ const char* ussr_status_text(int8_t status);
 
 /** A write or read position in a caller-owned buffer; status sticks at the first error. */
 typedef struct {
-  uint8_t* data;   /* buffer start */
-  uint16_t size;   /* buffer capacity [bytes] */
-  uint16_t pos;    /* next byte to write or read */
-  int8_t status;   /* USSR_OK or the first UssrStatus error */
+  uint8_t* data; /* buffer start */
+  uint16_t size; /* buffer capacity [bytes] */
+  uint16_t pos;  /* next byte to write or read */
+  int8_t status; /* USSR_OK or the first UssrStatus error */
 } UssrCursor;
 
 /** Make a cursor over size bytes at data, positioned at 0. */
@@ -284,16 +291,16 @@ int8_t ussr_frame_peek(const uint8_t* data, uint16_t n, uint16_t* length);
 
 /* ---- the opcode table --------------------------------------------------------------------- */
 
-#define USSR_TO_SIMULATOR 0x01   /* direction bit: the controller sends it */
-#define USSR_TO_CONTROLLER 0x02  /* direction bit: the simulator sends it */
+#define USSR_TO_SIMULATOR 0x01  /* direction bit: the controller sends it */
+#define USSR_TO_CONTROLLER 0x02 /* direction bit: the simulator sends it */
 
 /** What the protocol says about one opcode (a row of USSR_MESSAGES). */
 typedef struct {
-  uint8_t op;         /* USSR_OP_* */
-  uint8_t direction;  /* USSR_TO_SIMULATOR and/or USSR_TO_CONTROLLER */
-  uint8_t payload;    /* payload bytes of its fixed fields (all of it unless variable) */
-  uint8_t variable;   /* 1 if length-prefixed bytes follow the fixed fields */
-  const char* name;   /* "HELLO", "TICK", ... */
+  uint8_t op;        /* USSR_OP_* */
+  uint8_t direction; /* USSR_TO_SIMULATOR and/or USSR_TO_CONTROLLER */
+  uint8_t payload;   /* payload bytes of its fixed fields (all of it unless variable) */
+  uint8_t variable;  /* 1 if length-prefixed bytes follow the fixed fields */
+  const char* name;  /* "HELLO", "TICK", ... */
 } UssrOpcodeInfo;
 
 /** The table entry of opcode op, or NULL if the protocol has no such opcode. */
@@ -312,7 +319,10 @@ const UssrOpcodeInfo* ussr_opcode_at(uint8_t i);
  * at most its family's (any family's: USSR_MAX_CONNECTORS), a SEND of at least one byte. */
 
 /* the payload structs: typedef struct { <FIELDS as members> } Type; for each P row */
-#define USSR_X_STRUCT_P(Type, member, FIELDS, doc) typedef struct { USSR_X_MEMBERS(FIELDS) } Type;
+#define USSR_X_STRUCT_P(Type, member, FIELDS, doc) \
+  typedef struct {                                 \
+    USSR_X_MEMBERS(FIELDS)                         \
+  } Type;
 #define USSR_X_STRUCT_V(ctype, member, FIELDS, doc)
 USSR_PAYLOADS(USSR_X_STRUCT_P, USSR_X_STRUCT_V)
 #undef USSR_X_STRUCT_P
@@ -320,7 +330,7 @@ USSR_PAYLOADS(USSR_X_STRUCT_P, USSR_X_STRUCT_V)
 
 /* the encoders and decoders of every row */
 #define USSR_X_PROTO_M(NAME, name, op, direction, Type, member, check, doc) \
-  int8_t ussr_encode_##name(UssrCursor* c, const Type* m);                 \
+  int8_t ussr_encode_##name(UssrCursor* c, const Type* m);                  \
   int8_t ussr_decode_##name(const uint8_t* p, uint16_t n, Type* m);
 #define USSR_X_PROTO_E(NAME, name, op, direction, doc) \
   int8_t ussr_encode_##name(UssrCursor* c);            \
@@ -358,17 +368,17 @@ int8_t ussr_encode_message(UssrCursor* c, const UssrMessage* m);
 /** The connector part of every family's sensor block (USSR_FIELDS_CONNECTORS), and its proximity. */
 typedef struct {
   USSR_X_MEMBERS(USSR_FIELDS_CONNECTORS)
-  uint8_t proximity_count;                  /* proximity bytes: 0 (not sensed) or the connectors */
-  uint8_t proximity[USSR_MAX_CONNECTORS];   /* per connector, 0 nothing .. 255 touching */
+  uint8_t proximity_count;                /* proximity bytes: 0 (not sensed) or the connectors */
+  uint8_t proximity[USSR_MAX_CONNECTORS]; /* per connector, 0 nothing .. 255 touching */
 } UssrConnectorSensors;
 
 /* each family's block: its fields, then connectors; and its encoder and decoder */
-#define USSR_X_BLOCK(NAME, name, Type, FIELDS, label, doc)                                     \
-  typedef struct {                                                                              \
-    USSR_X_MEMBERS(FIELDS)                                                                      \
-    UssrConnectorSensors connectors;                                                            \
-  } Type;                                                                                       \
-  int8_t ussr_encode_##name##_sensors(UssrCursor* c, const Type* s);                            \
+#define USSR_X_BLOCK(NAME, name, Type, FIELDS, label, doc)           \
+  typedef struct {                                                   \
+    USSR_X_MEMBERS(FIELDS)                                           \
+    UssrConnectorSensors connectors;                                 \
+  } Type;                                                            \
+  int8_t ussr_encode_##name##_sensors(UssrCursor* c, const Type* s); \
   int8_t ussr_decode_##name##_sensors(const uint8_t* p, uint8_t n, uint8_t connectors, Type* s);
 USSR_FAMILIES(USSR_X_BLOCK)
 #undef USSR_X_BLOCK

@@ -95,8 +95,10 @@ static int parse_float(const char* s, uint8_t n, float* out) {
       point = 1;
     } else if (s[i] >= '0' && s[i] <= '9') {
       ++digits;
-      if (mant < 100000000u) mant = mant * 10u + (uint32_t)(s[i] - '0'), exp10 = (int16_t)(exp10 - point);
-      else exp10 = (int16_t)(exp10 + !point);
+      if (mant < 100000000u)
+        mant = mant * 10u + (uint32_t)(s[i] - '0'), exp10 = (int16_t)(exp10 - point);
+      else
+        exp10 = (int16_t)(exp10 + !point);
     } else {
       break;
     }

@@ -28,11 +28,11 @@ static uint8_t select_action(const UssrLearner* l, UssrLearnRandom rnd) {
   if (l->explore != USSR_LEARN_EXPLORE_OTHER || l->n < 2) return ussr_learn_uniform(l->n, rnd);
   best = ussr_learn_best(l);
   a = ussr_learn_uniform((uint8_t)(l->n - 1), rnd);
-  return a >= best ? (uint8_t)(a + 1) : a;  /* skip over the greedy action */
+  return a >= best ? (uint8_t)(a + 1) : a; /* skip over the greedy action */
 }
 
-uint8_t ussr_learn_init(UssrLearner* l, uint8_t n, uint8_t strategy, float alpha, float epsilon,
-                        uint8_t explore, const float* q0, UssrLearnRandom rnd) {
+uint8_t ussr_learn_init(UssrLearner* l, uint8_t n, uint8_t strategy, float alpha, float epsilon, uint8_t explore,
+                        const float* q0, UssrLearnRandom rnd) {
   uint8_t i;
   if (n < 1) n = 1;
   if (n > USSR_LEARN_MAX_ACTIONS) n = USSR_LEARN_MAX_ACTIONS;

@@ -45,8 +45,9 @@ int8_t mtran_rotate_to_deg(uint8_t j, int16_t deg) {
   if (s != USSR_OK) return s;
   if (deg < -MTRAN_LIMIT_DEG || deg > MTRAN_LIMIT_DEG) return USSR_E_ARG;
   /* the ends exactly, so the product's rounding cannot put them outside */
-  return mtran_rotate_to_rad(j, deg == MTRAN_LIMIT_DEG ? HALF_PI_F
-                                    : deg == -MTRAN_LIMIT_DEG ? -HALF_PI_F : (float)deg * RAD_PER_DEG);
+  return mtran_rotate_to_rad(j, deg == MTRAN_LIMIT_DEG    ? HALF_PI_F
+                                : deg == -MTRAN_LIMIT_DEG ? -HALF_PI_F
+                                                          : (float)deg * RAD_PER_DEG);
 }
 
 int8_t mtran_home(uint8_t j) { return mtran_rotate_to_rad(j, 0.0f); }

@@ -31,13 +31,14 @@ int8_t ussr_reconf_load(UssrReconf* r, const char* script) {
     op = *s++;
     if ((op != 'o' && op != 'c' && op != 't' && op != 'r') || !parse_int(&s, &arg)) return USSR_E_ARG;
     if (op == 'r' && arg != 1 && arg != -1) return USSR_E_ARG;
-    if ((op == 'o' || op == 'c') && (arg < 0 || arg >= ATRON_CONNECTORS || arg % 2)) return USSR_E_ARG;  /* a male connector */
+    if ((op == 'o' || op == 'c') && (arg < 0 || arg >= ATRON_CONNECTORS || arg % 2))
+      return USSR_E_ARG; /* a male connector */
     if (op == 't' && (arg <= -360 || arg >= 360)) return USSR_E_ARG;
     fresh.steps[fresh.n].module = (uint8_t)module, fresh.steps[fresh.n].op = op;
     fresh.steps[fresh.n].arg = (int16_t)arg, ++fresh.n;
     if (*s == ',') {
       ++s;
-      if (!*s) return USSR_E_ARG;  /* a trailing comma */
+      if (!*s) return USSR_E_ARG; /* a trailing comma */
     } else if (*s) {
       return USSR_E_ARG;
     }
@@ -90,10 +91,14 @@ uint8_t ussr_reconf_poll(UssrReconf* r, uint32_t* wake) {
   if (s->module != ussr_module_id()) return USSR_RECONF_RUNNING;
   if (!r->acting) {
     if (r->step == 0 && now - r->since < USSR_RECONF_SETTLE_MS) return USSR_RECONF_RUNNING;
-    if (s->op == 'o') atron_disconnect((uint8_t)s->arg);
-    else if (s->op == 'c') atron_connect((uint8_t)s->arg);
-    else if (s->op == 'r') atron_rotate((int8_t)s->arg);
-    else atron_rotate_to_deg(s->arg);
+    if (s->op == 'o')
+      atron_disconnect((uint8_t)s->arg);
+    else if (s->op == 'c')
+      atron_connect((uint8_t)s->arg);
+    else if (s->op == 'r')
+      atron_rotate((int8_t)s->arg);
+    else
+      atron_rotate_to_deg(s->arg);
     r->acting = 1, r->since = now;
     return USSR_RECONF_RUNNING;
   }

@@ -25,25 +25,25 @@
 /** The state of the one session of this process (all of the SDK's RAM but the frame buffers and
  *  the family's decoded sensors). */
 typedef struct {
-  uint8_t open;                  /* 1 from WELCOME on */
-  uint8_t in_handler;            /* 1 while the message handler runs */
-  uint8_t motion;                /* a motion command went out this turn, so the sensors are stale */
-  uint8_t woken;                 /* the handler asked the running wait to return (ussr_wake) */
-  uint8_t family;                /* USSR_FAMILY_* (0 before WELCOME) */
-  uint8_t connectors;            /* connector (IR channel) count */
-  uint8_t joints;                /* joint count */
-  uint8_t reach_known;           /* 1 if the sensors have said which IR channels have a receiver */
-  uint8_t reach;                 /* bit c: another connector nearby or connected on channel c */
-  uint8_t sense;                 /* USSR_SENSE_* bits asked for with SENSE */
-  uint8_t fresh;                 /* 1 from a tick until the family has decoded its sensor block */
-  uint8_t sensor_size;           /* bytes in sensors */
-  uint16_t module_id;            /* this module's index */
-  uint16_t module_count;         /* modules in the simulation */
-  uint32_t time;                 /* time of the last tick [ms] */
-  uint32_t rng;                  /* random generator state, never 0 */
-  UssrMessageHandler handler;    /* inbound packet handler, or NULL */
-  char name[USSR_MAX_NAME + 1];  /* module name, NUL-terminated */
-  char args[USSR_MAX_ARGS + 1];  /* controller arguments, NUL-terminated */
+  uint8_t open;                           /* 1 from WELCOME on */
+  uint8_t in_handler;                     /* 1 while the message handler runs */
+  uint8_t motion;                         /* a motion command went out this turn, so the sensors are stale */
+  uint8_t woken;                          /* the handler asked the running wait to return (ussr_wake) */
+  uint8_t family;                         /* USSR_FAMILY_* (0 before WELCOME) */
+  uint8_t connectors;                     /* connector (IR channel) count */
+  uint8_t joints;                         /* joint count */
+  uint8_t reach_known;                    /* 1 if the sensors have said which IR channels have a receiver */
+  uint8_t reach;                          /* bit c: another connector nearby or connected on channel c */
+  uint8_t sense;                          /* USSR_SENSE_* bits asked for with SENSE */
+  uint8_t fresh;                          /* 1 from a tick until the family has decoded its sensor block */
+  uint8_t sensor_size;                    /* bytes in sensors */
+  uint16_t module_id;                     /* this module's index */
+  uint16_t module_count;                  /* modules in the simulation */
+  uint32_t time;                          /* time of the last tick [ms] */
+  uint32_t rng;                           /* random generator state, never 0 */
+  UssrMessageHandler handler;             /* inbound packet handler, or NULL */
+  char name[USSR_MAX_NAME + 1];           /* module name, NUL-terminated */
+  char args[USSR_MAX_ARGS + 1];           /* controller arguments, NUL-terminated */
   uint8_t sensors[USSR_MAX_SENSOR_BYTES]; /* the last tick's sensor block, raw, for the family */
 } UssrSession;
 

@@ -303,14 +303,11 @@ const char* ussr_args(void) { return ussr_session.args; }
 
 uint32_t ussr_time_ms(void) { return ussr_session.time; }
 
-uint32_t ussr_time_add(uint32_t t0, uint32_t dt) {
-  return t0 > USSR_FOREVER - dt ? USSR_FOREVER : t0 + dt;
-}
+uint32_t ussr_time_add(uint32_t t0, uint32_t dt) { return t0 > USSR_FOREVER - dt ? USSR_FOREVER : t0 + dt; }
 
 int8_t ussr_turn_check(void) {
   if (!ussr_session.open)
-    ussr_transport_exit(USSR_EXIT_SETUP,
-                        USSR_DIAG("a controller waited without a session (did ussr_init fail?)"));
+    ussr_transport_exit(USSR_EXIT_SETUP, USSR_DIAG("a controller waited without a session (did ussr_init fail?)"));
   return ussr_session.in_handler ? USSR_E_BUSY : USSR_OK;
 }
 

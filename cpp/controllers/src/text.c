@@ -22,8 +22,8 @@ void ussr_text_str(UssrText* t, const char* s) {
 }
 
 /* ten_to[k] = 10^k */
-static const uint32_t ten_to[10] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u, 10000000u,
-                                    100000000u, 1000000000u};
+static const uint32_t ten_to[10] = {1u,      10u,      100u,      1000u,      10000u,
+                                    100000u, 1000000u, 10000000u, 100000000u, 1000000000u};
 
 /* the decimal digits of u, at least min_digits of them (zero-padded); by subtracting powers of
  * ten, as an 8-bit MCU has no divider (a 32-bit division costs about 600 cycles on an AVR) */

@@ -18,9 +18,9 @@ extern "C" {
 #endif
 
 /* exit codes of ussr_transport_exit (the host process status) */
-#define USSR_EXIT_OK 0        /* the run ended (BYE, or the simulator closed the link) */
-#define USSR_EXIT_SETUP 2     /* no session: bad environment, unreachable simulator, refused */
-#define USSR_EXIT_PROTOCOL 3  /* the simulator sent a malformed frame */
+#define USSR_EXIT_OK 0       /* the run ended (BYE, or the simulator closed the link) */
+#define USSR_EXIT_SETUP 2    /* no session: bad environment, unreachable simulator, refused */
+#define USSR_EXIT_PROTOCOL 3 /* the simulator sent a malformed frame */
 
 /// Open the link to the simulator; returns the module id to ask for in HELLO (USSR_ANY_MODULE:
 /// any).

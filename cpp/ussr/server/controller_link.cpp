@@ -63,8 +63,11 @@ std::string decode(const std::uint8_t* f, std::uint16_t len, int joints, int con
         return cat("SEND on channel ", int(msg.u.packet.channel), ", which does not exist");
       cmd.bytes.assign(msg.u.packet.data, msg.u.packet.data + msg.u.packet.size);
       break;
-    case USSR_OP_LOG: cmd.bytes.assign(msg.u.text.text, msg.u.text.text + msg.u.text.size); break;
-    default: break;  // SLEEP, SENSE and BYE act on the turn, not on the world
+    case USSR_OP_LOG:
+      cmd.bytes.assign(msg.u.text.text, msg.u.text.text + msg.u.text.size);
+      break;
+    default:
+      break;  // SLEEP, SENSE and BYE act on the turn, not on the world
   }
   return "";
 }
@@ -72,7 +75,11 @@ std::string decode(const std::uint8_t* f, std::uint16_t len, int joints, int con
 }  // namespace
 
 ControllerLink::ControllerLink(ControllerLink&& o) noexcept
-    : fd_(std::exchange(o.fd_, -1)), in_(std::move(o.in_)), commands_(std::move(o.commands_)), frames_(o.frames_), sense_(o.sense_) {}
+    : fd_(std::exchange(o.fd_, -1)),
+      in_(std::move(o.in_)),
+      commands_(std::move(o.commands_)),
+      frames_(o.frames_),
+      sense_(o.sense_) {}
 
 ControllerLink& ControllerLink::operator=(ControllerLink&& o) noexcept {
   if (this != &o) {
@@ -90,16 +97,21 @@ void ControllerLink::close() {
 
 long ControllerLink::read() { return read_some(fd_, in_); }
 
-void ControllerLink::consume(size_t n) { in_.erase(in_.begin(), in_.begin() + static_cast<long>(std::min(n, in_.size()))); }
+void ControllerLink::consume(size_t n) {
+  in_.erase(in_.begin(), in_.begin() + static_cast<long>(std::min(n, in_.size())));
+}
 
-std::string ControllerLink::write(const std::uint8_t* data, size_t n, double timeout) const { return write_all(fd_, data, n, timeout); }
+std::string ControllerLink::write(const std::uint8_t* data, size_t n, double timeout) const {
+  return write_all(fd_, data, n, timeout);
+}
 
 void ControllerLink::start_turn() { commands_.clear(), frames_ = 0; }
 
 Reading ControllerLink::pump(int joints, int connectors) {
   const long r = read();
   if (r == 0 || r == -2)
-    return fault(HostEventKind::exited, partial() ? "closed its connection inside a frame (truncated)" : "closed its connection during its turn");
+    return fault(HostEventKind::exited, partial() ? "closed its connection inside a frame (truncated)"
+                                                  : "closed its connection during its turn");
   if (r < 0) return {};
   return parse(joints, connectors);
 }
@@ -114,7 +126,8 @@ Reading ControllerLink::parse(int joints, int connectors) {
     if (st == USSR_E_SHORT) break;
     if (st != USSR_OK) {
       const unsigned claimed = in_[pos] | (avail > 1 ? in_[pos + 1] << 8 : 0);
-      return fault(HostEventKind::protocol, cat("sent a frame of length ", claimed, " (allowed 1 to ", USSR_MAX_FRAME, ")"));
+      return fault(HostEventKind::protocol,
+                   cat("sent a frame of length ", claimed, " (allowed 1 to ", USSR_MAX_FRAME, ")"));
     }
     if (++frames_ > USSR_MAX_TURN_FRAMES)
       return fault(HostEventKind::protocol, cat("sent more than ", USSR_MAX_TURN_FRAMES, " frames in one turn"));
@@ -123,12 +136,16 @@ Reading ControllerLink::parse(int joints, int connectors) {
     pos += 2u + len;
     if (!err.empty()) return fault(HostEventKind::protocol, "sent a bad frame: " + err);
     switch (cmd.msg.op) {
-      case USSR_OP_BYE: return fault(HostEventKind::exited, "said goodbye");
+      case USSR_OP_BYE:
+        return fault(HostEventKind::exited, "said goodbye");
       case USSR_OP_SLEEP:
         out.kind = Reading::slept, out.wake_ms = cmd.msg.u.sleep.wake, out.flags = cmd.msg.u.sleep.flags;
         break;
-      case USSR_OP_SENSE: sense_ = cmd.msg.u.value; break;
-      default: commands_.push_back(std::move(cmd));
+      case USSR_OP_SENSE:
+        sense_ = cmd.msg.u.value;
+        break;
+      default:
+        commands_.push_back(std::move(cmd));
     }
   }
   consume(pos);

@@ -44,8 +44,7 @@ Listener::Listener(const std::string& endpoint) : endpoint_(endpoint) {
     hints.ai_flags = AI_PASSIVE | AI_NUMERICSERV;
     // no host: the loopback interface only; another machine must be asked for by address
     if (host.empty()) host = "127.0.0.1";
-    if (int rc = getaddrinfo(host.c_str(), port.c_str(), &hints, &res); rc != 0)
-      fail(endpoint, gai_strerror(rc));
+    if (int rc = getaddrinfo(host.c_str(), port.c_str(), &hints, &res); rc != 0) fail(endpoint, gai_strerror(rc));
     fd_ = socket(res->ai_family, res->ai_socktype, 0);
     int one = 1;
     setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);

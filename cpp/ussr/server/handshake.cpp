@@ -53,7 +53,8 @@ HelloVerdict Handshake::hello(const std::vector<std::uint8_t>& in) {
   st = ussr_decode_hello(in.data() + 3, static_cast<std::uint16_t>(len - 1), &h);
   // the codec reads the version first: a controller of another version may lay out the rest differently
   if (st == USSR_E_OTHER_VERSION)
-    return refuse(cat("protocol version ", h.version, " is not supported (this simulator speaks ", USSR_PROTOCOL_VERSION, ")"));
+    return refuse(
+        cat("protocol version ", h.version, " is not supported (this simulator speaks ", USSR_PROTOCOL_VERSION, ")"));
   if (st != USSR_OK) return refuse("malformed HELLO (expected version, module and a token of at most 32 bytes)");
   // a wrong token gets the same answer whether or not the module exists, so it tells nothing
   const char* wrong = "no module is waiting for a controller with this token (USSR_TOKEN)";
@@ -62,12 +63,14 @@ HelloVerdict Handshake::hello(const std::vector<std::uint8_t>& in) {
     // only a controller nobody started: one the host launched knows its module
     for (size_t k = 0; k < claims_.size() && m < 0; ++k) {
       const Claim& c = claims_[k];
-      if (c.expected && !c.settled && !c.launched && same_token(c.token, h.token, h.token_size)) m = static_cast<int>(k);
+      if (c.expected && !c.settled && !c.launched && same_token(c.token, h.token, h.token_size))
+        m = static_cast<int>(k);
     }
     if (m < 0) return refuse(wrong);
   } else {
     m = h.module;
-    if (m >= static_cast<int>(claims_.size()) || !claims_[m].expected || !same_token(claims_[m].token, h.token, h.token_size))
+    if (m >= static_cast<int>(claims_.size()) || !claims_[m].expected ||
+        !same_token(claims_[m].token, h.token, h.token_size))
       return refuse(wrong);
     if (claims_[m].settled) return refuse(cat(who_[m], " already has a controller"));
   }

@@ -11,9 +11,9 @@ namespace ussr {
 /// What the bytes a new connection has sent so far come to.
 struct HelloVerdict {
   enum Kind { more, refuse, welcome } kind = more;  ///< more: the HELLO frame is not complete yet
-  int module = -1;     ///< welcome: the module it claimed
-  std::string reason;  ///< refuse: why (sent in REFUSE and reported)
-  size_t size = 0;     ///< welcome: bytes of the HELLO frame (what follows is judged at the first tick)
+  int module = -1;                                  ///< welcome: the module it claimed
+  std::string reason;                               ///< refuse: why (sent in REFUSE and reported)
+  size_t size = 0;  ///< welcome: bytes of the HELLO frame (what follows is judged at the first tick)
 };
 
 /// The claims on the modules' controllers.

@@ -45,9 +45,12 @@ std::string printable_log(const std::vector<std::uint8_t>& b) {
   for (size_t i = 0; i < b.size();) {
     const std::uint8_t c = b[i];
     if (c < 0x80) {
-      if (c >= 0x20 && c != 0x7f) out += static_cast<char>(c);
-      else if (c == '\t') out += ' ';
-      else escape(c);
+      if (c >= 0x20 && c != 0x7f)
+        out += static_cast<char>(c);
+      else if (c == '\t')
+        out += ' ';
+      else
+        escape(c);
       ++i;
       continue;
     }
@@ -60,8 +63,8 @@ std::string printable_log(const std::vector<std::uint8_t>& b) {
       ok = (b[i + k] & 0xc0) == 0x80;
       cp = (cp << 6) | (b[i + k] & 0x3f);
     }
-    ok = ok && !(n == 3 && (cp < 0x800 || (cp >= 0xd800 && cp <= 0xdfff))) && !(n == 4 && (cp < 0x10000 || cp > 0x10ffff)) &&
-         !(cp >= 0x80 && cp <= 0x9f);
+    ok = ok && !(n == 3 && (cp < 0x800 || (cp >= 0xd800 && cp <= 0xdfff))) &&
+         !(n == 4 && (cp < 0x10000 || cp > 0x10ffff)) && !(cp >= 0x80 && cp <= 0x9f);
     if (!ok) {
       escape(c), ++i;
       continue;
@@ -90,8 +93,14 @@ struct ControllerHost::Impl {
   HostTimings timings;
 
   Impl(World& w, const HostConfig& c, std::uint64_t s)
-      : world(w), cfg(c), seed(s), listener(c.endpoint), comm(w, s), slots(w.num_modules()),
-        handshake(labels()), scheduler(w.num_modules()) {
+      : world(w),
+        cfg(c),
+        seed(s),
+        listener(c.endpoint),
+        comm(w, s),
+        slots(w.num_modules()),
+        handshake(labels()),
+        scheduler(w.num_modules()) {
     probes.has_packets = [this](int m) { return comm.has_packets(m); };
     probes.idle = [this](int m) { return idle(m); };
     probes.admit = [this](int m) { return boundary_check(m); };
@@ -201,8 +210,10 @@ struct ControllerHost::Impl {
       for (size_t i = 0; i < pending.size();) {
         const long r = pending[i].read();
         const bool done = r == 0 || r == -2 || try_hello(pending[i]);  // a closed one is dropped
-        if (done) pending.erase(pending.begin() + static_cast<long>(i));
-        else ++i;
+        if (done)
+          pending.erase(pending.begin() + static_cast<long>(i));
+        else
+          ++i;
       }
       // a launched controller that died before its hello
       for (int m = 0; m < static_cast<int>(slots.size()); ++m) {
@@ -241,7 +252,6 @@ struct ControllerHost::Impl {
     }
     return true;
   }
-
 
   // the connector part of module m's sensor block, proximity only if the controller asked for it
   UssrConnectorSensors connector_sensors(int m, bool proximity) const {
@@ -359,11 +369,15 @@ struct ControllerHost::Impl {
     if (s.pid > 0) {
       const double cpu = process_cpu_time(s.pid);
       if (cpu >= 0 && cpu - s.turn_cpu >= cfg.turn_timeout)
-        cut_off(m, HostEventKind::hung, cat("used ", cfg.turn_timeout, " s of CPU time in one turn without answering", truncated, " (hung)"));
+        cut_off(m, HostEventKind::hung,
+                cat("used ", cfg.turn_timeout, " s of CPU time in one turn without answering", truncated, " (hung)"));
       else if (wall >= cfg.blocked_timeout)
-        cut_off(m, HostEventKind::hung, cat("waited ", cfg.blocked_timeout, " s of wall time in one turn without answering", truncated, " (blocked)"));
+        cut_off(m, HostEventKind::hung,
+                cat("waited ", cfg.blocked_timeout, " s of wall time in one turn without answering", truncated,
+                    " (blocked)"));
     } else if (wall >= cfg.turn_timeout) {
-      cut_off(m, HostEventKind::hung, cat("did not answer within ", cfg.turn_timeout, " s of wall time", truncated, " (hung)"));
+      cut_off(m, HostEventKind::hung,
+              cat("did not answer within ", cfg.turn_timeout, " s of wall time", truncated, " (hung)"));
     }
   }
 
@@ -373,22 +387,35 @@ struct ControllerHost::Impl {
       switch (c.op) {
         case USSR_OP_ROTATE_TO: {
           const int dir = c.u.rotate_to.dir;
-          world.rotate_to(m, c.u.rotate_to.angle, dir > 0 ? Direction::positive : dir < 0 ? Direction::negative
-                                                                                      : Direction::shortest,
+          world.rotate_to(m, c.u.rotate_to.angle,
+                          dir > 0   ? Direction::positive
+                          : dir < 0 ? Direction::negative
+                                    : Direction::shortest,
                           c.u.rotate_to.joint);
           break;
         }
-        case USSR_OP_ROTATE_CONTINUOUS: world.rotate_continuous(m, c.u.rotate_continuous.speed, c.u.rotate_continuous.joint); break;
-        case USSR_OP_STOP: world.stop(m, c.u.value); break;
-        case USSR_OP_CONNECT: world.connect(m, c.u.value); break;
-        case USSR_OP_DISCONNECT: world.disconnect(m, c.u.value); break;
+        case USSR_OP_ROTATE_CONTINUOUS:
+          world.rotate_continuous(m, c.u.rotate_continuous.speed, c.u.rotate_continuous.joint);
+          break;
+        case USSR_OP_STOP:
+          world.stop(m, c.u.value);
+          break;
+        case USSR_OP_CONNECT:
+          world.connect(m, c.u.value);
+          break;
+        case USSR_OP_DISCONNECT:
+          world.disconnect(m, c.u.value);
+          break;
         case USSR_OP_SEND: {
           const int channel = c.u.packet.channel;
           comm.send(m, channel == USSR_CHANNEL_RADIO ? kRadioChannel : channel, cmd.bytes);
           break;
         }
-        case USSR_OP_LOG: event(m, HostEventKind::log, printable_log(cmd.bytes)); break;
-        default: break;
+        case USSR_OP_LOG:
+          event(m, HostEventKind::log, printable_log(cmd.bytes));
+          break;
+        default:
+          break;
       }
     }
   }
@@ -455,8 +482,7 @@ ControllerHost::ControllerHost(World& world, const HostConfig& cfg, std::uint64_
 ControllerHost::~ControllerHost() {
   try {
     impl_->shutdown();
-  } catch (...) {
-  }
+  } catch (...) {}
 }
 
 const std::string& ControllerHost::endpoint() const { return impl_->listener.endpoint(); }
@@ -476,7 +502,8 @@ void ControllerHost::launch(int m, const std::vector<std::string>& argv, const s
 void ControllerHost::expect(int m, const std::string& args, const std::string& token) {
   USSR_CHECK_INDEX(m, static_cast<int>(impl_->slots.size()), "module");
   USSR_THROW_UNLESS(!impl_->handshake.expected(m), "module ", m, " already has a controller");
-  USSR_THROW_UNLESS(token.size() <= USSR_MAX_TOKEN, "a controller token has at most ", USSR_MAX_TOKEN, " bytes, got ", token.size());
+  USSR_THROW_UNLESS(token.size() <= USSR_MAX_TOKEN, "a controller token has at most ", USSR_MAX_TOKEN, " bytes, got ",
+                    token.size());
   impl_->handshake.expect(m, token, args);
 }
 

@@ -31,7 +31,7 @@ namespace {
   if (null >= 0) dup2(null, STDIN_FILENO), close(null);
   dup2(STDERR_FILENO, STDOUT_FILENO);
   // default signal handling and no blocked signals, whatever the simulator's Python installed
-  struct sigaction dfl {};
+  struct sigaction dfl{};
   dfl.sa_handler = SIG_DFL;
   for (int s = 1; s < NSIG; ++s) sigaction(s, &dfl, nullptr);
   sigset_t none;
@@ -61,7 +61,8 @@ pid_t spawn_process(const std::vector<std::string>& argv, const std::vector<std:
   ev.push_back(nullptr);
 
   int report[2];
-  if (pipe2(report, O_CLOEXEC) != 0) throw ControllerError(cat("cannot start controller '", argv[0], "': ", std::strerror(errno)));
+  if (pipe2(report, O_CLOEXEC) != 0)
+    throw ControllerError(cat("cannot start controller '", argv[0], "': ", std::strerror(errno)));
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) exec_child(av.data(), ev.data(), parent, report[1]);
@@ -89,7 +90,8 @@ std::string reap_process(pid_t pid, double timeout) {
   for (;;) {
     // look without reaping, so the group id cannot be reused before its rest is killed
     siginfo_t info{};
-    if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0) return "ended";  // reaped before
+    if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0)
+      return "ended";  // reaped before
     if (info.si_pid == pid) {
       kill(-pid, SIGKILL);  // the children it left behind
       int status = 0;

@@ -40,7 +40,8 @@ Behaviour parse_behaviour(const std::string& spec) {
     need(0, "stop");
     b.kind = Behaviour::Kind::stop;
   } else {
-    throw std::invalid_argument(cat("unknown behaviour '", name, "'; known: spin SPEED, sweep AMPLITUDE_DEG PERIOD_S, stop"));
+    throw std::invalid_argument(
+        cat("unknown behaviour '", name, "'; known: spin SPEED, sweep AMPLITUDE_DEG PERIOD_S, stop"));
   }
   return b;
 }

@@ -21,8 +21,10 @@ double bare_ode_us_per_step(World& w, int steps, bool same_contacts) {
   auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i) {
     dSpaceCollide(im.space, &near, &near_callback);
-    if (direct) dWorldStep(im.world, im.model.params.world.dt);
-    else dWorldQuickStep(im.world, im.model.params.world.dt);
+    if (direct)
+      dWorldStep(im.world, im.model.params.world.dt);
+    else
+      dWorldQuickStep(im.world, im.model.params.world.dt);
     dJointGroupEmpty(im.contacts);
     im.contact_edges.clear();
   }

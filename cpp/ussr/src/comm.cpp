@@ -45,8 +45,8 @@ Comm::Channel& Comm::channel(int m, int c) {
 double Comm::uniform() { return static_cast<double>(splitmix(rng_) >> 11) * 0x1.0p-53; }
 
 bool Comm::send(int m, int c, const std::vector<std::uint8_t>& data) {
-  USSR_THROW_UNLESS(!data.empty() && data.size() <= static_cast<size_t>(kMaxPacket),
-                    "packet size must be in [1, ", kMaxPacket, "] bytes, got ", data.size());
+  USSR_THROW_UNLESS(!data.empty() && data.size() <= static_cast<size_t>(kMaxPacket), "packet size must be in [1, ",
+                    kMaxPacket, "] bytes, got ", data.size());
   Channel& ch = channel(m, c);
   Node& node = nodes_[m];
   const int size = static_cast<int>(data.size());
@@ -64,14 +64,14 @@ bool Comm::send(int m, int c, const std::vector<std::uint8_t>& data) {
 }
 
 void Comm::broadcast(const std::vector<std::uint8_t>& data) {
-  USSR_THROW_UNLESS(!data.empty() && data.size() <= static_cast<size_t>(kMaxPacket),
-                    "packet size must be in [1, ", kMaxPacket, "] bytes, got ", data.size());
+  USSR_THROW_UNLESS(!data.empty() && data.size() <= static_cast<size_t>(kMaxPacket), "packet size must be in [1, ",
+                    kMaxPacket, "] bytes, got ", data.size());
   for (int m = 0; m < static_cast<int>(nodes_.size()); ++m) receive(m, kRadioChannel, -1, data);
 }
 
 void Comm::send_to(int m, const std::vector<std::uint8_t>& data) {
-  USSR_THROW_UNLESS(!data.empty() && data.size() <= static_cast<size_t>(kMaxPacket),
-                    "packet size must be in [1, ", kMaxPacket, "] bytes, got ", data.size());
+  USSR_THROW_UNLESS(!data.empty() && data.size() <= static_cast<size_t>(kMaxPacket), "packet size must be in [1, ",
+                    kMaxPacket, "] bytes, got ", data.size());
   USSR_CHECK_INDEX(m, static_cast<int>(nodes_.size()), "module");
   receive(m, kRadioChannel, -1, data);
 }

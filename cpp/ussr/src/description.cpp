@@ -66,9 +66,12 @@ void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w, c
   if (has_attr(n, "solver")) {
     // direct / iterative everywhere, or auto: by island size (direct_max_rows)
     std::string s = attr(n, "solver");
-    if (s == "direct") w.direct_max_rows = kDirectAlways;
-    else if (s == "iterative") w.direct_max_rows = 0;
-    else if (s != "auto") src.fail(n, cat("<world> solver: expected auto, direct or iterative, got '", s, "'"));
+    if (s == "direct")
+      w.direct_max_rows = kDirectAlways;
+    else if (s == "iterative")
+      w.direct_max_rows = 0;
+    else if (s != "auto")
+      src.fail(n, cat("<world> solver: expected auto, direct or iterative, got '", s, "'"));
   }
   if (has_attr(n, "ground")) {
     try {
@@ -80,15 +83,21 @@ void read_world(const XmlSource& src, const pugi::xml_node& n, WorldConfig& w, c
   if (has_attr(n, "friction")) w.ground.friction = num_attr(src, n, "friction");
   if (has_attr(n, "rigid")) {
     std::string r = attr(n, "rigid");
-    if (r == "merge") w.rigid = RigidMode::merge;
-    else if (r == "fixed_joint") w.rigid = RigidMode::fixed_joint;
-    else src.fail(n, cat("<world> rigid: expected merge or fixed_joint, got '", r, "'"));
+    if (r == "merge")
+      w.rigid = RigidMode::merge;
+    else if (r == "fixed_joint")
+      w.rigid = RigidMode::fixed_joint;
+    else
+      src.fail(n, cat("<world> rigid: expected merge or fixed_joint, got '", r, "'"));
   }
   if (has_attr(n, "collision")) {
     std::string c = attr(n, "collision");
-    if (c == "convex") w.shape = CollisionShape::convex;
-    else if (c == "mesh") w.shape = CollisionShape::mesh;
-    else src.fail(n, cat("<world> collision: expected convex or mesh, got '", c, "'"));
+    if (c == "convex")
+      w.shape = CollisionShape::convex;
+    else if (c == "mesh")
+      w.shape = CollisionShape::mesh;
+    else
+      src.fail(n, cat("<world> collision: expected convex or mesh, got '", c, "'"));
   }
 }
 
@@ -101,8 +110,10 @@ void read_comm(const XmlSource& src, const pugi::xml_node& n, CommConfig& c) {
     std::string field = a.name();
     for (const auto& [short_name, full] : alias)
       if (field == short_name) field = full;
-    if (field == "radio") c.radio = parse_bool(src, n, "<comm> radio", a.value());
-    else set_attribute(src, n, c, field, a.name());
+    if (field == "radio")
+      c.radio = parse_bool(src, n, "<comm> radio", a.value());
+    else
+      set_attribute(src, n, c, field, a.name());
   }
 }
 
@@ -150,8 +161,9 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model, st
     if (n.type() != pugi::node_element) continue;
     std::string tag = n.name();
     if (tag == "module") {
-      check_attributes(src, n, {"name", "type", "cell", "position", "orientation", "rotation", "joint_deg",
-                                "behaviour", "labels", "pin", "controller", "ir_loss"});
+      check_attributes(src, n,
+                       {"name", "type", "cell", "position", "orientation", "rotation", "joint_deg", "behaviour",
+                        "labels", "pin", "controller", "ir_loss"});
       ModuleDef m;
       m.robot = robot;
       m.where = SourceRef{src.name, src.line(n)};
@@ -204,7 +216,8 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model, st
         if (!orientation.empty()) src.fail(n, cat("module '", m.name, "': give orientation or rotation, not both"));
         auto q = parse_numbers(src, n, "<module> rotation (w x y z)", attr(n, "rotation"), 4);
         Eigen::Quaterniond r(q[0], q[1], q[2], q[3]);
-        if (std::abs(r.norm() - 1.0) > 1e-3) src.fail(n, cat("module '", m.name, "': rotation is not a unit quaternion"));
+        if (std::abs(r.norm() - 1.0) > 1e-3)
+          src.fail(n, cat("module '", m.name, "': rotation is not a unit quaternion"));
         m.pose.rot = r.normalized();
       } else if (!orientation.empty()) {
         try {
@@ -222,8 +235,8 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model, st
         std::vector<double> v;
         for (std::string w; in >> w;) v.push_back(parse_number(src, n, "<module> joint_deg", w));
         if (v.empty() || v.size() > (mtran ? 2u : 1u))
-          src.fail(n, cat("module '", m.name, "': joint_deg needs ", mtran ? "1 or 2 angles (joints 0 and 1)" : "1 angle",
-                          ", got '", attr(n, "joint_deg"), "'"));
+          src.fail(n, cat("module '", m.name, "': joint_deg needs ",
+                          mtran ? "1 or 2 angles (joints 0 and 1)" : "1 angle", ", got '", attr(n, "joint_deg"), "'"));
         m.joint_angle = v[0] * M_PI / 180.0;
         if (v.size() > 1) m.joint_angle_1 = v[1] * M_PI / 180.0;
       }
@@ -240,8 +253,7 @@ void read_robot(const XmlSource& src, const pugi::xml_node& rn, Model& model, st
       }
       std::istringstream labels(attr(n, "labels"));
       for (std::string l; labels >> l;) m.labels.push_back(l);
-      if (model.find_module(m.name) >= 0)
-        src.fail(n, cat("duplicate module name '", m.name, "'"));
+      if (model.find_module(m.name) >= 0) src.fail(n, cat("duplicate module name '", m.name, "'"));
       model.modules.push_back(m);
     } else if (tag == "connection") {
       check_attributes(src, n, {"from", "to"});
@@ -341,7 +353,8 @@ Model read_ussr(const XmlSource& src, const pugi::xml_node& root) {
       have_comm = true;
       read_comm(src, n, model.params.comm);
     } else {
-      src.fail(n, cat("unknown element <", tag, "> in <ussr> (expected <parameters>, <world>, <comm>, <run>, <terrain> or <robot>)"));
+      src.fail(n, cat("unknown element <", tag,
+                      "> in <ussr> (expected <parameters>, <world>, <comm>, <run>, <terrain> or <robot>)"));
     }
   }
   if (model.modules.empty()) src.fail(root, "the description has no <robot> with modules");
@@ -360,10 +373,14 @@ Model parse_description(const std::string& text, const std::string& name, const 
   if (!root) throw DescriptionError(name, 0, "empty document");
   std::string tag = root.name();
   Model model;
-  if (tag == "ussr") model = read_ussr(src, root);
-  else if (tag == "MODULES") model = read_legacy_modules(src, root);
-  else if (tag == "SIMULATION") model = read_legacy_simulation(src, root);
-  else src.fail(root, cat("unknown root element <", tag, "> (expected <ussr>, or a USSR <MODULES> or <SIMULATION> file)"));
+  if (tag == "ussr")
+    model = read_ussr(src, root);
+  else if (tag == "MODULES")
+    model = read_legacy_modules(src, root);
+  else if (tag == "SIMULATION")
+    model = read_legacy_simulation(src, root);
+  else
+    src.fail(root, cat("unknown root element <", tag, "> (expected <ussr>, or a USSR <MODULES> or <SIMULATION> file)"));
   validate(model);
   return model;
 }

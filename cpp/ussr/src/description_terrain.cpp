@@ -14,7 +14,9 @@ namespace {
 // the attributes every piece accepts, then its own
 constexpr const char* kCommon[] = {"name", "position", "yaw_deg", "material", "friction"};
 
-Eigen::Quaterniond yaw(double deg) { return Eigen::Quaterniond(Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitZ())); }
+Eigen::Quaterniond yaw(double deg) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitZ()));
+}
 
 struct Reader {
   const XmlSource& src;
@@ -58,11 +60,16 @@ void read_terrain(const XmlSource& src, const pugi::xml_node& tn, Model& model, 
     Reader r{src, n};
     const std::string& tag = r.tag;
     std::vector<const char*> allowed(std::begin(kCommon), std::end(kCommon));
-    if (tag == "box") allowed.insert(allowed.end(), {"size", "rotation"});
-    else if (tag == "slope") allowed.insert(allowed.end(), {"length", "width", "angle_deg", "height"});
-    else if (tag == "steps") allowed.insert(allowed.end(), {"count", "rise", "run", "width"});
-    else if (tag == "heightfield") allowed.insert(allowed.end(), {"size", "file", "heights", "height_scale", "thickness"});
-    else src.fail(n, cat("unknown element <", tag, "> in <terrain> (expected <box>, <slope>, <steps> or <heightfield>)"));
+    if (tag == "box")
+      allowed.insert(allowed.end(), {"size", "rotation"});
+    else if (tag == "slope")
+      allowed.insert(allowed.end(), {"length", "width", "angle_deg", "height"});
+    else if (tag == "steps")
+      allowed.insert(allowed.end(), {"count", "rise", "run", "width"});
+    else if (tag == "heightfield")
+      allowed.insert(allowed.end(), {"size", "file", "heights", "height_scale", "thickness"});
+    else
+      src.fail(n, cat("unknown element <", tag, "> in <terrain> (expected <box>, <slope>, <steps> or <heightfield>)"));
     check_attributes(src, n, allowed);
 
     TerrainPiece t;
@@ -115,7 +122,8 @@ void read_terrain(const XmlSource& src, const pugi::xml_node& tn, Model& model, 
       if (has_attr(n, "angle_deg") == has_attr(n, "height")) r.fail("give exactly one of angle_deg and height");
       if (has_attr(n, "angle_deg")) {
         const double a = r.number("angle_deg");
-        if (!(a > 0 && a <= 80)) r.fail(cat("angle_deg: expected an angle in (0, 80] degrees, got '", attr(n, "angle_deg"), "'"));
+        if (!(a > 0 && a <= 80))
+          r.fail(cat("angle_deg: expected an angle in (0, 80] degrees, got '", attr(n, "angle_deg"), "'"));
         height = len * std::tan(a * M_PI / 180);
         if (height > kMaxTerrainExtent) r.fail(cat("is ", height, " m high, more than ", kMaxTerrainExtent, " m"));
       } else {
@@ -131,7 +139,8 @@ void read_terrain(const XmlSource& src, const pugi::xml_node& tn, Model& model, 
       // block from the base up to its tread
       if (!has_attr(n, "count")) r.fail("needs count=\"N\"");
       const double c = r.number("count");
-      if (c != std::floor(c) || c < 1 || c > 1000) r.fail(cat("count: expected an integer in [1, 1000], got '", attr(n, "count"), "'"));
+      if (c != std::floor(c) || c < 1 || c > 1000)
+        r.fail(cat("count: expected an integer in [1, 1000], got '", attr(n, "count"), "'"));
       const int count = static_cast<int>(c);
       const double rise = r.length("rise"), run = r.length("run"), width = r.length("width");
       if (count * rise > kMaxTerrainExtent || count * run > kMaxTerrainExtent)
@@ -172,7 +181,8 @@ void read_terrain(const XmlSource& src, const pugi::xml_node& tn, Model& model, 
       if (has_attr(n, "height_scale")) {
         scale = r.number("height_scale");
         if (!(scale > 0 && scale <= kMaxTerrainExtent))
-          r.fail(cat("height_scale: expected a number in (0, ", kMaxTerrainExtent, "], got '", attr(n, "height_scale"), "'"));
+          r.fail(cat("height_scale: expected a number in (0, ", kMaxTerrainExtent, "], got '", attr(n, "height_scale"),
+                     "'"));
       } else if (g.full_scale > 0) {
         r.fail(cat("file '", file, "': an image needs height_scale=\"METRES\", the height of white"));
       }

@@ -42,8 +42,7 @@ void World::Impl::keep_frame() {
   if (changes == frame_latch_changes) return;
   frame_latch_changes = changes;
   std::vector<Connection> now = sorted_links(links), gone, added;
-  std::set_difference(frame_links.begin(), frame_links.end(), now.begin(), now.end(), std::back_inserter(gone),
-                      before);
+  std::set_difference(frame_links.begin(), frame_links.end(), now.begin(), now.end(), std::back_inserter(gone), before);
   std::set_difference(now.begin(), now.end(), frame_links.begin(), frame_links.end(), std::back_inserter(added),
                       before);
   for (const Connection& c : gone) frames.connection_changes.push_back(ConnectionChange{time, false, c});

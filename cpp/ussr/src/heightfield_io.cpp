@@ -26,8 +26,7 @@ namespace {
 
 // the grid's size within the bounds, checked before anything is stored
 void check_grid(long long rows, long long cols) {
-  if (rows < 2 || cols < 2)
-    bad(cat(rows, " x ", cols, " samples; a height field needs at least 2 rows and 2 columns"));
+  if (rows < 2 || cols < 2) bad(cat(rows, " x ", cols, " samples; a height field needs at least 2 rows and 2 columns"));
   if (rows > kMaxHeightfieldSide || cols > kMaxHeightfieldSide || rows * cols > kMaxHeightfieldSamples)
     bad(cat(rows, " x ", cols, " samples, more than a height field may have (at most ", kMaxHeightfieldSide,
             " along a side and ", kMaxHeightfieldSamples, " in all)"));
@@ -66,8 +65,8 @@ void png_ignore_warning(png_structp, png_const_charp) {}  // e.g. colour profile
 
 // libpng reports errors by longjmp back to setjmp in this function: only plain data lives in its frame
 // (the buffers belong to the caller), so the jump skips no destructor. Returns false with in->message set.
-bool decode_png(PngInput* in, std::vector<unsigned char>* pixels, std::vector<png_bytep>* rows, int* width,
-                int* height, int* depth) {
+bool decode_png(PngInput* in, std::vector<unsigned char>* pixels, std::vector<png_bytep>* rows, int* width, int* height,
+                int* depth) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, in, png_fail, png_ignore_warning);
   if (!png) return std::snprintf(in->message, sizeof in->message, "libpng could not start"), false;
   png_infop info = png_create_info_struct(png);
@@ -176,7 +175,8 @@ HeightGrid read_npy(const std::string& bytes) {
   if (start + len > bytes.size()) bad("a truncated .npy header");
   const std::string header = bytes.substr(start, len);
   std::string descr = npy_field(header, "descr");
-  if (descr.size() < 4 || (descr.front() != '\'' && descr.front() != '"')) bad(cat("a .npy dtype ", descr, " that is not a simple type"));
+  if (descr.size() < 4 || (descr.front() != '\'' && descr.front() != '"'))
+    bad(cat("a .npy dtype ", descr, " that is not a simple type"));
   descr = descr.substr(1, descr.size() - 2);
   const char order = descr[0], kind = descr[1];
   const int size = std::atoi(descr.c_str() + 2);
@@ -187,14 +187,16 @@ HeightGrid read_npy(const std::string& bytes) {
   const std::string fortran = npy_field(header, "fortran_order");
   if (fortran != "True" && fortran != "False") bad("a .npy header whose fortran_order is not True or False");
   std::string shape = npy_field(header, "shape");
-  if (shape.size() < 2 || shape.front() != '(' || shape.back() != ')') bad(cat("a .npy shape ", shape, " that is not a tuple"));
+  if (shape.size() < 2 || shape.front() != '(' || shape.back() != ')')
+    bad(cat("a .npy shape ", shape, " that is not a tuple"));
   std::vector<long long> dims;
   std::istringstream in(shape.substr(1, shape.size() - 2));
   for (std::string part; std::getline(in, part, ',');) {
     if (part.find_first_not_of(" \t") == std::string::npos) continue;
     char* end = nullptr;
     long long d = std::strtoll(part.c_str(), &end, 10);
-    if (*end != '\0' && std::string(end).find_first_not_of(" \t") != std::string::npos) bad(cat("a .npy shape ", shape));
+    if (*end != '\0' && std::string(end).find_first_not_of(" \t") != std::string::npos)
+      bad(cat("a .npy shape ", shape));
     dims.push_back(d);
   }
   if (dims.size() != 2) bad(cat("a .npy array of shape ", shape, "; a height field needs a 2-D array (rows, columns)"));

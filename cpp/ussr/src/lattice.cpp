@@ -10,7 +10,10 @@
 namespace ussr {
 
 namespace {
-struct Named { const char* name; double x, y, z, w; };
+struct Named {
+  const char* name;
+  double x, y, z, w;
+};
 // USSR's quaternions (y-up world, ussr-facts 2.8), converted to z-up on use
 const Named kNamed[] = {
     {"EW", 0.2705980500730985, 0.6532814824381882, 0.2705980500730985, 0.6532814824381882},
@@ -24,15 +27,12 @@ const Named kNamed[] = {
 bool odd(int v) { return (v % 2) != 0; }
 }  // namespace
 
-Eigen::Quaterniond yup_to_zup() {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
-}
+Eigen::Quaterniond yup_to_zup() { return Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX())); }
 
 Eigen::Quaterniond atron_orientation(const std::string& name) {
   for (const auto& n : kNamed)
     if (name == n.name) return (yup_to_zup() * Eigen::Quaterniond(n.w, n.x, n.y, n.z)).normalized();
-  throw std::invalid_argument(cat("unknown ATRON orientation '", name,
-                                  "'; known: EW, WE, DU, UD, SN, NS, NS_BROKEN"));
+  throw std::invalid_argument(cat("unknown ATRON orientation '", name, "'; known: EW, WE, DU, UD, SN, NS, NS_BROKEN"));
 }
 
 std::vector<std::string> atron_orientation_names() {
@@ -58,9 +58,12 @@ int atron_orientation_axis(const std::string& name) {
 
 std::string atron_cell_orientation(const std::array<int, 3>& c) {
   switch (atron_cell_axis(c)) {
-    case 0: return "EW";
-    case 1: return "NS";
-    case 2: return "UD";
+    case 0:
+      return "EW";
+    case 1:
+      return "NS";
+    case 2:
+      return "UD";
   }
   throw std::invalid_argument(cat("cell (", c[0], " ", c[1], " ", c[2],
                                   ") is not an ATRON lattice site: use all-even cells (x axis), "
@@ -81,10 +84,13 @@ bool signed_axis(const std::string& s, Eigen::Vector3d& out) {
 }
 // USSR's M-TRAN orientations (MTRANSimulation ORI*, Euler angles in the y-up world) in our names,
 // found by composing jME's fromAngles (y, then z, then x) with the y-up to z-up turn
-struct Alias { const char* ussr; const char* ours; };
-const Alias kMtranAliases[] = {{"ORI1", "+z+y"},  {"ORI1X", "+z+x"},  {"ORI1Y", "-z+y"},  {"ORI1XY", "-z-x"},
-                               {"ORI2", "+x+y"},  {"ORI2X", "+x-z"},  {"ORI2Y", "-x-y"},  {"ORI2XY", "-x-z"},
-                               {"ORI3", "+y-x"},  {"ORI3X", "+y-z"},  {"ORI3Y", "-y+x"},  {"ORI3XY", "-y-z"}};
+struct Alias {
+  const char* ussr;
+  const char* ours;
+};
+const Alias kMtranAliases[] = {{"ORI1", "+z+y"}, {"ORI1X", "+z+x"}, {"ORI1Y", "-z+y"}, {"ORI1XY", "-z-x"},
+                               {"ORI2", "+x+y"}, {"ORI2X", "+x-z"}, {"ORI2Y", "-x-y"}, {"ORI2XY", "-x-z"},
+                               {"ORI3", "+y-x"}, {"ORI3X", "+y-z"}, {"ORI3Y", "-y+x"}, {"ORI3XY", "-y-z"}};
 }  // namespace
 
 std::string mtran_orientation_canonical(const std::string& name) {

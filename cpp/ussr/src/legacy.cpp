@@ -55,7 +55,8 @@ Eigen::Quaterniond parse_quaternion(const XmlSource& src, const pugi::xml_node& 
     size_t at = body.find(key);
     if (at == std::string::npos) src.fail(n, cat("<ROTATION_QUATERNION>: missing ", key, " in '", t, "'"));
     size_t end = body.find_first_of(" \t]", at + 2);
-    v[k] = parse_number(src, n, "<ROTATION_QUATERNION>", body.substr(at + 2, end == std::string::npos ? end : end - at - 2));
+    v[k] = parse_number(src, n, "<ROTATION_QUATERNION>",
+                        body.substr(at + 2, end == std::string::npos ? end : end - at - 2));
   }
   Eigen::Quaterniond q(v[3], v[0], v[1], v[2]);
   if (std::abs(q.norm() - 1.0) > 1e-2) src.fail(n, "<ROTATION_QUATERNION>: not a unit quaternion");
@@ -63,13 +64,14 @@ Eigen::Quaterniond parse_quaternion(const XmlSource& src, const pugi::xml_node& 
 }
 
 void append_modules(const XmlSource& src, const pugi::xml_node& root, Model& model, const std::string& robot) {
-  static const std::set<std::string> ignored = {"ID", "CONTROLLER_LOCATION", "ROTATION", "COMPONENTS",
-                                                "COLORS_COMPONENTS", "CONNECTORS", "COLORS_CONNECTORS",
-                                                "LABELS_CONNECTORS", "CONNECTOR"};
+  static const std::set<std::string> ignored = {
+      "ID",         "CONTROLLER_LOCATION", "ROTATION",          "COMPONENTS", "COLORS_COMPONENTS",
+      "CONNECTORS", "COLORS_CONNECTORS",   "LABELS_CONNECTORS", "CONNECTOR"};
   const Eigen::Quaterniond conv = yup_to_zup();
   for (auto n : root.children()) {
     if (n.type() != pugi::node_element) continue;
-    if (std::string(n.name()) != "MODULE") src.fail(n, cat("unknown element <", n.name(), "> in <MODULES> (expected <MODULE>)"));
+    if (std::string(n.name()) != "MODULE")
+      src.fail(n, cat("unknown element <", n.name(), "> in <MODULES> (expected <MODULE>)"));
     ModuleDef m;
     m.robot = robot;
     m.legacy_type = true;

@@ -82,8 +82,10 @@ void validate(const Model& model) {
     try {
       auto type = by_type.find(std::pair{m.type, m.legacy_type});
       if (type == by_type.end())
-        type = by_type.emplace(std::pair{m.type, m.legacy_type},
-                               build_module_spec(parse_module_type(m.type, m.legacy_type, model.params))).first;
+        type = by_type
+                   .emplace(std::pair{m.type, m.legacy_type},
+                            build_module_spec(parse_module_type(m.type, m.legacy_type, model.params)))
+                   .first;
       specs.push_back(&type->second);
       parse_behaviour(m.behaviour);
     } catch (const std::invalid_argument& e) {
@@ -92,26 +94,30 @@ void validate(const Model& model) {
     const ModuleSpec& spec = *specs.back();
     if (!m.pin.empty() && part_index(spec, m.pin) < 0) {
       std::string parts;
-      for (const auto& p : spec.parts) parts += (parts.empty() ? "" : (&p == &spec.parts.back() ? " or " : ", ")) + p.name;
+      for (const auto& p : spec.parts)
+        parts += (parts.empty() ? "" : (&p == &spec.parts.back() ? " or " : ", ")) + p.name;
       fail(model, m.where, cat("module '", m.name, "': pin must be ", parts, ", got '", m.pin, "'"));
     }
     if (!m.pose.pos.allFinite() || !m.pose.rot.coeffs().allFinite())
       fail(model, m.where, cat("module '", m.name, "': pose is not finite"));
     // ODE works in doubles, but contacts and joints lose their precision far from the origin
     if (m.pose.pos.cwiseAbs().maxCoeff() > kMaxCoordinate)
-      fail(model, m.where, cat("module '", m.name, "': position (", m.pose.pos.x(), ", ", m.pose.pos.y(), ", ",
-                               m.pose.pos.z(), ") m is more than ", kMaxCoordinate, " m from the origin"));
+      fail(model, m.where,
+           cat("module '", m.name, "': position (", m.pose.pos.x(), ", ", m.pose.pos.y(), ", ", m.pose.pos.z(),
+               ") m is more than ", kMaxCoordinate, " m from the origin"));
     if (!std::isfinite(m.joint_angle) || !std::isfinite(m.joint_angle_1))
       fail(model, m.where, cat("module '", m.name, "': joint angle is not finite"));
     if (spec.joints.size() < 2 && m.joint_angle_1 != 0)
-      fail(model, m.where, cat("module '", m.name, "': a ", m.type, " module has one joint, but a second joint angle is given"));
+      fail(model, m.where,
+           cat("module '", m.name, "': a ", m.type, " module has one joint, but a second joint angle is given"));
     // joints whose range is fixed (M-TRAN) must start inside it
     for (size_t j = 0; j < spec.joints.size(); ++j) {
       const JointSpec& js = spec.joints[j];
       double a = initial_joint_angle(m, static_cast<int>(j));
       if (js.limited && !js.about_home && (a < js.lo - 1e-9 || a > js.hi + 1e-9))
-        fail(model, m.where, cat("module '", m.name, "': joint ", j, " starts at ", a * 180 / M_PI,
-                                 " degrees, outside its range [", js.lo * 180 / M_PI, ", ", js.hi * 180 / M_PI, "]"));
+        fail(model, m.where,
+             cat("module '", m.name, "': joint ", j, " starts at ", a * 180 / M_PI, " degrees, outside its range [",
+                 js.lo * 180 / M_PI, ", ", js.hi * 180 / M_PI, "]"));
     }
     const size_t nc = spec.connectors.size();
     if (m.ir_loss.size() > 1 && m.ir_loss.size() != nc)
@@ -127,7 +133,8 @@ void validate(const Model& model) {
   std::vector<int> owner;
   double reach = 0;
   for (size_t a = 0; a < model.modules.size(); ++a) {
-    for (const auto& p : overlap_points(model.modules[a], *specs[a])) points.push_back(p), owner.push_back(static_cast<int>(a));
+    for (const auto& p : overlap_points(model.modules[a], *specs[a]))
+      points.push_back(p), owner.push_back(static_cast<int>(a));
     reach = std::max(reach, specs[a]->min_centre_distance);
   }
   if (reach > 0)
@@ -149,19 +156,24 @@ void validate(const Model& model) {
     const int nm = static_cast<int>(model.modules.size());
     if (c.a < 0 || c.a >= nm || c.b < 0 || c.b >= nm) fail(model, c.where, "connection names an unknown module");
     if (c.a == c.b) fail(model, c.where, "a module cannot connect to itself");
-    const int na = static_cast<int>(specs[c.a]->connectors.size()), nb = static_cast<int>(specs[c.b]->connectors.size());
+    const int na = static_cast<int>(specs[c.a]->connectors.size()),
+              nb = static_cast<int>(specs[c.b]->connectors.size());
     if (c.ca < 0 || c.ca >= na) fail(model, c.where, cat("connector ", c.ca, " out of range [0, ", na, ")"));
     if (c.cb < 0 || c.cb >= nb) fail(model, c.where, cat("connector ", c.cb, " out of range [0, ", nb, ")"));
     if (specs[c.a]->connectors[c.ca].male == specs[c.b]->connectors[c.cb].male)
-      fail(model, c.where, cat("connection ", model.modules[c.a].name, ":", c.ca, " - ", model.modules[c.b].name, ":",
-                               c.cb, " joins two ", specs[c.a]->connectors[c.ca].male ? "male" : "female",
-                               " connectors; only male-female pairs latch"));
+      fail(model, c.where,
+           cat("connection ", model.modules[c.a].name, ":", c.ca, " - ", model.modules[c.b].name, ":", c.cb,
+               " joins two ", specs[c.a]->connectors[c.ca].male ? "male" : "female",
+               " connectors; only male-female pairs latch"));
     if (!used.insert({c.a, c.ca}).second || !used.insert({c.b, c.cb}).second)
       fail(model, c.where, "a connector appears in two connections");
-    double d = (connector_at(model.modules[c.a], *specs[c.a], c.ca) - connector_at(model.modules[c.b], *specs[c.b], c.cb)).norm();
+    double d =
+        (connector_at(model.modules[c.a], *specs[c.a], c.ca) - connector_at(model.modules[c.b], *specs[c.b], c.cb))
+            .norm();
     if (d > 0.01)
-      fail(model, c.where, cat("connectors ", model.modules[c.a].name, ":", c.ca, " and ", model.modules[c.b].name, ":",
-                               c.cb, " are ", d, " m apart; they must touch (< 0.01 m) to connect"));
+      fail(model, c.where,
+           cat("connectors ", model.modules[c.a].name, ":", c.ca, " and ", model.modules[c.b].name, ":", c.cb, " are ",
+               d, " m apart; they must touch (< 0.01 m) to connect"));
   }
 }
 

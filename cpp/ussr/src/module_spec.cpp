@@ -68,10 +68,10 @@ ModuleSpec atron_spec(const ModuleType& type) {
   ModuleSpec s;
   s.type = type;
   // north half (part 0) on local -z, south half (part 1) on local +z; the axis is local z
-  s.parts.push_back(hemisphere("north", a.mass / 2, a.radius * a.ring_scale, a.pole_height * a.ring_scale, -1.0,
-                               a.friction_scale));
-  s.parts.push_back(hemisphere("south", a.mass / 2, a.radius * a.south_scale, a.pole_height * a.south_scale, 1.0,
-                               a.friction_scale));
+  s.parts.push_back(
+      hemisphere("north", a.mass / 2, a.radius * a.ring_scale, a.pole_height * a.ring_scale, -1.0, a.friction_scale));
+  s.parts.push_back(
+      hemisphere("south", a.mass / 2, a.radius * a.south_scale, a.pole_height * a.south_scale, 1.0, a.friction_scale));
   JointSpec j;
   j.parent = 0, j.child = 1;
   j.servo = a, j.brake_torque = a.brake_torque;
@@ -84,7 +84,8 @@ ModuleSpec atron_spec(const ModuleType& type) {
   }
   s.joints.push_back(j);
   // connectors 0-3 north, 4-7 south at 45 degrees latitude, azimuth 45 + k*90; even = male
-  const double c = kAtronUnit / 2;  // half the lattice unit (lattice structure, not calibrated): neighbours' connectors coincide
+  const double c =
+      kAtronUnit / 2;  // half the lattice unit (lattice structure, not calibrated): neighbours' connectors coincide
   const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
   for (int i = 0; i < 8; ++i) {
     ConnectorSpec k;
@@ -237,8 +238,10 @@ ModuleSpec mtran_spec(const ModuleType& type) {
 
 ModuleSpec build_module_spec(const ModuleType& type) {
   switch (type.kind) {
-    case ModuleKind::atron: return atron_spec(type);
-    case ModuleKind::mtran: return mtran_spec(type);
+    case ModuleKind::atron:
+      return atron_spec(type);
+    case ModuleKind::mtran:
+      return mtran_spec(type);
   }
   return atron_spec(type);
 }

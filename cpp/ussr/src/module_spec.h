@@ -22,8 +22,8 @@ struct ShapeSpec {
 /// One rigid part; its frame coincides with the module frame when every joint is at 0.
 struct PartSpec {
   std::string name;
-  double mass = 0;                 // [kg]
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass in the part frame [m]
+  double mass = 0;                                    // [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // centre of mass in the part frame [m]
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about com, part axes [kg m^2]
   ShapeSpec shape;
   double friction_scale = 1.0;
@@ -36,18 +36,18 @@ struct JointSpec {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // module frame, unit
   Eigen::Vector3d ref = Eigen::Vector3d::UnitX();    // unit vector normal to axis, for the angle
   bool limited = false;
-  double lo = 0, hi = 0;  // [rad] when limited, hi - lo < 2 pi
-  bool about_home = false;  // lo and hi are relative to the module's initial joint angle
-  JointServoParams servo;  // from the module type's parameters
-  double brake_torque = 1;  // [N m]
+  double lo = 0, hi = 0;         // [rad] when limited, hi - lo < 2 pi
+  bool about_home = false;       // lo and hi are relative to the module's initial joint angle
+  JointServoParams servo;        // from the module type's parameters
+  double brake_torque = 1;       // [N m]
   bool rigid_when_held = false;  // while the joint holds, its two parts are one rigid body
 };
 
 /// A connector: a point on a part with an outward normal and a sex.
 struct ConnectorSpec {
   int part = 0;
-  Eigen::Vector3d pos = Eigen::Vector3d::Zero();     // module frame [m]
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); // module frame, unit, outward
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();      // module frame [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  // module frame, unit, outward
   bool male = false;
 };
 
@@ -60,8 +60,8 @@ struct ModuleSpec {
   int tilt_part = 0;                 // part carrying the tilt sensor
   double min_centre_distance = 0.1;  // closer overlap points of two modules overlap [m]
   std::vector<Eigen::Vector3d> overlap_points{Eigen::Vector3d::Zero()};  // module frame [m]
-  bool rest_on_radius = false;       // rest on the ground by the ATRON rule (centre one radius up)
-  ConnectorParams connection;        // latch timing and alignment, from the type's parameters
+  bool rest_on_radius = false;  // rest on the ground by the ATRON rule (centre one radius up)
+  ConnectorParams connection;   // latch timing and alignment, from the type's parameters
 };
 
 /// Build the spec of a parsed module type.

@@ -12,17 +12,15 @@
 namespace ussr {
 
 namespace {
-const std::vector<std::string> kAtronWords = {"plain",  "super",      "realistic", "gentle",
-                                              "smooth", "rubberRing", "radio",     "halfDuplex", "limited"};
+const std::vector<std::string> kAtronWords = {"plain",      "super", "realistic",  "gentle", "smooth",
+                                              "rubberRing", "radio", "halfDuplex", "limited"};
 
 std::string join(const std::vector<std::string>& v, const char* sep) {
   std::string out;
   for (size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
   return out;
 }
-bool has(const std::vector<std::string>& v, const char* w) {
-  return std::find(v.begin(), v.end(), w) != v.end();
-}
+bool has(const std::vector<std::string>& v, const char* w) { return std::find(v.begin(), v.end(), w) != v.end(); }
 }  // namespace
 
 const std::vector<std::string>& atron_variant_words() { return kAtronWords; }
@@ -75,8 +73,8 @@ ModuleType parse_module_type(const std::string& text, bool legacy, const Paramet
     for (const auto& v : params.atron_variants)
       if (v.word == word) apply_atron_variant(t.atron, v);
   };
-  bool plain = has(t.words, "plain") || (legacy && !has(t.words, "super") && !has(t.words, "realistic") &&
-                                          !has(t.words, "gentle"));
+  bool plain = has(t.words, "plain") ||
+               (legacy && !has(t.words, "super") && !has(t.words, "realistic") && !has(t.words, "gentle"));
   for (const char* motor : {"super", "realistic", "gentle"})
     if (has(t.words, motor)) {
       apply(motor);

@@ -37,7 +37,8 @@ struct Field {
   const char* doc;
 };
 
-#define USSR_FIELD_ROW(type, name, lo, hi, unit, doc) Field<S>{#name, static_cast<type S::*>(&S::name), lo, hi, unit, doc},
+#define USSR_FIELD_ROW(type, name, lo, hi, unit, doc) \
+  Field<S>{#name, static_cast<type S::*>(&S::name), lo, hi, unit, doc},
 
 // "[lo, hi] unit" for error messages
 template <class S>
@@ -57,8 +58,8 @@ void write_field(S& s, const Field<S>& f, double v, const std::string& key) {
       [&](auto m) {
         using T = std::remove_reference_t<decltype(s.*m)>;
         if constexpr (!std::is_same_v<T, double>)
-          USSR_THROW_UNLESS(v == std::floor(v), key, " must be ", std::is_same_v<T, bool> ? "true or false" : "an integer",
-                            ", got ", v);
+          USSR_THROW_UNLESS(v == std::floor(v), key, " must be ",
+                            std::is_same_v<T, bool> ? "true or false" : "an integer", ", got ", v);
         s.*m = static_cast<T>(v);
       },
       f.member);
@@ -78,15 +79,15 @@ const std::vector<Field<CommConfig>>& comm_fields() {
 
 const std::vector<Field<AtronParams>>& atron_fields() {
   using S = AtronParams;
-  static const std::vector<Field<S>> f = {
-      USSR_ATRON_FIELDS(USSR_FIELD_ROW) USSR_SERVO_FIELDS(USSR_FIELD_ROW) USSR_CONNECTOR_FIELDS(USSR_FIELD_ROW)};
+  static const std::vector<Field<S>> f = {USSR_ATRON_FIELDS(USSR_FIELD_ROW) USSR_SERVO_FIELDS(USSR_FIELD_ROW)
+                                              USSR_CONNECTOR_FIELDS(USSR_FIELD_ROW)};
   return f;
 }
 
 const std::vector<Field<MtranParams>>& mtran_fields() {
   using S = MtranParams;
-  static const std::vector<Field<S>> f = {
-      USSR_MTRAN_FIELDS(USSR_FIELD_ROW) USSR_SERVO_FIELDS(USSR_FIELD_ROW) USSR_CONNECTOR_FIELDS(USSR_FIELD_ROW)};
+  static const std::vector<Field<S>> f = {USSR_MTRAN_FIELDS(USSR_FIELD_ROW) USSR_SERVO_FIELDS(USSR_FIELD_ROW)
+                                              USSR_CONNECTOR_FIELDS(USSR_FIELD_ROW)};
   return f;
 }
 
@@ -155,7 +156,8 @@ struct Reader {
       if (!f) fail(v, cat("unknown key '", section, ".", key, "' (known: ", field_list(fs), ")"));
       const std::string full = section + "." + key;
       const bool is_bool = std::holds_alternative<bool S::*>(f->member);
-      if (is_bool != v.is_boolean()) fail(v, cat(full, ": expected ", is_bool ? "true or false" : "a number", ", got ", v.type()));
+      if (is_bool != v.is_boolean())
+        fail(v, cat(full, ": expected ", is_bool ? "true or false" : "a number", ", got ", v.type()));
       try {
         write_field(s, *f, number(v, full), full);
       } catch (const std::invalid_argument& e) {
@@ -182,8 +184,10 @@ struct Reader {
         fail(fv, e.what());
       }
       auto it = std::find_if(set.begin(), set.end(), [&](const auto& kv) { return kv.first == key; });
-      if (it == set.end()) set.emplace_back(key, x);
-      else it->second = x;
+      if (it == set.end())
+        set.emplace_back(key, x);
+      else
+        it->second = x;
     }
   }
 
@@ -218,7 +222,8 @@ struct Reader {
       for (const auto& [k, v] : t) {
         const std::string key(k.str()), full = cat("material.", *nm, ".", key);
         if (key == "name") continue;
-        if (key != "friction" && key != "bounce") fail(v, cat("unknown key '", key, "' in [[material]] (known: name, friction, bounce)"));
+        if (key != "friction" && key != "bounce")
+          fail(v, cat("unknown key '", key, "' in [[material]] (known: name, friction, bounce)"));
         double x = number(v, full);
         if (!v.is_number() || !(x >= 0) || !std::isfinite(x)) fail(v, cat(full, " must be a non-negative number"));
         (key == "friction" ? m->friction : m->bounce) = x;
@@ -249,13 +254,20 @@ struct Reader {
   void document(const toml::table& doc) const {
     for (const auto& [k, v] : doc) {
       const std::string key(k.str());
-      if (key == "world") world(table(v, key));
-      else if (key == "comm") fields(table(v, key), "comm", comm_fields(), p.comm);
-      else if (key == "material") materials(v);
-      else if (key == "atron") atron(table(v, key));
-      else if (key == "mtran") fields(table(v, key), "mtran", mtran_fields(), p.mtran);
-      else if (key == "fit") continue;  // fitting records (calibration/fit.py), not parameters
-      else fail(v, cat("unknown section '", key, "' (known: world, comm, material, atron, mtran, fit)"));
+      if (key == "world")
+        world(table(v, key));
+      else if (key == "comm")
+        fields(table(v, key), "comm", comm_fields(), p.comm);
+      else if (key == "material")
+        materials(v);
+      else if (key == "atron")
+        atron(table(v, key));
+      else if (key == "mtran")
+        fields(table(v, key), "mtran", mtran_fields(), p.mtran);
+      else if (key == "fit")
+        continue;  // fitting records (calibration/fit.py), not parameters
+      else
+        fail(v, cat("unknown section '", key, "' (known: world, comm, material, atron, mtran, fit)"));
     }
   }
 };
@@ -289,7 +301,8 @@ std::vector<std::string> required_keys(const Parameters& p) {
   for (const auto& f : comm_fields()) out.push_back(cat("comm.", f.key));
   for (const auto& f : atron_fields()) out.push_back(cat("atron.", f.key));
   for (const auto& f : mtran_fields()) out.push_back(cat("mtran.", f.key));
-  for (const auto& m : p.materials) out.push_back(cat("material.", m.name, ".friction")), out.push_back(cat("material.", m.name, ".bounce"));
+  for (const auto& m : p.materials)
+    out.push_back(cat("material.", m.name, ".friction")), out.push_back(cat("material.", m.name, ".bounce"));
   for (const auto& w : atron_variant_words())
     if (w != "radio" && w != "halfDuplex") out.push_back("atron.variant." + w);
   return out;
@@ -361,7 +374,8 @@ void apply_world_preset(WorldConfig& w, const std::string& name, const Parameter
   std::string names;
   for (const auto& p : params.world_presets) {
     if (p.name == name) {
-      for (const auto& [key, value] : p.set) write_field(w, *find_field(world_fields(), key), value, "world.preset." + name + "." + key);
+      for (const auto& [key, value] : p.set)
+        write_field(w, *find_field(world_fields(), key), value, "world.preset." + name + "." + key);
       return;
     }
     names += (names.empty() ? "" : ", ") + p.name;
@@ -398,7 +412,8 @@ double Parameters::get(const std::string& key) const {
   if (section == "material") {
     auto [mat, field] = split_key(rest);
     for (const auto& m : materials)
-      if (m.name == mat && (field == "friction" || field == "bounce")) return field == "friction" ? m.friction : m.bounce;
+      if (m.name == mat && (field == "friction" || field == "bounce"))
+        return field == "friction" ? m.friction : m.bounce;
   }
   unknown_key(key);
 }
@@ -443,7 +458,8 @@ std::vector<std::string> Parameters::keys() const {
   std::vector<std::string> out;
   for (const auto& f : world_fields()) out.push_back(cat("world.", f.key));
   for (const auto& f : comm_fields()) out.push_back(cat("comm.", f.key));
-  for (const auto& m : materials) out.push_back(cat("material.", m.name, ".friction")), out.push_back(cat("material.", m.name, ".bounce"));
+  for (const auto& m : materials)
+    out.push_back(cat("material.", m.name, ".friction")), out.push_back(cat("material.", m.name, ".bounce"));
   for (const auto& f : atron_fields()) out.push_back(cat("atron.", f.key));
   for (const auto& v : atron_variants)
     for (const auto& kv : v.set) out.push_back(cat("atron.variant.", v.word, ".", kv.first));
@@ -498,8 +514,12 @@ const CommConfig& default_comm_config() { return default_parameters().comm; }
 const AtronParams& default_atron_params() { return default_parameters().atron; }
 const MtranParams& default_mtran_params() { return default_parameters().mtran; }
 
-void set_field(WorldConfig& w, const std::string& name, double value) { set_named(w, world_fields(), "world", name, value); }
-void set_field(CommConfig& c, const std::string& name, double value) { set_named(c, comm_fields(), "comm", name, value); }
+void set_field(WorldConfig& w, const std::string& name, double value) {
+  set_named(w, world_fields(), "world", name, value);
+}
+void set_field(CommConfig& c, const std::string& name, double value) {
+  set_named(c, comm_fields(), "comm", name, value);
+}
 void check_fields(const WorldConfig& w) { check_all(w, world_fields(), "world"); }
 void check_fields(const CommConfig& c) { check_all(c, comm_fields(), "comm"); }
 

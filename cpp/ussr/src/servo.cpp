@@ -52,8 +52,10 @@ ServoCommand servo_command(const JointSpec& js, JointRt& jr, double angle, doubl
       if (jr.dir == Direction::positive && err < -0.2 * M_PI) err += 2 * M_PI;
       if (jr.dir == Direction::negative && err > 0.2 * M_PI) err -= 2 * M_PI;
     }
-    if (std::abs(err) < reached) jr.active = false;  // arrived: held from now on
-    else desired = approach(s, err), hold = false;
+    if (std::abs(err) < reached)
+      jr.active = false;  // arrived: held from now on
+    else
+      desired = approach(s, err), hold = false;
   }
   if (hold) {
     // holding: a velocity motor at zero speed (USSR), plus an optional servo back to the held angle
@@ -62,7 +64,8 @@ ServoCommand servo_command(const JointSpec& js, JointRt& jr, double angle, doubl
   }
   // braking rule (USSR): running faster than wanted, or the wrong way, brakes to zero speed
   const double tol = s.brake_tolerance * s.max_speed;
-  if (std::abs(speed) > std::abs(desired) + tol || speed * desired < -tol * tol) return ServoCommand{0, js.brake_torque, true};
+  if (std::abs(speed) > std::abs(desired) + tol || speed * desired < -tol * tol)
+    return ServoCommand{0, js.brake_torque, true};
   return ServoCommand{desired, s.max_torque, false};
 }
 

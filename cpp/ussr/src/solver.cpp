@@ -54,8 +54,10 @@ void World::Impl::solve(double dt) {
   for (int c = 0; c < nc; ++c)
     if (find(c) == c) {
       largest = std::max(largest, rows[c]);
-      if (rows[c] <= limit) is_direct[c] = 1, ++direct;
-      else ++iterative, largest_iterative = std::max(largest_iterative, rows[c]);
+      if (rows[c] <= limit)
+        is_direct[c] = 1, ++direct;
+      else
+        ++iterative, largest_iterative = std::max(largest_iterative, rows[c]);
     }
   stats.islands_direct = direct, stats.islands_iterative = iterative, stats.max_island_rows = largest;
   if (iterative == 0) return void(dWorldStep(world, dt));
@@ -65,8 +67,10 @@ void World::Impl::solve(double dt) {
   // both kinds: ODE steps only enabled bodies, so each solver in turn gets its own islands
   auto enable_only = [&](bool want_direct) {
     for (int c = 0; c < nc; ++c) {
-      if (is_direct[find(c)] == static_cast<char>(want_direct)) dBodyEnable(clusters[c].body);
-      else dBodyDisable(clusters[c].body);
+      if (is_direct[find(c)] == static_cast<char>(want_direct))
+        dBodyEnable(clusters[c].body);
+      else
+        dBodyDisable(clusters[c].body);
     }
   };
   enable_only(true);

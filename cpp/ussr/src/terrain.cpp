@@ -22,9 +22,13 @@ std::vector<Plane> local_planes(const TerrainPiece& t) {
   // the top first: a point above the piece, the common case in the contact test, is out after one plane
   const Vector3d h = t.size / 2;
   std::vector<Plane> out;
-  if (t.shape == TerrainShape::box) out.push_back({Vector3d::UnitZ(), h.z()});
-  else out.push_back({Vector3d(-h.z(), 0, h.x()).normalized(), 0});  // the ramp: bottom edge at -x, top edge at +x
-  out.insert(out.end(), {{Vector3d::UnitY(), h.y()}, {-Vector3d::UnitY(), h.y()}, {Vector3d::UnitX(), h.x()},
+  if (t.shape == TerrainShape::box)
+    out.push_back({Vector3d::UnitZ(), h.z()});
+  else
+    out.push_back({Vector3d(-h.z(), 0, h.x()).normalized(), 0});  // the ramp: bottom edge at -x, top edge at +x
+  out.insert(out.end(), {{Vector3d::UnitY(), h.y()},
+                         {-Vector3d::UnitY(), h.y()},
+                         {Vector3d::UnitX(), h.x()},
                          {-Vector3d::UnitZ(), h.z()}});
   if (t.shape == TerrainShape::box) out.push_back({-Vector3d::UnitX(), h.x()});
   return out;
@@ -105,7 +109,8 @@ void validate_terrain(const Model& model) {
   const int n = static_cast<int>(model.terrain.size());
   const std::string source = model.source.empty() ? "<model>" : model.source;
   if (n > kMaxTerrainPieces)
-    throw DescriptionError(source, 0, cat("the terrain has ", n, " pieces, at most ", kMaxTerrainPieces, " are allowed"));
+    throw DescriptionError(source, 0,
+                           cat("the terrain has ", n, " pieces, at most ", kMaxTerrainPieces, " are allowed"));
   long long samples = 0;
   for (int k = 0; k < n; ++k) {
     const TerrainPiece& t = model.terrain[k];
@@ -118,7 +123,8 @@ void validate_terrain(const Model& model) {
          "unknown shape");
     need(t.pose.pos.allFinite() && t.pose.pos.cwiseAbs().maxCoeff() <= kMaxCoordinate,
          cat("position must be finite and within ", kMaxCoordinate, " m of the origin"));
-    need(t.pose.rot.coeffs().allFinite() && std::abs(t.pose.rot.norm() - 1) < 1e-6, "rotation is not a unit quaternion");
+    need(t.pose.rot.coeffs().allFinite() && std::abs(t.pose.rot.norm() - 1) < 1e-6,
+         "rotation is not a unit quaternion");
     need(t.size.allFinite() && t.size.minCoeff() > 0 && t.size.maxCoeff() <= kMaxTerrainExtent,
          cat("size must be positive and at most ", kMaxTerrainExtent, " m, got (", t.size.x(), ", ", t.size.y(), ", ",
              t.size.z(), ")"));

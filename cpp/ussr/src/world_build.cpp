@@ -18,8 +18,7 @@ World::Impl::~Impl() {
   // a destructor must not throw: ODE's errors are exceptions here (ode_guard.cpp)
   try {
     destroy();
-  } catch (...) {
-  }
+  } catch (...) {}
 }
 
 void World::Impl::destroy() {
@@ -32,7 +31,7 @@ void World::Impl::destroy() {
   for (auto& [key, s] : shapes)
     if (s->mesh) dGeomTriMeshDataDestroy(s->mesh);
   shapes.clear();
-  dWorldDestroy(world);             // destroys bodies and joints
+  dWorldDestroy(world);  // destroys bodies and joints
   world = nullptr, space = nullptr, contacts = nullptr;
   parts.clear(), clusters.clear(), modules.clear(), links.clear(), hinges.clear(), pins.clear(), pushes.clear();
 }
@@ -73,8 +72,10 @@ void World::Impl::build(std::uint64_t s) {
     ModuleRt& mod = modules[m];
     auto type = specs.find(std::pair{def.type, def.legacy_type});
     if (type == specs.end())
-      type = specs.emplace(std::pair{def.type, def.legacy_type},
-                           build_module_spec(parse_module_type(def.type, def.legacy_type, model.params))).first;
+      type = specs
+                 .emplace(std::pair{def.type, def.legacy_type},
+                          build_module_spec(parse_module_type(def.type, def.legacy_type, model.params)))
+                 .first;
     mod.spec = type->second;
     // ranges given around the initial angle (ATRON limited) become absolute
     for (size_t j = 0; j < mod.spec.joints.size(); ++j) {

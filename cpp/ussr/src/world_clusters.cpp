@@ -121,7 +121,8 @@ Cluster World::Impl::make_cluster(const std::vector<int>& members) {
     Vector3d d_world = parts[p].world.pos + Rp * ps.com - com;
     Vector3d d = Rb.transpose() * d_world;
     Matrix3d Rrel = Rb.transpose() * Rp;
-    inertia += Rrel * ps.inertia * Rrel.transpose() + ps.mass * (d.squaredNorm() * Matrix3d::Identity() - d * d.transpose());
+    inertia +=
+        Rrel * ps.inertia * Rrel.transpose() + ps.mass * (d.squaredNorm() * Matrix3d::Identity() - d * d.transpose());
     L += Rp * ps.inertia * Rp.transpose() * parts[p].omega + ps.mass * d_world.cross(parts[p].vel);
   }
   Matrix3d inertia_world = Rb * inertia * Rb.transpose();

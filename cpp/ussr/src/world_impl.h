@@ -49,7 +49,7 @@ struct ShapeData {
 struct TerrainRt {
   dGeomID geom = nullptr;
   dHeightfieldDataID heightfield = nullptr;
-  std::vector<Plane> planes;         // box or wedge: its half-spaces in the world frame, for vertex contacts
+  std::vector<Plane> planes;                  // box or wedge: its half-spaces in the world frame, for vertex contacts
   std::vector<double> points, convex_planes;  // wedge: ODE's convex keeps pointers to these
   std::vector<unsigned> polygons;
 };
@@ -129,16 +129,16 @@ struct World::Impl {
   std::vector<PinRt> pins;
   std::vector<PushRt> pushes;
   std::map<std::tuple<std::string, bool, int>, std::unique_ptr<ShapeData>> shapes;  // (type, legacy, part)
-  std::vector<std::vector<int>> neighbours;  // per module: the modules it is latched to, once per link
-  bool recluster_pending = false;  // a rigid-when-held joint started or stopped moving
-  std::vector<ContactEdge> contact_edges;  // this step's contacts, for the islands (solver.cpp)
+  std::vector<std::vector<int>> neighbours;   // per module: the modules it is latched to, once per link
+  bool recluster_pending = false;             // a rigid-when-held joint started or stopped moving
+  std::vector<ContactEdge> contact_edges;     // this step's contacts, for the islands (solver.cpp)
   std::vector<int> island_root, island_rows;  // solver.cpp's union-find, reused every step
   std::vector<char> island_direct;
 
   std::vector<double> view_part_pos, view_part_quat, view_module_pos, view_joint_angle;
 
   // frames kept for recordings (frames.cpp)
-  int frame_interval = 0;               // steps between frames, 0: none
+  int frame_interval = 0;  // steps between frames, 0: none
   std::int64_t next_frame_step = 0;
   Frames frames;
   std::vector<Connection> frame_links;  // latches at the last frame

@@ -15,7 +15,8 @@ void World::Impl::apply_behaviours(World& w) {
     Behaviour& b = modules[m].behaviour;
     int mi = static_cast<int>(m);
     switch (b.kind) {
-      case Behaviour::Kind::none: break;
+      case Behaviour::Kind::none:
+        break;
       case Behaviour::Kind::spin:
         if (b.phase < 0) w.rotate_continuous(mi, b.a), b.phase = 0;
         break;
@@ -76,12 +77,14 @@ void World::rotate_to(int m, double angle, Direction dir, int j) {
   const JointSpec& js = impl_->modules[m].spec.joints[j];
   double target = wrap_pi(angle);
   // a limited joint's target is clamped into its range
-  if (js.limited) target = wrap_pi(range_centre(js) + std::clamp(range_offset(js, target), -range_half(js), range_half(js)));
+  if (js.limited)
+    target = wrap_pi(range_centre(js) + std::clamp(range_offset(js, target), -range_half(js), range_half(js)));
   const bool was = impl_->held_rigid(m, j);
   jr.mode = JointMode::position, jr.target = target, jr.dir = dir, jr.active = true;
   // a rigidly held joint told to go where it already is stays rigid (no rebuild of its bodies)
   if (was && js.limited &&
-      std::abs(range_offset(js, target) - range_offset(js, impl_->joint_angle(m, j))) < 2 * M_PI * js.servo.hold_threshold)
+      std::abs(range_offset(js, target) - range_offset(js, impl_->joint_angle(m, j))) <
+          2 * M_PI * js.servo.hold_threshold)
     jr.active = false;
   impl_->joint_commanded(m, j, was);
 }

@@ -165,7 +165,8 @@ double World::proximity(int m, int c, double range) const {
     if (piece >= 0 && query->impl->model.terrain[piece].shape != TerrainShape::heightfield) {
       dVector3 from, dir;
       dGeomRayGet(a == other ? b : a, from, dir);
-      const double d = terrain_ray(query->impl->model.terrain[piece], v3(from), v3(dir), dGeomRayGetLength(a == other ? b : a));
+      const double d =
+          terrain_ray(query->impl->model.terrain[piece], v3(from), v3(dir), dGeomRayGetLength(a == other ? b : a));
       if (d >= 0 && (query->best < 0 || d < query->best)) query->best = d;
       return;
     }

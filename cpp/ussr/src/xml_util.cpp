@@ -37,15 +37,15 @@ std::vector<double> parse_numbers(const XmlSource& src, const pugi::xml_node& n,
   std::istringstream in(t);
   std::vector<double> out;
   for (std::string tok; in >> tok;) out.push_back(parse_number(src, n, what, tok));
-  if (out.size() != count)
-    src.fail(n, cat(what, ": expected ", count, " numbers, got '", text, "'"));
+  if (out.size() != count) src.fail(n, cat(what, ": expected ", count, " numbers, got '", text, "'"));
   return out;
 }
 
 bool parse_bool(const XmlSource& src, const pugi::xml_node& n, const std::string& what, const std::string& text) {
   std::string t;
   for (char c : text)
-    if (!std::isspace(static_cast<unsigned char>(c))) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!std::isspace(static_cast<unsigned char>(c)))
+      t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (t == "true" || t == "1" || t == "yes") return true;
   if (t == "false" || t == "0" || t == "no") return false;
   src.fail(n, cat(what, ": expected true or false, got '", text, "'"));
@@ -55,7 +55,8 @@ bool parse_bool(const XmlSource& src, const pugi::xml_node& n, const std::string
 void check_attributes(const XmlSource& src, const pugi::xml_node& n, const std::vector<const char*>& allowed) {
   for (auto a : n.attributes())
     for (auto b = a.next_attribute(); b; b = b.next_attribute())
-      if (std::string(a.name()) == b.name()) src.fail(n, cat("<", n.name(), ">: attribute '", a.name(), "' given twice"));
+      if (std::string(a.name()) == b.name())
+        src.fail(n, cat("<", n.name(), ">: attribute '", a.name(), "' given twice"));
   const std::string tag = n.name();
   if (tag != "robot" && tag != "ussr" && tag != "terrain")
     for (auto c : n.children())
@@ -76,17 +77,19 @@ double num_attr(const XmlSource& src, const pugi::xml_node& n, const char* name)
 }
 
 bool is_regular_file(const std::string& path) {
-  struct stat st {};
+  struct stat st{};
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
 std::string read_file(const std::string& path) {
   // a regular file of bounded size: /dev/zero or a FIFO would read without end or block
-  struct stat st {};
+  struct stat st{};
   if (::stat(path.c_str(), &st) != 0) throw DescriptionError(path, 0, "cannot open file (missing or unreadable)");
   if (!S_ISREG(st.st_mode)) throw DescriptionError(path, 0, "not a regular file (a device, FIFO or directory)");
   if (st.st_size > kMaxFileBytes)
-    throw DescriptionError(path, 0, cat("file of ", st.st_size, " bytes, more than the ", kMaxFileBytes, " a description or parameter file may have"));
+    throw DescriptionError(path, 0,
+                           cat("file of ", st.st_size, " bytes, more than the ", kMaxFileBytes,
+                               " a description or parameter file may have"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DescriptionError(path, 0, "cannot open file (missing or unreadable)");
   std::ostringstream ss;
@@ -140,12 +143,14 @@ struct Utf8Check : pugi::xml_tree_walker {  // traverse() walks the tree without
 
 pugi::xml_document parse_xml(const XmlSource& src) {
   pugi::xml_document doc;
-  pugi::xml_parse_result r = doc.load_buffer(src.text->data(), src.text->size(), pugi::parse_default | pugi::parse_ws_pcdata_single);
+  pugi::xml_parse_result r =
+      doc.load_buffer(src.text->data(), src.text->size(), pugi::parse_default | pugi::parse_ws_pcdata_single);
   if (!r) throw DescriptionError(src.name, src.line_of(r.offset), cat("not well-formed XML: ", r.description()));
   Utf8Check check;
   if (!doc.traverse(check))
-    src.fail(check.bad, "text that is not valid UTF-8 (a file in another encoding must declare it, e.g. "
-                        "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>)");
+    src.fail(check.bad,
+             "text that is not valid UTF-8 (a file in another encoding must declare it, e.g. "
+             "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>)");
   return doc;
 }
 

@@ -29,42 +29,83 @@ from .targets import Target, load_targets
 
 @dataclass(frozen=True)
 class OpenParameter:
-    key: str                  # Parameters key
+    key: str  # Parameters key
     lo: float
     hi: float
     points: int
-    geometric: bool           # grid spacing
+    geometric: bool  # grid spacing
     targets: Tuple[str, ...]  # "module:id"
     why: str
 
 
 OPEN: Dict[str, OpenParameter] = {
     "ground_friction": OpenParameter(
-        "material.concrete.friction", 0.3, 1.5, 13, False,
+        "material.concrete.friction",
+        0.3,
+        1.5,
+        13,
+        False,
         ("atron:connect_capture", "atron:wheel_speed_bound", "atron:double_lift"),
-        "contact friction of module parts on the concrete floor (USSR mu 1)"),
+        "contact friction of module parts on the concrete floor (USSR mu 1)",
+    ),
     "max_torque": OpenParameter(
-        "atron.max_torque", 1.0, 6.0, 11, False,
-        ("atron:double_lift", "atron:triple_lift_fails", "atron:lift_capacity", "atron:hold_after_lift",
-         "atron:hold_horizontal", "atron:limited_stop"),
-        "ATRON motor torque cap (USSR 3 N m 'realistic'; 'maxacceleration=2 just able to lift two')"),
+        "atron.max_torque",
+        1.0,
+        6.0,
+        11,
+        False,
+        (
+            "atron:double_lift",
+            "atron:triple_lift_fails",
+            "atron:lift_capacity",
+            "atron:hold_after_lift",
+            "atron:hold_horizontal",
+            "atron:limited_stop",
+        ),
+        "ATRON motor torque cap (USSR 3 N m 'realistic'; 'maxacceleration=2 just able to lift two')",
+    ),
     "brake_torque": OpenParameter(
-        "atron.brake_torque", 1.0, 50.0, 9, True,
+        "atron.brake_torque",
+        1.0,
+        50.0,
+        9,
+        True,
         ("atron:double_lift", "atron:hold_horizontal", "atron:free_rotation_time"),
-        "ATRON braking torque (USSR 15 N m, 'not validated')"),
+        "ATRON braking torque (USSR 15 N m, 'not validated')",
+    ),
     "brake_tolerance": OpenParameter(
-        "atron.brake_tolerance", 0.02, 0.5, 13, True,
-        ("atron:double_lift", "atron:hold_horizontal", "atron:free_rotation_time", "atron:step_90_time",
-         "atron:limited_stop"),
-        "overspeed before the ATRON brake engages (ours; USSR brakes at any overspeed)"),
+        "atron.brake_tolerance",
+        0.02,
+        0.5,
+        13,
+        True,
+        (
+            "atron:double_lift",
+            "atron:hold_horizontal",
+            "atron:free_rotation_time",
+            "atron:step_90_time",
+            "atron:limited_stop",
+        ),
+        "overspeed before the ATRON brake engages (ours; USSR brakes at any overspeed)",
+    ),
     "align_force": OpenParameter(
-        "atron.align_force", 1.0, 50.0, 9, True,
+        "atron.align_force",
+        1.0,
+        50.0,
+        9,
+        True,
         ("atron:connect_capture", "atron:connect_time"),
-        "ATRON connector alignment force per point pair (USSR 10 N)"),
+        "ATRON connector alignment force per point pair (USSR 10 N)",
+    ),
 }
 
-_FILES = {"material": "world.toml", "world": "world.toml", "comm": "world.toml", "atron": "atron.toml",
-          "mtran": "mtran.toml"}
+_FILES = {
+    "material": "world.toml",
+    "world": "world.toml",
+    "comm": "world.toml",
+    "atron": "atron.toml",
+    "mtran": "mtran.toml",
+}
 
 
 def _grid(p: OpenParameter, current: float) -> List[float]:
@@ -114,7 +155,9 @@ def fit(name: str, directory: Optional[Path] = None) -> dict:
     if ok[i_cur]:
         chosen = current
     else:
-        robust = [i for i in range(len(values)) if ok[i] and (i == 0 or ok[i - 1]) and (i + 1 == len(values) or ok[i + 1])]
+        robust = [
+            i for i in range(len(values)) if ok[i] and (i == 0 or ok[i - 1]) and (i + 1 == len(values) or ok[i + 1])
+        ]
         cands = robust or [i for i in range(len(values)) if ok[i]]
         if cands:
             chosen = values[min(cands, key=lambda i: abs(values[i] - current))]
@@ -122,21 +165,32 @@ def fit(name: str, directory: Optional[Path] = None) -> dict:
             chosen = min(scores, key=lambda vs: (vs[1], abs(vs[0] - current)))[0]
     feasible = [v for v, good in zip(values, ok) if good]
     return {
-        "name": name, "key": p.key, "why": p.why, "range": [p.lo, p.hi], "grid": values,
-        "residuals": [round(s, 6) for _, s in scores], "feasible": [min(feasible), max(feasible)] if feasible else [],
-        "before": current, "chosen": chosen, "residual": round(dict(scores)[chosen], 6), "targets": list(p.targets),
+        "name": name,
+        "key": p.key,
+        "why": p.why,
+        "range": [p.lo, p.hi],
+        "grid": values,
+        "residuals": [round(s, 6) for _, s in scores],
+        "feasible": [min(feasible), max(feasible)] if feasible else [],
+        "before": current,
+        "chosen": chosen,
+        "residual": round(dict(scores)[chosen], 6),
+        "targets": list(p.targets),
         "date": datetime.date.today().isoformat(),
     }
 
 
 def parameters_dir() -> Path:
     """The repository's calibration/parameters (the files CMake embeds)."""
-    for d in (Path(__file__).resolve().parents[3] / "calibration" / "parameters",
-              Path.cwd() / "calibration" / "parameters"):
+    for d in (
+        Path(__file__).resolve().parents[3] / "calibration" / "parameters",
+        Path.cwd() / "calibration" / "parameters",
+    ):
         if d.is_dir():
             return d
-    raise FileNotFoundError("calibration/parameters not found: run the fit in a source checkout "
-                            "(or give --parameters-dir)")
+    raise FileNotFoundError(
+        "calibration/parameters not found: run the fit in a source checkout (or give --parameters-dir)"
+    )
 
 
 def _set_value(text: str, key: str, value: float) -> str:

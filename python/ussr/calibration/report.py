@@ -14,7 +14,7 @@ from typing import Callable, List, Optional
 
 from .. import _core
 from .scenarios import SCENARIOS, Measurement
-from .targets import Target, load_targets
+from .targets import Target
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -30,8 +30,11 @@ class Result:
     seconds: float  # wall time of the scenario
 
 
-def run_targets(targets: List[Target], params: Optional[_core.Parameters] = None,
-                progress: Optional[Callable[[Result], None]] = None) -> List[Result]:
+def run_targets(
+    targets: List[Target],
+    params: Optional[_core.Parameters] = None,
+    progress: Optional[Callable[[Result], None]] = None,
+) -> List[Result]:
     """Measure every target with its scenario (each a fresh simulation)."""
     out = []
     for t in targets:
@@ -92,8 +95,7 @@ def fit_records() -> List[dict]:
     return out
 
 
-def write_report(results: List[Result], path: Path, command: str,
-                 params: Optional[_core.Parameters] = None) -> None:
+def write_report(results: List[Result], path: Path, command: str, params: Optional[_core.Parameters] = None) -> None:
     """The Markdown report: a table per module family, the plots beside it, the fitting records."""
     params = params if params is not None else _core.default_parameters()
     path = Path(path)
@@ -115,35 +117,53 @@ def write_report(results: List[Result], path: Path, command: str,
         "",
     ]
     for module in dict.fromkeys(r.target.module for r in results):
-        lines += [f"## {'ATRON' if module == 'atron' else 'M-TRAN III'}", "",
-                  "| target | behaviour | measured | target | result | firmness | source |",
-                  "|---|---|---|---|---|---|---|"]
+        lines += [
+            f"## {'ATRON' if module == 'atron' else 'M-TRAN III'}",
+            "",
+            "| target | behaviour | measured | target | result | firmness | source |",
+            "|---|---|---|---|---|---|---|",
+        ]
         plots = []
         for r in (r for r in results if r.target.module == module):
             t, m = r.target, r.measurement
             unit = "" if t.unit == "-" else f" {t.unit}"
-            measured = ("yes" if m.value >= 0.5 else "no") if t.expect is not None and math.isfinite(m.value) \
+            measured = (
+                ("yes" if m.value >= 0.5 else "no")
+                if t.expect is not None and math.isfinite(m.value)
                 else _fmt(m.value) + unit
+            )
             if m.note:
                 measured += f" ({m.note})"
             if t.known_failure and not r.passed:
                 measured += f"; known: {t.known_failure}"
-            verdict = ("pass" if r.passed else "**FAIL**") if t.test else ("within" if r.passed else "outside") + " (reported)"
-            lines.append(f"| `{t.id}` | {t.behaviour} | {measured} | {t.expected} | {verdict} | {t.firmness} | {t.source} |")
+            verdict = (
+                ("pass" if r.passed else "**FAIL**")
+                if t.test
+                else ("within" if r.passed else "outside") + " (reported)"
+            )
+            lines.append(
+                f"| `{t.id}` | {t.behaviour} | {measured} | {t.expected} | {verdict} | {t.firmness} | {t.source} |"
+            )
             png = figdir / f"{module}_{t.id}.png"
             if _plot(r, png, params):
                 plots.append(f"![{t.id}]({figdir.name}/{png.name})")
         lines += [""] + [p + "\n" for p in plots]
     records = fit_records()
     if records:
-        lines += ["## Fitted parameters", "",
-                  "Written by `ussr calibrate --fit NAME` into the parameter files (the `[fit.NAME]` tables).", "",
-                  "| parameter | key | range searched | feasible | chosen | before | residual | targets | date |",
-                  "|---|---|---|---|---|---|---|---|---|"]
+        lines += [
+            "## Fitted parameters",
+            "",
+            "Written by `ussr calibrate --fit NAME` into the parameter files (the `[fit.NAME]` tables).",
+            "",
+            "| parameter | key | range searched | feasible | chosen | before | residual | targets | date |",
+            "|---|---|---|---|---|---|---|---|---|",
+        ]
         for f in records:
             feas = f.get("feasible", [])
-            lines.append(f"| {f['name']} | `{f.get('key')}` | {f.get('range')} | "
-                         f"{feas if feas else 'none'} | {f.get('chosen')} | {f.get('before')} | "
-                         f"{f.get('residual')} | {', '.join(f.get('targets', []))} | {f.get('date')} |")
+            lines.append(
+                f"| {f['name']} | `{f.get('key')}` | {f.get('range')} | "
+                f"{feas if feas else 'none'} | {f.get('chosen')} | {f.get('before')} | "
+                f"{f.get('residual')} | {', '.join(f.get('targets', []))} | {f.get('date')} |"
+            )
         lines.append("")
     path.write_text("\n".join(lines) + "\n")

@@ -55,19 +55,21 @@ def _apply_world(model: _core.Model, params: Optional[_core.Parameters], given: 
     if params is not None:
         described = _core.WorldConfig(model.world)  # the world is part of the params: keep what the scenario set
         model.params = params
-        for field in ("rigid", "shape", "ground") + tuple(f.key[6:] for f in _core.parameter_fields()
-                                                          if f.key.startswith("world.") and f"{f.key[6:]}=" in given):
-            setattr(model.world, field, getattr(described, field))
+        for name in ("rigid", "shape", "ground") + tuple(
+            f.key[6:] for f in _core.parameter_fields() if f.key.startswith("world.") and f"{f.key[6:]}=" in given
+        ):
+            setattr(model.world, name, getattr(described, name))
         if "friction=" not in given:
             model.world.ground.friction = params.get(f"material.{model.world.ground.name}.friction")
-    for field, value in _WORLD_OVERRIDES.items():
-        if f"{field}=" not in given:
-            setattr(model.world, field, value)
+    for name, value in _WORLD_OVERRIDES.items():
+        if f"{name}=" not in given:
+            setattr(model.world, name, value)
     _core.validate(model)
 
 
-def robot_model(modules: str, world: str = "", robot: str = "", comm: str = "",
-                params: Optional[_core.Parameters] = None) -> _core.Model:
+def robot_model(
+    modules: str, world: str = "", robot: str = "", comm: str = "", params: Optional[_core.Parameters] = None
+) -> _core.Model:
     """A model from description-format module lines; with params, its module types and world settings
     (and its ground material's friction) come from those parameters, unless the world sets them."""
     xml = f'<ussr version="1"><world {world}/>{comm}<robot {robot}>{modules}</robot></ussr>'
@@ -100,6 +102,7 @@ def _settle(sim: Simulation, m: int, limit: float, j: int = 0) -> float:
 
 # ---- ATRON: motor -------------------------------------------------------------------------------
 
+
 def free_rotation(params=None) -> Measurement:
     """A free module, gravity off: four 90 degree rotate steps; the time of the full turn [s]."""
     sim = _sim(robot_model('<module cell="0 0 0"/>', world='gravity="0"', params=params))
@@ -116,8 +119,11 @@ def free_rotation(params=None) -> Measurement:
             t.append(sim.time)
             y.append(a + unwrap)
     done = abs(math.remainder(sim.world.joint_angle(0), 2 * math.pi)) < 0.02
-    return Measurement(sim.time if done else math.inf, {"joint angle [deg]": (t, list(np.degrees(y)))},
-                       "" if done else "the turn did not finish")
+    return Measurement(
+        sim.time if done else math.inf,
+        {"joint angle [deg]": (t, list(np.degrees(y)))},
+        "" if done else "the turn did not finish",
+    )
 
 
 def step_90(params=None) -> Measurement:
@@ -158,8 +164,7 @@ def _lift(n_lifted: int, params, hold: float = 0.0, steps: int = 1):
 def double_lift(params=None) -> Measurement:
     """torqueTest: the root turns a full 360 degrees in four 90 degree steps lifting two modules (1 = done)."""
     sim, series, reached = _lift(2, params, steps=4)
-    return Measurement(float(all(reached)), {"joint angle [deg]": series},
-                       f"steps reached: {sum(reached)} of 4")
+    return Measurement(float(all(reached)), {"joint angle [deg]": series}, f"steps reached: {sum(reached)} of 4")
 
 
 def triple_lift(params=None) -> Measurement:
@@ -193,13 +198,21 @@ def limited_stop(params=None) -> Measurement:
     """A joint-limited ATRON (the paper's gait-table modules) at the root of a chain rising at 45 degrees,
     driven into both stops (a target beyond one, then continuous rotation each way, about 2 N m of load
     at the stops): how far it ever gets past 90 degrees [deg]."""
-    sim = _sim(robot_model('<module name="root" type="ATRON limited" cell="0 0 0" pin="north"/>'
-                           '<module cell="1 0 1"/><module cell="2 0 2"/>', robot='offset="0 0 1" rest="none"',
-                           params=params))
+    sim = _sim(
+        robot_model(
+            '<module name="root" type="ATRON limited" cell="0 0 0" pin="north"/>'
+            '<module cell="1 0 1"/><module cell="2 0 2"/>',
+            robot='offset="0 0 1" rest="none"',
+            params=params,
+        )
+    )
     w = sim.world
     series_t, series_y = [], []
-    for command in (lambda: w.rotate_to(0, math.radians(170)), lambda: w.rotate_continuous(0, -1.0),
-                    lambda: w.rotate_continuous(0, 1.0)):
+    for command in (
+        lambda: w.rotate_to(0, math.radians(170)),
+        lambda: w.rotate_continuous(0, -1.0),
+        lambda: w.rotate_continuous(0, 1.0),
+    ):
         command()
         t, y = _record(sim, 5.0, lambda: math.degrees(w.joint_angle(0)), every=1)
         series_t += t
@@ -217,8 +230,10 @@ def _gravity_torque(n_lifted: int, params=None) -> float:
     axis = _rotate(np.asarray(root.rot), [0.0, 0.0, 1.0])  # the joint is the north half's z axis
     mass = w.total_mass() / w.num_modules()
     gravity = np.array([0.0, 0.0, -sim.model.world.gravity])
-    torque = sum(np.cross(np.asarray(w.module_pose(m).pos) - np.asarray(root.pos), mass * gravity) @ axis
-                 for m in range(1, w.num_modules()))
+    torque = sum(
+        np.cross(np.asarray(w.module_pose(m).pos) - np.asarray(root.pos), mass * gravity) @ axis
+        for m in range(1, w.num_modules())
+    )
     return float(abs(torque))
 
 
@@ -260,6 +275,7 @@ def connection_survives_lift(params=None) -> Measurement:
 
 # ---- ATRON: body ---------------------------------------------------------------------------------
 
+
 def atron_mass(params=None) -> Measurement:
     """One module's mass [kg]."""
     return Measurement(_sim(robot_model('<module cell="0 0 0"/>', params=params)).world.total_mass())
@@ -284,31 +300,49 @@ def atron_connectors(params=None) -> Measurement:
     """8 connectors, 4 male, 2 male and 2 female alternating on each hemisphere (1 = all true)."""
     w = _sim(robot_model('<module cell="0 0 0"/>', params=params)).world
     male = [w.is_male(0, c) for c in range(w.num_connectors(0))]
-    ok = (len(male) == 8 and sum(male) == 4 and
-          all(male[h * 4 + i] != male[h * 4 + (i + 1) % 4] for h in range(2) for i in range(4)))
+    ok = (
+        len(male) == 8
+        and sum(male) == 4
+        and all(male[h * 4 + i] != male[h * 4 + (i + 1) % 4] for h in range(2) for i in range(4))
+    )
     return Measurement(float(ok), note=f"{len(male)} connectors, {sum(male)} male")
 
 
 def male_female_rule(params=None) -> Measurement:
     """Only a male connector initiates, only onto a female one, and male-male pairs are refused (1 = all hold)."""
-    sim = _sim(robot_model('<module name="a" cell="0 0 0"/><module name="b" cell="1 1 0"/>',
-                           robot='infer_connections="false"', params=params))
+    sim = _sim(
+        robot_model(
+            '<module name="a" cell="0 0 0"/><module name="b" cell="1 1 0"/>',
+            robot='infer_connections="false"',
+            params=params,
+        )
+    )
     w = sim.world
     # the facing pairs of a and b: one male on each side, each facing a female
-    pairs = [(ca, cb) for ca in range(8) for cb in range(8)
-             if np.linalg.norm(np.asarray(w.connector_position(0, ca)) - np.asarray(w.connector_position(1, cb))) < 1e-6]
+    pairs = [
+        (ca, cb)
+        for ca in range(8)
+        for cb in range(8)
+        if np.linalg.norm(np.asarray(w.connector_position(0, ca)) - np.asarray(w.connector_position(1, cb))) < 1e-6
+    ]
     female_refused = all(not w.connect(m, c) for m, c in ((0, ca) for ca, _ in pairs) if not w.is_male(m, c))
     female_refused &= all(not w.connect(1, cb) for _, cb in pairs if not w.is_male(1, cb))
     opposite = all(w.is_male(0, ca) != w.is_male(1, cb) for ca, cb in pairs)
-    male = next((m, c) for m, c in ((0, ca) for ca, _ in pairs) if w.is_male(m, c)) if any(
-        w.is_male(0, ca) for ca, _ in pairs) else next((1, cb) for _, cb in pairs if w.is_male(1, cb))
+    male = (
+        next((m, c) for m, c in ((0, ca) for ca, _ in pairs) if w.is_male(m, c))
+        if any(w.is_male(0, ca) for ca, _ in pairs)
+        else next((1, cb) for _, cb in pairs if w.is_male(1, cb))
+    )
     started = w.connect(*male)
     sim.run(3.1)
     latched = w.is_connected(*male)
     # an explicit connection of two male connectors is rejected by the description checks
     males = [c for c in range(8) if w.is_male(0, c)]
-    model = robot_model('<module name="a" cell="0 0 0"/><module name="b" cell="1 1 0"/>',
-                        robot='infer_connections="false"', params=params)
+    model = robot_model(
+        '<module name="a" cell="0 0 0"/><module name="b" cell="1 1 0"/>',
+        robot='infer_connections="false"',
+        params=params,
+    )
     model.connections = [_core.ConnectionDef(0, males[0], 1, males[0])]
     try:
         _core.validate(model)
@@ -323,19 +357,29 @@ def _connect_pair(params, gap: float = 0.0):
     """Two modules side by side on the ground, not latched; b moved `gap` [m] away from a. Returns
     (sim, male module, male connector)."""
     off = gap / math.sqrt(2)
-    sim = _sim(robot_model(f'<module name="a" cell="0 0 0"/><module name="b" cell="1 1 0"/>',
-                           robot=f'infer_connections="false" offset="0 0 0"', params=params))
+    sim = _sim(
+        robot_model(
+            '<module name="a" cell="0 0 0"/><module name="b" cell="1 1 0"/>',
+            robot='infer_connections="false" offset="0 0 0"',
+            params=params,
+        )
+    )
     if gap:
         model = sim.model
-        model.modules[1].pose = _core.Pose(np.asarray(model.modules[1].pose.pos) + [off, off, 0.0],
-                                           model.modules[1].pose.rot)
+        model.modules[1].pose = _core.Pose(
+            np.asarray(model.modules[1].pose.pos) + [off, off, 0.0], model.modules[1].pose.rot
+        )
         sim.close()
         sim = _sim(model)
     w = sim.world
     for ca in range(8):
         for cb in range(8):
-            if w.is_male(1, cb) and not w.is_male(0, ca) and np.linalg.norm(
-                    np.asarray(w.connector_position(0, ca)) - np.asarray(w.connector_position(1, cb))) < gap + 0.005:
+            if (
+                w.is_male(1, cb)
+                and not w.is_male(0, ca)
+                and np.linalg.norm(np.asarray(w.connector_position(0, ca)) - np.asarray(w.connector_position(1, cb)))
+                < gap + 0.005
+            ):
                 return sim, 1, cb
     raise RuntimeError("no facing male-female pair")
 
@@ -372,14 +416,25 @@ def connect_capture(params=None) -> Measurement:
 
 # ---- ATRON: sensors and communication ------------------------------------------------------------
 
+
 def _facing_pair(params, distance: float, tilt_deg: float = 0.0):
     """Two modules, gravity off, a male connector of b facing a female connector of a across `distance`
     [m], b's connector normal turned by tilt_deg about an axis across it. Returns (world, a conn, b conn)."""
-    base = robot_model('<module name="a" cell="0 0 0"/><module name="b" cell="1 1 0"/>', world='gravity="0"',
-                       robot='infer_connections="false" rest="none" offset="0 0 1"', params=params)
+    base = robot_model(
+        '<module name="a" cell="0 0 0"/><module name="b" cell="1 1 0"/>',
+        world='gravity="0"',
+        robot='infer_connections="false" rest="none" offset="0 0 1"',
+        params=params,
+    )
     w = _core.World(base, 1)
-    ca, cb = next((ca, cb) for ca in range(8) for cb in range(8) if not w.is_male(0, ca) and w.is_male(1, cb) and
-                  np.linalg.norm(np.asarray(w.connector_position(0, ca)) - np.asarray(w.connector_position(1, cb))) < 1e-6)
+    ca, cb = next(
+        (ca, cb)
+        for ca in range(8)
+        for cb in range(8)
+        if not w.is_male(0, ca)
+        and w.is_male(1, cb)
+        and np.linalg.norm(np.asarray(w.connector_position(0, ca)) - np.asarray(w.connector_position(1, cb))) < 1e-6
+    )
     n = np.asarray(w.connector_normal(0, ca))
     p = np.asarray(w.connector_position(0, ca))
     axis = np.cross(n, [0.0, 0.0, 1.0])
@@ -396,8 +451,14 @@ def _facing_pair(params, distance: float, tilt_deg: float = 0.0):
 def _qmul(a, b):
     w1, x1, y1, z1 = a
     w2, x2, y2, z2 = b
-    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
+    return np.array(
+        [
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ]
+    )
 
 
 def _rotate(q, v):
@@ -468,8 +529,9 @@ def ir_buffer(params=None) -> Measurement:
 
 def _level_module(params):
     # a lone ATRON does not stand level on the ground (it rolls onto a dome), so the test bench holds it
-    sim = _sim(robot_model('<module position="0 0 1" orientation="DU" pin="north"/>', robot='rest="none"',
-                           params=params))
+    sim = _sim(
+        robot_model('<module position="0 0 1" orientation="DU" pin="north"/>', robot='rest="none"', params=params)
+    )
     sim.run(0.5)
     return [float(a) for a in sim.world.tilt(0)]
 
@@ -507,8 +569,16 @@ def wheel_speed(params=None) -> Measurement:
 
 # ---- the paper's gaits (Christensen, Schultz, Stoy 2013) -------------------------------------------
 
-def _gait_velocity(xml_name: str, actions: Dict[str, str], period: float, periods: int, params,
-                   seed: int = 1, without: Tuple[str, ...] = ()) -> Measurement:
+
+def _gait_velocity(
+    xml_name: str,
+    actions: Dict[str, str],
+    period: float,
+    periods: int,
+    params,
+    seed: int = 1,
+    without: Tuple[str, ...] = (),
+) -> Measurement:
     """A bundled robot (less the modules named in `without`) whose modules run the bundled walker
     controller with fixed actions (the paper's HomeStop / LeftRotate / RightRotate, one per period),
     as real controller processes; the mean horizontal speed of the centre of mass over the periods
@@ -561,8 +631,9 @@ MIRROR_CODES = ("1212", "1202", "0212", "1012", "0012", "1122", "1111", "1221")
 MIRROR_SEEDS = 3
 
 
-def quadruped_code_velocity(code: str, params=None, seed: int = 1, periods: int = 3,
-                            without: Tuple[str, ...] = ()) -> float:
+def quadruped_code_velocity(
+    code: str, params=None, seed: int = 1, periods: int = 3, without: Tuple[str, ...] = ()
+) -> float:
     """Mean speed of the quadruped with one fixed Sect. 6.1 controller (T = 7 s) [m/s]."""
     actions = {leg: _WALKER[int(ch)] for leg, ch in zip(_QUADRUPED_LEGS, code)}
     return _gait_velocity("quadruped", actions, 7.0, periods, params, seed=seed, without=without).value
@@ -592,8 +663,11 @@ def quadruped_mirror(params=None) -> Measurement:
 
     def speed(c: str) -> float:
         if c not in speeds:
-            speeds[c] = float(np.mean([quadruped_code_velocity(c, params, seed=k, without=("head",))
-                                       for k in range(1, MIRROR_SEEDS + 1)]))
+            speeds[c] = float(
+                np.mean(
+                    [quadruped_code_velocity(c, params, seed=k, without=("head",)) for k in range(1, MIRROR_SEEDS + 1)]
+                )
+            )
         return speeds[c]
 
     pairs = [(c, img(c)) for c in MIRROR_CODES for img in (mirror_code, rotated_code) if img(c) != c]
@@ -622,8 +696,9 @@ def gait_convergence(params=None) -> Measurement:
     with world_settings(direct_max_rows=_core.DIRECT_ALWAYS):
         changes.append(quadruped_code_velocity("1212", params))
     rel = max(abs(v - base) / base for v in changes)
-    return Measurement(rel, note=f"{base * 100:.2f} cm/s; doubled iterations {changes[0] * 100:.2f}, "
-                                 f"all direct {changes[1] * 100:.2f}")
+    return Measurement(
+        rel, note=f"{base * 100:.2f} cm/s; doubled iterations {changes[0] * 100:.2f}, all direct {changes[1] * 100:.2f}"
+    )
 
 
 MILLIPEDE_LEGS = 16  # 40 modules, about 290 rows: above direct_max_rows, so QuickStep is what is checked
@@ -660,7 +735,9 @@ def millipede_convergence(params=None) -> Measurement:
         doubled = millipede_velocity(params)
     mirrored = millipede_velocity(params, mirror=True)
     rel = max(abs(v - base) / base for v in (doubled, mirrored))
-    return Measurement(rel, note=f"{base * 100:.2f} cm/s; effort doubled {doubled * 100:.2f}, mirrored {mirrored * 100:.2f}")
+    return Measurement(
+        rel, note=f"{base * 100:.2f} cm/s; effort doubled {doubled * 100:.2f}, mirrored {mirrored * 100:.2f}"
+    )
 
 
 def loaded_leg_turn(params=None) -> Measurement:
@@ -686,8 +763,11 @@ def loaded_leg_turn(params=None) -> Measurement:
         ts.append(sim.time - t0)
         ys.append(math.degrees(abs(turned)))
     done = abs(turned) >= 2 * math.pi
-    return Measurement(sim.time - t0 if done else math.inf, {"leg angle [deg]": (ts, ys)},
-                       "" if done else "the turn did not finish in 20 s")
+    return Measurement(
+        sim.time - t0 if done else math.inf,
+        {"leg angle [deg]": (ts, ys)},
+        "" if done else "the turn did not finish in 20 s",
+    )
 
 
 def paper_wheels_faster(params=None) -> Measurement:
@@ -698,9 +778,16 @@ def paper_wheels_faster(params=None) -> Measurement:
 
 # ---- M-TRAN III ------------------------------------------------------------------------------------
 
+
 def _mtran_free(params):
-    return _sim(robot_model('<module type="MTRAN" cell="0 0 0" orientation="+x+y"/>', world='gravity="0"',
-                            robot='rest="none"', params=params))
+    return _sim(
+        robot_model(
+            '<module type="MTRAN" cell="0 0 0" orientation="+x+y"/>',
+            world='gravity="0"',
+            robot='rest="none"',
+            params=params,
+        )
+    )
 
 
 def mtran_joint_limit(params=None) -> Measurement:
@@ -711,7 +798,7 @@ def mtran_joint_limit(params=None) -> Measurement:
     peak = 0.0
     for j, target in ((0, 120.0), (1, -120.0)):
         w.rotate_to(0, math.radians(target), _core.Direction.shortest, j)
-        t, y = _record(sim, 2.5, lambda: w.joint_angle(0, j))
+        t, y = _record(sim, 2.5, lambda j=j: w.joint_angle(0, j))
         series[f"joint {j} [deg]"] = (t, list(np.degrees(y)))
         peak = max(peak, max(abs(math.degrees(a)) for a in y))
     return Measurement(peak, series)
@@ -733,13 +820,17 @@ def mtran_joint_speed(params=None) -> Measurement:
 def mtran_lift_capacity(params=None) -> Measurement:
     """The most modules held out horizontally, end to end, that a moving joint lifts by 45 degrees
     (the root module pinned by its north block; joint 1 lifts its south block and the chain)."""
+
     def lifts(n: int) -> bool:
-        mods = "".join(f'<module name="m{i}" type="MTRAN" cell="{2 * i} 0 0" orientation="+x+y"{_PIN if i == 0 else ""}/>'
-                       for i in range(n + 1))
+        mods = "".join(
+            f'<module name="m{i}" type="MTRAN" cell="{2 * i} 0 0" orientation="+x+y"{_PIN if i == 0 else ""}/>'
+            for i in range(n + 1)
+        )
         sim = _sim(robot_model(mods, robot='offset="0 0 1" rest="none"', params=params))
         sim.world.rotate_to(0, math.radians(45), _core.Direction.shortest, 1)
         sim.run(3.0)
         return abs(math.degrees(sim.world.joint_angle(0, 1)) - 45) < 2
+
     n = 0
     for k in range(1, 9):
         if not lifts(k):
@@ -756,17 +847,22 @@ def mtran_mass(params=None) -> Measurement:
 def mtran_envelope(params=None) -> Measurement:
     """Length of a straight module: between its two end-face connectors [m]."""
     w = _mtran_free(params).world
-    ends = [c for c in range(w.num_connectors(0))
-            if abs(abs(float(np.asarray(w.connector_normal(0, c))[0])) - 1) < 1e-9]
-    return Measurement(float(np.linalg.norm(np.asarray(w.connector_position(0, ends[0])) -
-                                            np.asarray(w.connector_position(0, ends[1])))))
+    ends = [
+        c for c in range(w.num_connectors(0)) if abs(abs(float(np.asarray(w.connector_normal(0, c))[0])) - 1) < 1e-9
+    ]
+    return Measurement(
+        float(
+            np.linalg.norm(np.asarray(w.connector_position(0, ends[0])) - np.asarray(w.connector_position(0, ends[1])))
+        )
+    )
 
 
 def mtran_block_size(params=None) -> Measurement:
     """Width of a block: between its two side-face connectors [m]."""
     w = _mtran_free(params).world
-    return Measurement(float(np.linalg.norm(np.asarray(w.connector_position(0, 1)) -
-                                            np.asarray(w.connector_position(0, 2)))))
+    return Measurement(
+        float(np.linalg.norm(np.asarray(w.connector_position(0, 1)) - np.asarray(w.connector_position(0, 2))))
+    )
 
 
 def mtran_connectors(params=None) -> Measurement:
@@ -776,11 +872,47 @@ def mtran_connectors(params=None) -> Measurement:
     return Measurement(float(male == [True] * 3 + [False] * 3), note=f"{len(male)} connectors, {sum(male)} male")
 
 
-SCENARIOS: Dict[str, Callable[..., Measurement]] = {f.__name__: f for f in (
-    free_rotation, step_90, double_lift, triple_lift, hold_after_lift, hold_horizontal, limited_stop, double_lift_torque,
-    lift_capacity, paper_two_wheeler, paper_quadruped, paper_wheels_faster, quadruped_mirror, gait_convergence,
-    loaded_leg_turn, millipede_convergence,
-    connection_survives_lift, atron_mass, atron_diameter, neighbour_spacing, atron_connectors, male_female_rule,
-    connect_time, disconnect_time, connect_capture, ir_range, ir_cone, ir_throughput, ir_buffer, tilt_level,
-    tilt_vertical, wheel_speed, mtran_joint_limit, mtran_joint_speed, mtran_lift_capacity, mtran_mass,
-    mtran_envelope, mtran_block_size, mtran_connectors)}
+SCENARIOS: Dict[str, Callable[..., Measurement]] = {
+    f.__name__: f
+    for f in (
+        free_rotation,
+        step_90,
+        double_lift,
+        triple_lift,
+        hold_after_lift,
+        hold_horizontal,
+        limited_stop,
+        double_lift_torque,
+        lift_capacity,
+        paper_two_wheeler,
+        paper_quadruped,
+        paper_wheels_faster,
+        quadruped_mirror,
+        gait_convergence,
+        loaded_leg_turn,
+        millipede_convergence,
+        connection_survives_lift,
+        atron_mass,
+        atron_diameter,
+        neighbour_spacing,
+        atron_connectors,
+        male_female_rule,
+        connect_time,
+        disconnect_time,
+        connect_capture,
+        ir_range,
+        ir_cone,
+        ir_throughput,
+        ir_buffer,
+        tilt_level,
+        tilt_vertical,
+        wheel_speed,
+        mtran_joint_limit,
+        mtran_joint_speed,
+        mtran_lift_capacity,
+        mtran_mass,
+        mtran_envelope,
+        mtran_block_size,
+        mtran_connectors,
+    )
+}

@@ -22,8 +22,24 @@ from ..errors import description_error
 #: PAPER = the locomotion paper (S4).
 FIRMNESS = ("FIRM", "FIRM*", "REF", "EST", "PAPER")
 MODULES = ("atron", "mtran")
-_KEYS = {"id", "behaviour", "scenario", "unit", "source", "firmness", "value", "tolerance", "min", "max",
-         "expect", "test", "slow", "parameters", "note", "known_failure"}
+_KEYS = {
+    "id",
+    "behaviour",
+    "scenario",
+    "unit",
+    "source",
+    "firmness",
+    "value",
+    "tolerance",
+    "min",
+    "max",
+    "expect",
+    "test",
+    "slow",
+    "parameters",
+    "note",
+    "known_failure",
+}
 
 
 @dataclass
@@ -37,16 +53,16 @@ class Target:
     unit: str
     source: str
     firmness: str
-    value: Optional[float] = None      # expected value, with tolerance (two-sided)
+    value: Optional[float] = None  # expected value, with tolerance (two-sided)
     tolerance: Optional[float] = None
-    min: Optional[float] = None        # bounds (either or both)
+    min: Optional[float] = None  # bounds (either or both)
     max: Optional[float] = None
-    expect: Optional[bool] = None      # a yes/no behaviour; the scenario measures 1 (yes) or 0 (no)
-    test: bool = True                  # a pytest test (false: reported only, e.g. the paper's figures)
-    slow: bool = False                 # too slow for CI's quick run
-    parameters: tuple = ()             # the parameter keys it depends on (for calibration/fit.py)
+    expect: Optional[bool] = None  # a yes/no behaviour; the scenario measures 1 (yes) or 0 (no)
+    test: bool = True  # a pytest test (false: reported only, e.g. the paper's figures)
+    slow: bool = False  # too slow for CI's quick run
+    parameters: tuple = ()  # the parameter keys it depends on (for calibration/fit.py)
     note: str = ""
-    known_failure: str = ""            # a target the model is known not to meet yet, and why (pytest: xfail)
+    known_failure: str = ""  # a target the model is known not to meet yet, and why (pytest: xfail)
 
     @property
     def expected(self) -> str:
@@ -124,7 +140,7 @@ def load_targets(module: Optional[str] = None, directory: Optional[Path] = None)
             ident = t.get("id", f"#{k + 1}")
             line = _line_of(text, ident)
 
-            def bad(what: str) -> None:
+            def bad(what: str, path=path, line=line, ident=ident) -> None:
                 raise description_error(str(path), line, f"target '{ident}': {what}")
 
             extra = set(t) - _KEYS
@@ -132,7 +148,7 @@ def load_targets(module: Optional[str] = None, directory: Optional[Path] = None)
                 bad(f"unknown field(s) {', '.join(sorted(extra))} (known: {', '.join(sorted(_KEYS))})")
             for req in ("id", "behaviour", "scenario", "unit", "source", "firmness"):
                 if not isinstance(t.get(req), str) or not t[req]:
-                    bad(f"needs {req} = \"...\"")
+                    bad(f'needs {req} = "..."')
             if ident in seen:
                 bad("duplicate id")
             seen.add(ident)
@@ -152,10 +168,25 @@ def load_targets(module: Optional[str] = None, directory: Optional[Path] = None)
                 bad("tolerance must be non-negative")
             if "expect" in t and not isinstance(t["expect"], bool):
                 bad("expect must be true or false")
-            out.append(Target(
-                id=ident, module=fam, behaviour=t["behaviour"], scenario=t["scenario"], unit=t["unit"],
-                source=t["source"], firmness=t["firmness"], value=t.get("value"), tolerance=t.get("tolerance"),
-                min=t.get("min"), max=t.get("max"), expect=t.get("expect"), test=bool(t.get("test", True)),
-                slow=bool(t.get("slow", False)), parameters=tuple(t.get("parameters", ())), note=t.get("note", ""),
-                known_failure=t.get("known_failure", "")))
+            out.append(
+                Target(
+                    id=ident,
+                    module=fam,
+                    behaviour=t["behaviour"],
+                    scenario=t["scenario"],
+                    unit=t["unit"],
+                    source=t["source"],
+                    firmness=t["firmness"],
+                    value=t.get("value"),
+                    tolerance=t.get("tolerance"),
+                    min=t.get("min"),
+                    max=t.get("max"),
+                    expect=t.get("expect"),
+                    test=bool(t.get("test", True)),
+                    slow=bool(t.get("slow", False)),
+                    parameters=tuple(t.get("parameters", ())),
+                    note=t.get("note", ""),
+                    known_failure=t.get("known_failure", ""),
+                )
+            )
     return out

@@ -20,7 +20,7 @@ def _find(key: str):
         if tok == key:
             found = ""
         elif tok.startswith(key + "="):
-            found = tok[len(key) + 1:]
+            found = tok[len(key) + 1 :]
     return found
 
 
@@ -103,7 +103,7 @@ def _parse_float(s: str):
     if not digits:
         return None
     if i < n and s[i] in "eE":
-        e = _parse_int(s[i + 1:])
+        e = _parse_int(s[i + 1 :])
         if e is None:
             return None
         exp10 += max(-100, min(100, e))

@@ -59,8 +59,8 @@ E_FAMILY = -18
 
 FOREVER = 0xFFFFFFFF
 
-EXIT_OK = 0        # the run ended (BYE, or the simulator closed the link)
-EXIT_SETUP = 2     # no session: bad environment, unreachable simulator, refused
+EXIT_OK = 0  # the run ended (BYE, or the simulator closed the link)
+EXIT_SETUP = 2  # no session: bad environment, unreachable simulator, refused
 EXIT_PROTOCOL = 3  # the simulator sent a malformed frame
 EXIT_EXCEPTION = 1  # the controller raised an exception nobody caught (Python's own status)
 
@@ -208,7 +208,7 @@ def _open_tcp(spec: str, hostport: str) -> socket.socket:
     colon = hostport.rfind(":")
     if colon < 0 or colon == len(hostport) - 1:
         _setup_error("USSR_SOCKET must be tcp:HOST:PORT", spec)
-    host, port = hostport[:colon], hostport[colon + 1:]
+    host, port = hostport[:colon], hostport[colon + 1 :]
     if len(host) >= 2 and host[0] == "[" and host[-1] == "]":
         host = host[1:-1]
     if not host or len(host) >= 256:
@@ -287,7 +287,7 @@ def _read(n: int) -> bytes:
                 _link_lost("the simulator closed the connection")
             s.rbuf, s.rpos = got, 0
         k = min(len(s.rbuf) - s.rpos, n)
-        out += s.rbuf[s.rpos:s.rpos + k]
+        out += s.rbuf[s.rpos : s.rpos + k]
         s.rpos += k
         n -= k
     return out
@@ -336,8 +336,10 @@ def _take_sensors(block: bytes) -> None:
         return
     st, k = P.decode_connector_sensors(block, s.family, s.connectors)
     if st != P.OK:
-        _fail(f"TICK sensor block of {len(block)} bytes, expected {base} or {base + s.connectors} for an "
-              f"{P.family_name(s.family)}")
+        _fail(
+            f"TICK sensor block of {len(block)} bytes, expected {base} or {base + s.connectors} for an "
+            f"{P.family_name(s.family)}"
+        )
     # a connected partner counts as a receiver even if the simulator calls it not nearby
     s.reach = k["nearby"] | k["connected"]
     s.reach_known = True

@@ -31,8 +31,15 @@ from ..toolchain import HOST_CFLAGS, SDK_DIR, host_compiler
 
 BIN_DIR = Path(__file__).resolve().parent / "bin"
 
-__all__ = ["BIN_DIR", "SDK_DIR", "bundled_controllers", "compile_controller", "controller_command",
-           "python_controller", "resolve_controller"]
+__all__ = [
+    "BIN_DIR",
+    "SDK_DIR",
+    "bundled_controllers",
+    "compile_controller",
+    "controller_command",
+    "python_controller",
+    "resolve_controller",
+]
 
 
 def bundled_controllers() -> dict[str, Path]:
@@ -115,8 +122,9 @@ def resolve_controller(program: str, base_dir: str | os.PathLike = ".") -> Path:
             raise ControllerError(f"controller {path} is not executable")
         return path.resolve()
     known = ", ".join(bundled) or "none installed"
-    raise ControllerError(f"controller '{program}': not a bundled controller ({known}), "
-                          f"and no executable, .c or .py file at {path}")
+    raise ControllerError(
+        f"controller '{program}': not a bundled controller ({known}), and no executable, .c or .py file at {path}"
+    )
 
 
 def controller_command(program: str, base_dir: str | os.PathLike = ".", step: float = 0.005) -> list:

@@ -40,7 +40,7 @@ from ..learning.trial import TrialSpec
 
 NAME = "gait-table"
 TITLE = "Sect. 6.4: gait-table learning with joint-limited ATRON modules (Fig. 11)"
-SECTION = ('6.4', 'gait tables on joint-limited ATRON robots')  # (section of the paper, title) in `ussr reproduce`
+SECTION = ("6.4", "gait tables on joint-limited ATRON robots")  # (section of the paper, title) in `ussr reproduce`
 FULL = {"trials": 10, "minutes": 60.0}
 QUICK = {"trials": 1, "minutes": 3.0}
 ROBOTS = ("snake-7", "millipede-2", "millipede-3", "quadruped-limited")
@@ -49,25 +49,40 @@ PERIOD = 7.0
 ROWS = 5
 SETPOINTS = (-60, -30, 0, 30, 60)  # degrees about the initial pose (Sect. 5.2)
 TABLE = f"rows={ROWS} setpoints={','.join(map(str, SETPOINTS))}"
-TAIL = 600.0    # final window [s], at most a sixth of the trial
-SMOOTH = 10     # iterations, as Sect. 6.2
+TAIL = 600.0  # final window [s], at most a sixth of the trial
+SMOOTH = 10  # iterations, as Sect. 6.2
 LEVEL = 0.9
-STAY = 180.0    # [s], as Sect. 6.3
+STAY = 180.0  # [s], as Sect. 6.3
 PAPER = {"millipede-3": {"accelerated": 13.3, "random": 9.9}, "converged": "40 of 40"}
 
 
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
     # seed-major order: a run stopped early still has the same number of trials of every setting
-    return [TrialSpec(NAME, robot, strategy=s, seed=seed + k, minutes=minutes, period=PERIOD, alpha=0.1,
-                      epsilon=0.04, mode="table", extra=TABLE)
-            for k in range(trials) for robot in ROBOTS for s in STRATEGIES]
+    return [
+        TrialSpec(
+            NAME,
+            robot,
+            strategy=s,
+            seed=seed + k,
+            minutes=minutes,
+            period=PERIOD,
+            alpha=0.1,
+            epsilon=0.04,
+            mode="table",
+            extra=TABLE,
+        )
+        for k in range(trials)
+        for robot in ROBOTS
+        for s in STRATEGIES
+    ]
 
 
 def per_minute(traces, minutes: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(end of each minute, mean and sample std over trials of each trial's mean velocity in it [m/s])."""
     edges = np.arange(0, minutes + 1e-9, 1.0)
-    v = np.array([[r[(t / 60 > a) & (t / 60 <= b)].mean() for a, b in zip(edges[:-1], edges[1:])]
-                  for t, r, *_ in traces])
+    v = np.array(
+        [[r[(t / 60 > a) & (t / 60 <= b)].mean() for a, b in zip(edges[:-1], edges[1:])] for t, r, *_ in traces]
+    )
     sd = np.std(v, axis=0, ddof=1) if len(v) > 1 else np.full(v.shape[1], np.nan)
     return edges[1:], v.mean(axis=0), sd
 
@@ -83,7 +98,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     for p in paths:
         cols, meta = report.load_trial(p)
         data.setdefault((meta["robot"], meta["strategy"]), []).append(
-            (*report.reward_trace(cols), report.init_iterations(meta, len(SETPOINTS))))
+            (*report.reward_trace(cols), report.init_iterations(meta, len(SETPOINTS)))
+        )
     tail = min(TAIL, minutes * 60 / 6)
     hold = max(1, math.ceil(min(STAY, tail) / PERIOD))
 
@@ -108,11 +124,20 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
             if s == "accelerated":
                 converged.append((len(done), len(v[s])))
             paper = PAPER.get(robot, {}).get(s)
-            rows.append([robot, s, len(v[s]), report.mean_std(v[s], 2, 100.0),
-                         "-" if paper is None else f"{paper:.1f}",
-                         "-" if np.isnan(p) or s == "random" else f"{p:.2g}",
-                         "-" if np.isnan(good) else f"{good * 100:.2f}", f"{sum(settled)}/{len(settled)}",
-                         f"{len(done)}/{len(v[s])}", report.mean_std(done)])
+            rows.append(
+                [
+                    robot,
+                    s,
+                    len(v[s]),
+                    report.mean_std(v[s], 2, 100.0),
+                    "-" if paper is None else f"{paper:.1f}",
+                    "-" if np.isnan(p) or s == "random" else f"{p:.2g}",
+                    "-" if np.isnan(good) else f"{good * 100:.2f}",
+                    f"{sum(settled)}/{len(settled)}",
+                    f"{len(done)}/{len(v[s])}",
+                    report.mean_std(done),
+                ]
+            )
             summary[robot][s] = float(np.mean(v[s])) if v[s] else None
             summary[robot][f"{s}_converged"] = f"{len(done)}/{len(v[s])}"
     figs = out / "figures"
@@ -125,8 +150,14 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
                 continue
             m, mean, sd = per_minute(traces, minutes)
             step = max(1, len(m) // 12)
-            ax.errorbar(m, mean * 100, yerr=None if np.all(np.isnan(sd)) else sd * 100, capsize=2,
-                        errorevery=(i * step // 2, step), label=f"{s} (n = {len(traces)})")
+            ax.errorbar(
+                m,
+                mean * 100,
+                yerr=None if np.all(np.isnan(sd)) else sd * 100,
+                capsize=2,
+                errorevery=(i * step // 2, step),
+                label=f"{s} (n = {len(traces)})",
+            )
         ref = PAPER.get(robot)  # in the title: drawn at the paper's scale, ours would be flat lines
         ax.set_title(robot + (f" (paper: {ref['accelerated']:g} learned, {ref['random']:g} random)" if ref else ""))
         ax.set_ylim(bottom=0)
@@ -142,19 +173,35 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     n, of = sum(d for d, _ in converged), sum(k for _, k in converged)
     share = f"{n} of {of} ({100 * n / of:.0f}%)" if of else "-"
     text = report.header(TITLE, command, paths)
-    text += (f"Accelerated learning of gait tables ({ROWS} rows, set-points {', '.join(map(str, SETPOINTS))} "
-             f"degrees; alpha 0.1, epsilon 0.04, T {PERIOD:g} s) against random set-points. Final velocity: the "
-             f"mean over the last {tail / 60:g} minutes of {minutes:g}-minute trials, mean +- sample std over "
-             "trials; P: Student's t-test of learned against random final velocities. Settled: after the "
-             f"initialisation phase the reward, smoothed over {SMOOTH} iterations, reaches {LEVEL:.0%} of the "
-             f"trial's own final velocity and stays there for {hold} iterations ({hold * PERIOD:g} s). Converged: "
-             "settled, and a good gait: the final velocity is above the random trials' mean + 2 sample std "
-             "(the bar); the convergence time is when it settled.\n\n")
-    text += report.markdown_table(rows, ["robot", "strategy", "trials", "final velocity [cm/s]", "paper [cm/s]",
-                                         "P (vs random)", "bar [cm/s]", "settled", "converged",
-                                         "convergence [min]"])
-    text += (f"\nLearning trials that converged to a good gait: {share} (paper: {PAPER['converged']}).\n"
-             "\nFigure: figures/fig11_gait_table.png\n")
+    text += (
+        f"Accelerated learning of gait tables ({ROWS} rows, set-points {', '.join(map(str, SETPOINTS))} "
+        f"degrees; alpha 0.1, epsilon 0.04, T {PERIOD:g} s) against random set-points. Final velocity: the "
+        f"mean over the last {tail / 60:g} minutes of {minutes:g}-minute trials, mean +- sample std over "
+        "trials; P: Student's t-test of learned against random final velocities. Settled: after the "
+        f"initialisation phase the reward, smoothed over {SMOOTH} iterations, reaches {LEVEL:.0%} of the "
+        f"trial's own final velocity and stays there for {hold} iterations ({hold * PERIOD:g} s). Converged: "
+        "settled, and a good gait: the final velocity is above the random trials' mean + 2 sample std "
+        "(the bar); the convergence time is when it settled.\n\n"
+    )
+    text += report.markdown_table(
+        rows,
+        [
+            "robot",
+            "strategy",
+            "trials",
+            "final velocity [cm/s]",
+            "paper [cm/s]",
+            "P (vs random)",
+            "bar [cm/s]",
+            "settled",
+            "converged",
+            "convergence [min]",
+        ],
+    )
+    text += (
+        f"\nLearning trials that converged to a good gait: {share} (paper: {PAPER['converged']}).\n"
+        "\nFigure: figures/fig11_gait_table.png\n"
+    )
     (out / "report.md").write_text(text)
     summary["converged"] = share
     return summary

@@ -24,7 +24,7 @@ from ..learning.trial import TrialSpec
 
 NAME = "module-loss"
 TITLE = "Sect. 6.7: gait-table learning with module loss (Figs. 17, 18)"
-SECTION = ('6.7', 'module loss')  # (section of the paper, title) in `ussr reproduce`
+SECTION = ("6.7", "module loss")  # (section of the paper, title) in `ussr reproduce`
 ROBOT = "quadruped-limb-loss"
 ITERATIONS = 1000  # before the loss, and again after it
 FULL = {"trials": 10, "minutes": 2 * ITERATIONS * PERIOD / 60}
@@ -42,9 +42,24 @@ def loss_time(minutes: float) -> float:
 
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
     # the random baseline only shows the level a loss drops to: RANDOM_TRIALS of it are enough
-    return [TrialSpec(NAME, ROBOT, strategy=s, seed=seed + k, minutes=minutes, period=PERIOD, alpha=0.1,
-                      epsilon=0.04, mode="table", extra=TABLE, lose_at=loss_time(minutes))
-            for k in range(trials) for s in STRATEGIES if s == "accelerated" or k < RANDOM_TRIALS]
+    return [
+        TrialSpec(
+            NAME,
+            ROBOT,
+            strategy=s,
+            seed=seed + k,
+            minutes=minutes,
+            period=PERIOD,
+            alpha=0.1,
+            epsilon=0.04,
+            mode="table",
+            extra=TABLE,
+            lose_at=loss_time(minutes),
+        )
+        for k in range(trials)
+        for s in STRATEGIES
+        if s == "accelerated" or k < RANDOM_TRIALS
+    ]
 
 
 def greedy_table(cols, iteration: int) -> dict[tuple[int, int], int]:
@@ -69,7 +84,10 @@ def table_markdown(before: dict, after: dict, names: dict[int, str], k_before: i
     rows = sorted({r for _, r in before})
     head = ["row"] + [names.get(m, str(m)) for m in modules]
     lines = []
-    for label, table in ((f"before the loss (iteration {k_before})", before), (f"at the end (iteration {k_after})", after)):
+    for label, table in (
+        (f"before the loss (iteration {k_before})", before),
+        (f"at the end (iteration {k_after})", after),
+    ):
         body = []
         for r in rows:
             cells = [str(r)]
@@ -109,12 +127,19 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         before = [mean_over(r, k_loss - window, k_loss) for r, *_ in data[s]]
         drop = [mean_over(r, k_loss, k_loss + window) for r, *_ in data[s]]
         end = [mean_over(r, k_end - window, k_end) for r, *_ in data[s]]
-        rows.append([s, len(data[s]), report.mean_std(before, 2, 100.0), report.mean_std(drop, 2, 100.0),
-                     report.mean_std(end, 2, 100.0)])
+        rows.append(
+            [
+                s,
+                len(data[s]),
+                report.mean_std(before, 2, 100.0),
+                report.mean_std(drop, 2, 100.0),
+                report.mean_std(end, 2, 100.0),
+            ]
+        )
         summary[s] = {"before": before, "after_loss": drop, "end": end}
     # the share of gait-table entries that changed, for each learning trial
     changed, typical = [], None
-    for r, cols, meta in data["accelerated"]:
+    for _, cols, meta in data["accelerated"]:
         # the table as the loss comes (after the reward of iteration k_loss), and the last one logged
         # (the reward at the very end arrives after the run)
         last = max(it for it, m in zip(cols["iteration"], cols["module"]) if m >= 0)
@@ -148,24 +173,31 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     plt.close(fig)
 
     text = report.header(TITLE, command, paths)
-    text += (f"The gait-table quadrupedal ({ROBOT}) learns for {k_loss} iterations of {PERIOD:g} s; then module "
-             f"m4 (leg_fl) detaches itself and drops off, and the seven others learn {k_end - k_loss} iterations "
-             f"more. Velocity: mean reward over {window} iterations before the loss, the {window} right after it and "
-             "the last {window}, mean +- sample std over trials.\n\n".replace("{window}", str(window)))
-    text += report.markdown_table(rows, ["strategy", "trials", "before the loss [cm/s]", "right after [cm/s]",
-                                         "at the end [cm/s]"])
+    text += (
+        f"The gait-table quadrupedal ({ROBOT}) learns for {k_loss} iterations of {PERIOD:g} s; then module "
+        f"m4 (leg_fl) detaches itself and drops off, and the seven others learn {k_end - k_loss} iterations "
+        f"more. Velocity: mean reward over {window} iterations before the loss, the {window} right after it and "
+        "the last {window}, mean +- sample std over trials.\n\n".replace("{window}", str(window))
+    )
+    text += report.markdown_table(
+        rows, ["strategy", "trials", "before the loss [cm/s]", "right after [cm/s]", "at the end [cm/s]"]
+    )
     if changed:
         shares = [n / of for n, of in changed]
         spread = f" +- {100 * report.sample_std(shares):.0f}%" if len(shares) > 1 else ""
-        text += (f"\nGait-table entries of the remaining modules whose greedy set-point changed from the loss to "
-                 f"the end: {100 * np.mean(shares):.0f}%{spread} over {len(shares)} trials (from "
-                 f"{min(n for n, _ in changed)} to {max(n for n, _ in changed)} of {changed[0][1]}; paper, one "
-                 f"typical trial: {PAPER['changed']}).\n")
+        text += (
+            f"\nGait-table entries of the remaining modules whose greedy set-point changed from the loss to "
+            f"the end: {100 * np.mean(shares):.0f}%{spread} over {len(shares)} trials (from "
+            f"{min(n for n, _ in changed)} to {max(n for n, _ in changed)} of {changed[0][1]}; paper, one "
+            f"typical trial: {PAPER['changed']}).\n"
+        )
     if typical is not None:
         meta, md, n, of = typical
-        text += (f"\nFig. 18 as a table, trial seed {meta['seed']}: {n} of {of} entries changed (bold); the lost "
-                 "module's column after the loss in brackets (it no longer learns). Set-points in degrees about "
-                 "the initial pose.\n\n" + md)
+        text += (
+            f"\nFig. 18 as a table, trial seed {meta['seed']}: {n} of {of} entries changed (bold); the lost "
+            "module's column after the loss in brackets (it no longer learns). Set-points in degrees about "
+            "the initial pose.\n\n" + md
+        )
     text += "\nFigure: figures/fig17_module_loss.png\n"
     (out / "report.md").write_text(text)
     return summary

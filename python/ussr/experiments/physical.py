@@ -31,7 +31,10 @@ SEARCH = {"trials": 3, "iterations": 3}
 
 NAME = "physical"
 TITLE = "Sect. 6.3: accelerated learning on the two-wheeler and the quadruped (simulated column of Table 3)"
-SECTION = ('6.3', 'simulated column of Table 3 (two-wheeler, quadruped)')  # (section of the paper, title) in `ussr reproduce`
+SECTION = (
+    "6.3",
+    "simulated column of Table 3 (two-wheeler, quadruped)",
+)  # (section of the paper, title) in `ussr reproduce`
 FULL = {"trials": 10, "minutes": 60.0}  # the paper ran its physical trials until they converged
 QUICK = {"trials": 2, "minutes": 8.0}
 ROBOTS = ("two-wheeler", "quadruped")
@@ -48,12 +51,27 @@ STAY = 180.0
 
 
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
-    search = [TrialSpec(NAME, "two-wheeler", strategy="fixed", seed=seed + k,
-                        minutes=SEARCH["iterations"] * PERIOD / 60.0, period=PERIOD, fixed=tuple(zip(WHEELER, c)),
-                        tags=(("c", "".join(map(str, c))),))
-              for c in itertools.product(range(3), repeat=3) for k in range(SEARCH["trials"])]
-    return search + [TrialSpec(NAME, robot, strategy="accelerated", seed=seed + k, minutes=minutes,
-                               period=PERIOD, alpha=0.1, epsilon=0.2) for robot in ROBOTS for k in range(trials)]
+    search = [
+        TrialSpec(
+            NAME,
+            "two-wheeler",
+            strategy="fixed",
+            seed=seed + k,
+            minutes=SEARCH["iterations"] * PERIOD / 60.0,
+            period=PERIOD,
+            fixed=tuple(zip(WHEELER, c)),
+            tags=(("c", "".join(map(str, c))),),
+        )
+        for c in itertools.product(range(3), repeat=3)
+        for k in range(SEARCH["trials"])
+    ]
+    return search + [
+        TrialSpec(
+            NAME, robot, strategy="accelerated", seed=seed + k, minutes=minutes, period=PERIOD, alpha=0.1, epsilon=0.2
+        )
+        for robot in ROBOTS
+        for k in range(trials)
+    ]
 
 
 def wheeler_optima(paths: list[Path]) -> tuple[set, dict]:
@@ -67,7 +85,7 @@ def wheeler_optima(paths: list[Path]) -> tuple[set, dict]:
 
 def final_level(r: np.ndarray) -> float:
     """A trial's final velocity [m/s]: its mean reward over the last quarter."""
-    return float(r[int(len(r) * 0.75):].mean())
+    return float(r[int(len(r) * 0.75) :].mean())
 
 
 def convergence(robot: str, cols, meta: dict, optima: set, level: float, stay: Optional[float]) -> Optional[float]:
@@ -100,20 +118,33 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         final = [final_level(r) for _, r in traces.values()]
         best = max(final, default=0.0)
 
-        def converged(stay):
+        def converged(stay, robot=robot, best=best, trials=trials):
             times = [convergence(robot, cols, meta, optima, LEVEL * best, stay) for cols, meta in trials.values()]
             return np.array([tc for tc in times if tc is not None]), len(times)
 
         (done, n), (f, _) = converged(STAY), converged(0.0)
         # the paper compares simulated and physical convergence times with a t-test (P = 0.36, 0.29)
         p_phys = float(stats.ttest_ind(done, PAPER_PHYSICAL[robot]).pvalue) if len(done) > 1 else float("nan")
-        rows.append([robot, n, f"{len(done)}/{n}", report.mean_std(done, 0),
-                     f"{np.median(done):.0f}" if len(done) else "-", f"{len(f)}/{n}, " + report.mean_std(f, 0),
-                     f"{PAPER[robot]:.0f}", f"{np.mean(PAPER_PHYSICAL[robot]):.0f}",
-                     "-" if np.isnan(p_phys) else f"{p_phys:.2g}", f"{np.mean(final) * 100:.2f}" if final else "-"])
-        summary[robot] = {"convergence_s": float(done.mean()) if len(done) else None,
-                          "converged": f"{len(done)}/{n}", "p_vs_physical": p_phys,
-                          "final_velocity": float(np.mean(final)) if final else None}
+        rows.append(
+            [
+                robot,
+                n,
+                f"{len(done)}/{n}",
+                report.mean_std(done, 0),
+                f"{np.median(done):.0f}" if len(done) else "-",
+                f"{len(f)}/{n}, " + report.mean_std(f, 0),
+                f"{PAPER[robot]:.0f}",
+                f"{np.mean(PAPER_PHYSICAL[robot]):.0f}",
+                "-" if np.isnan(p_phys) else f"{p_phys:.2g}",
+                f"{np.mean(final) * 100:.2f}" if final else "-",
+            ]
+        )
+        summary[robot] = {
+            "convergence_s": float(done.mean()) if len(done) else None,
+            "converged": f"{len(done)}/{n}",
+            "p_vs_physical": p_phys,
+            "final_velocity": float(np.mean(final)) if final else None,
+        }
         if traces:
             m, v = report.per_minute(list(traces.values()), minutes)
             ax.plot(m, v * 100)
@@ -128,21 +159,38 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     plt.close(fig)
     text = report.header(TITLE, command, paths)
     stay = "to the end of the trial" if STAY is None else f"for {STAY:g} s"
-    text += (f"A trial has converged when it reaches the best-known gait and stays there {stay}, as the paper's "
-             "physical trials (\"converged to a near optimal gait ... and stayed unchanged for several minutes\"), "
-             "counted from the end of the initialisation phase. Two-wheeler: its preferred controller (driver, left "
-             "wheel, right wheel; 0 HomeStop, 1 RightRotate, 2 LeftRotate) is one of " + ", ".join(
-                 f"{''.join(map(str, c))} ({land[c] * 100:.2f} cm/s)"
-                 for c in sorted(optima, key=land.get, reverse=True))
-             + ", the fixed controllers within 90% of the best of the 27 (search: 3 trials each). Quadruped: ")
-    text += (f"the reward smoothed over {SMOOTH} iterations is at {LEVEL:.0%} of the best final level "
-             f"(mean of the last quarter) of any of its trials, the best-known gait as in Sect. 6.2. "
-             "\"First reached\" is the first time the criterion is met, without the stay. "
-             "Means and sample std are over the trials that converged; P is Student's t-test of ours against the "
-             "paper's five physical trials (Table 3).\n\n")
-    text += report.markdown_table(rows, ["robot", "trials", "converged", "convergence [s] (ours)", "median [s]",
-                                         "first reached [s]", "paper, simulation [s]", "paper, physical [s]",
-                                         "P (ours vs physical)", "final velocity [cm/s]"])
+    text += (
+        f"A trial has converged when it reaches the best-known gait and stays there {stay}, as the paper's "
+        'physical trials ("converged to a near optimal gait ... and stayed unchanged for several minutes"), '
+        "counted from the end of the initialisation phase. Two-wheeler: its preferred controller (driver, left "
+        "wheel, right wheel; 0 HomeStop, 1 RightRotate, 2 LeftRotate) is one of "
+        + ", ".join(
+            f"{''.join(map(str, c))} ({land[c] * 100:.2f} cm/s)" for c in sorted(optima, key=land.get, reverse=True)
+        )
+        + ", the fixed controllers within 90% of the best of the 27 (search: 3 trials each). Quadruped: "
+    )
+    text += (
+        f"the reward smoothed over {SMOOTH} iterations is at {LEVEL:.0%} of the best final level "
+        f"(mean of the last quarter) of any of its trials, the best-known gait as in Sect. 6.2. "
+        '"First reached" is the first time the criterion is met, without the stay. '
+        "Means and sample std are over the trials that converged; P is Student's t-test of ours against the "
+        "paper's five physical trials (Table 3).\n\n"
+    )
+    text += report.markdown_table(
+        rows,
+        [
+            "robot",
+            "trials",
+            "converged",
+            "convergence [s] (ours)",
+            "median [s]",
+            "first reached [s]",
+            "paper, simulation [s]",
+            "paper, physical [s]",
+            "P (ours vs physical)",
+            "final velocity [cm/s]",
+        ],
+    )
     text += "\nFigure: figures/fig9_velocity.png\n"
     (out / "report.md").write_text(text)
     return summary

@@ -27,18 +27,21 @@ from ..learning.trial import TrialSpec
 
 NAME = "reconfiguration"
 TITLE = "Sect. 6.6: self-reconfiguration and module fault during learning (Figs. 14, 15)"
-SECTION = ('6.6', 'self-reconfiguration and module fault during learning')  # (section of the paper, title) in `ussr reproduce`
+SECTION = (
+    "6.6",
+    "self-reconfiguration and module fault during learning",
+)  # (section of the paper, title) in `ussr reproduce`
 ROBOT = "crawler"
 PERIOD = 7.0
-PHASE = 250                 # iterations between the events (paper: 250)
+PHASE = 250  # iterations between the events (paper: 250)
 FULL = {"trials": 10, "minutes": 4 * PHASE * PERIOD / 60}
 QUICK = {"trials": 1, "minutes": 4 * 30 * PERIOD / 60}
 STRATEGIES = ("accelerated", "random")
-FAULTY = "leg_fl"           # the leg module that fails at the second event and is reactivated at the third
+FAULTY = "leg_fl"  # the leg module that fails at the second event and is reactivated at the third
 # the crawler into the quadrupedal: (module, op, argument); ops of reconfig.h: o open latch, t turn to [deg]
 SCRIPT = (("hip_front", "o", 4), ("leg_br", "o", 4), ("leg_br", "o", 6), ("hip_back", "t", -90))
 EVENT_LABELS = ("reconfiguration", "module fault", "reactivation")
-WINDOW = 25                 # iterations averaged before and after each event
+WINDOW = 25  # iterations averaged before and after each event
 PAPER = {"trials": 10, "phase": PHASE}
 
 
@@ -57,9 +60,22 @@ def event_times(minutes: float) -> list[float]:
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
     t = event_times(minutes)
     events = ((t[0], "reconfigure", ""), (t[1], "fault", FAULTY), (t[2], "reactivate", FAULTY))
-    return [TrialSpec(NAME, ROBOT, strategy=s, seed=seed + k, minutes=minutes, period=PERIOD, alpha=0.1,
-                      epsilon=0.2, extra=f"reconf={script()}", events=events)
-            for k in range(trials) for s in STRATEGIES]
+    return [
+        TrialSpec(
+            NAME,
+            ROBOT,
+            strategy=s,
+            seed=seed + k,
+            minutes=minutes,
+            period=PERIOD,
+            alpha=0.1,
+            epsilon=0.2,
+            extra=f"reconf={script()}",
+            events=events,
+        )
+        for k in range(trials)
+        for s in STRATEGIES
+    ]
 
 
 def reconfiguration_time(meta: dict, start: float, modules: int) -> float:
@@ -98,10 +114,23 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         took = [reconfiguration_time(m, times[0], modules) for _, m in data[s]]
         summary[s] = {**cells, "reconfiguration_s": took}
         ok = [x for x in took if np.isfinite(x)]
-        rows.append([s, len(data[s])] + [report.mean_std(v, 2, 100.0) for v in cells.values()] + [f"{len(ok)} of {len(took)}, {report.mean_std(ok, 0)} s" if ok else f"0 of {len(took)}"])
-    heads = ["strategy", "trials", "crawler, before the reconfiguration [cm/s]", "after it [cm/s]",
-             "before the fault [cm/s]", "after it [cm/s]", "before the reactivation [cm/s]", "after it [cm/s]",
-             "end [cm/s]", "reconfigured"]
+        rows.append(
+            [s, len(data[s])]
+            + [report.mean_std(v, 2, 100.0) for v in cells.values()]
+            + [f"{len(ok)} of {len(took)}, {report.mean_std(ok, 0)} s" if ok else f"0 of {len(took)}"]
+        )
+    heads = [
+        "strategy",
+        "trials",
+        "crawler, before the reconfiguration [cm/s]",
+        "after it [cm/s]",
+        "before the fault [cm/s]",
+        "after it [cm/s]",
+        "before the reactivation [cm/s]",
+        "after it [cm/s]",
+        "end [cm/s]",
+        "reconfigured",
+    ]
 
     # Fig. 15: the mean velocity over trials, in bins of 10 iterations
     figs = out / "figures"
@@ -123,17 +152,21 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     plt.close(fig)
 
     text = report.header(TITLE, command, paths)
-    text += (f"The crawler learns for {ks[0]} iterations of {PERIOD:g} s, reconfigures itself into the "
-             f"quadrupedal by its modules' own steps and learns on; at iteration {ks[1]} module {FAULTY} stops a "
-             f"quarter turn off home and learns no more, at iteration {ks[2]} it is reactivated; the trial ends "
-             f"at iteration {k_end}. Velocity: mean reward over the {window} iterations before and after each "
-             f"event and the last {window}, mean +- sample std over trials. Reconfigured: "
-             "the trials in which every module reported the reconfiguration done, and the time from its start "
-             "until the last one did.\n\n")
+    text += (
+        f"The crawler learns for {ks[0]} iterations of {PERIOD:g} s, reconfigures itself into the "
+        f"quadrupedal by its modules' own steps and learns on; at iteration {ks[1]} module {FAULTY} stops a "
+        f"quarter turn off home and learns no more, at iteration {ks[2]} it is reactivated; the trial ends "
+        f"at iteration {k_end}. Velocity: mean reward over the {window} iterations before and after each "
+        f"event and the last {window}, mean +- sample std over trials. Reconfigured: "
+        "the trials in which every module reported the reconfiguration done, and the time from its start "
+        "until the last one did.\n\n"
+    )
     text += report.markdown_table(rows, heads)
-    text += ("\nThe paper (Fig. 15, 10 trials): the velocity drops after the reconfiguration and after the fault and "
-             "recovers in both cases; after the reactivation there is no drop, and the robot learns to use the leg "
-             "again. Its numbers are only in the figure.\n")
+    text += (
+        "\nThe paper (Fig. 15, 10 trials): the velocity drops after the reconfiguration and after the fault and "
+        "recovers in both cases; after the reactivation there is no drop, and the robot learns to use the leg "
+        "again. Its numbers are only in the figure.\n"
+    )
     text += "\nFigure: figures/fig15_reconfiguration.png\n"
     (out / "report.md").write_text(text)
     return summary

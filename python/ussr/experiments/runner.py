@@ -11,16 +11,32 @@ from typing import Callable, Iterable, Optional
 from ..learning.trial import TrialSpec
 
 
-def run_trials(specs: Iterable[TrialSpec], out: Path, workers: Optional[int] = None, progress: bool = True,
-               on_done: Optional[Callable[[TrialSpec, Path], None]] = None, scheduler: Optional[str] = None,
-               retries: Optional[int] = None, record: bool = False, replace: bool = False) -> list[Path]:
+def run_trials(
+    specs: Iterable[TrialSpec],
+    out: Path,
+    workers: Optional[int] = None,
+    progress: bool = True,
+    on_done: Optional[Callable[[TrialSpec, Path], None]] = None,
+    scheduler: Optional[str] = None,
+    retries: Optional[int] = None,
+    record: bool = False,
+    replace: bool = False,
+) -> list[Path]:
     """Run every spec not already finished under out/trials; returns the paths of all finished trials.
     A trial that fails is reported on stderr and in out/manifest.json; the others go on. With
     `record`, every trial is also recorded into out/recordings/KEY.rec. Trials of other settings in
     out are refused, or with `replace` moved aside into out/replaced-DATE/."""
     from .. import sweeps  # Dask is imported only when trials run
 
-    paths, _ = sweeps.run(specs, Path(out), scheduler=scheduler, workers=workers, progress=progress,
-                          on_done=on_done, retries=sweeps.RETRIES if retries is None else retries, record=record,
-                          replace=replace)
+    paths, _ = sweeps.run(
+        specs,
+        Path(out),
+        scheduler=scheduler,
+        workers=workers,
+        progress=progress,
+        on_done=on_done,
+        retries=sweeps.RETRIES if retries is None else retries,
+        record=record,
+        replace=replace,
+    )
     return paths

@@ -27,13 +27,13 @@ from ..generators import MILLIPEDE_LEGS, MODULES_PER_PAIR
 
 NAME = "scalability"
 TITLE = "Sect. 6.8: scalability, millipedes of 4 to 36 legs (Fig. 20)"
-SECTION = ('6.8', 'scalability: millipedes of 4 to 36 legs')  # (section of the paper, title) in `ussr reproduce`
+SECTION = ("6.8", "scalability: millipedes of 4 to 36 legs")  # (section of the paper, title) in `ussr reproduce`
 FULL = {"trials": 10, "minutes": 120.0}
 QUICK = {"trials": 1, "minutes": 3.0}
 QUICK_LEGS = (4, 8)
 PERIOD = 7.0
-CONVERGED = 0.85   # share of hips contributing
-DIVERGED = 0.5     # share below which a converged robot has diverged
+CONVERGED = 0.85  # share of hips contributing
+DIVERGED = 0.5  # share below which a converged robot has diverged
 PAPER = {"slope_s": 52.0, "intercept_s": 182.0}
 
 
@@ -44,9 +44,21 @@ def modules(legs: int) -> int:
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
     legs = QUICK_LEGS if quick else MILLIPEDE_LEGS
     # seed-major: a run stopped early has as many trials of each size; small robots first
-    return [TrialSpec(NAME, "millipede", strategy="accelerated", seed=seed + k, minutes=minutes, period=PERIOD,
-                      alpha=0.1, epsilon=0.2, robot_params=(("legs", n),))
-            for k in range(trials) for n in legs]
+    return [
+        TrialSpec(
+            NAME,
+            "millipede",
+            strategy="accelerated",
+            seed=seed + k,
+            minutes=minutes,
+            period=PERIOD,
+            alpha=0.1,
+            epsilon=0.2,
+            robot_params=(("legs", n),),
+        )
+        for k in range(trials)
+        for n in legs
+    ]
 
 
 def contributing(cols) -> dict[int, float]:
@@ -93,9 +105,18 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         xs += [modules(legs)] * len(conv)
         ys += conv
         eq6 = PAPER["slope_s"] * modules(legs) + PAPER["intercept_s"]
-        rows.append([legs, modules(legs), len(trials), f"{len(conv)}/{len(trials)}", report.mean_std(conv, 0),
-                     f"{eq6:.0f}", f"{sum(d > 0 for d in div)}/{len(trials)}",
-                     report.mean_std([f for *_, f in trials], 2, 100.0)])
+        rows.append(
+            [
+                legs,
+                modules(legs),
+                len(trials),
+                f"{len(conv)}/{len(trials)}",
+                report.mean_std(conv, 0),
+                f"{eq6:.0f}",
+                f"{sum(d > 0 for d in div)}/{len(trials)}",
+                report.mean_std([f for *_, f in trials], 2, 100.0),
+            ]
+        )
     fit = np.polyfit(xs, ys, 1) if len(set(xs)) > 1 else None
     figs = out / "figures"
     figs.mkdir(exist_ok=True)
@@ -109,8 +130,7 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     a.set_ylabel("convergence time [s]")
     a.legend(fontsize=8)
     a.set_title("(a) convergence time")
-    b.bar([modules(k) for k in sorted(per)],
-          [np.mean([d > 0 for _, d, _ in per[k]]) for k in sorted(per)], width=3)
+    b.bar([modules(k) for k in sorted(per)], [np.mean([d > 0 for _, d, _ in per[k]]) for k in sorted(per)], width=3)
     b.set_xlabel("modules")
     b.set_ylabel("share of trials that diverged")
     b.set_ylim(0, 1)
@@ -119,15 +139,31 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     fig.savefig(figs / "fig20_scalability.png", dpi=120)
     plt.close(fig)
     text = report.header(TITLE, command, paths)
-    text += (f"Accelerated action-based learning (alpha 0.1, epsilon 0.2, T {PERIOD:g} s) on generated millipedes, "
-             f"{minutes:g}-minute trials. Converged: {CONVERGED:.0%} of the hips prefer the action that drives the "
-             f"robot in its direction of travel; diverged: afterwards fewer than {DIVERGED:.0%} do.\n\n")
-    text += report.markdown_table(rows, ["legs", "modules", "trials", "converged", "convergence [s]",
-                                         "paper Eq. 6 [s]", "diverged", "final velocity [cm/s]"])
+    text += (
+        f"Accelerated action-based learning (alpha 0.1, epsilon 0.2, T {PERIOD:g} s) on generated millipedes, "
+        f"{minutes:g}-minute trials. Converged: {CONVERGED:.0%} of the hips prefer the action that drives the "
+        f"robot in its direction of travel; diverged: afterwards fewer than {DIVERGED:.0%} do.\n\n"
+    )
+    text += report.markdown_table(
+        rows,
+        [
+            "legs",
+            "modules",
+            "trials",
+            "converged",
+            "convergence [s]",
+            "paper Eq. 6 [s]",
+            "diverged",
+            "final velocity [cm/s]",
+        ],
+    )
     if fit is not None:
-        text += f"\nLeast-squares fit: convergence time = {fit[0]:.0f} s x modules + {fit[1]:.0f} s (paper: 52 and 182).\n"
+        text += (
+            f"\nLeast-squares fit: convergence time = {fit[0]:.0f} s x modules + {fit[1]:.0f} s (paper: 52 and 182).\n"
+        )
     text += "\nFigure: figures/fig20_scalability.png\n"
     (out / "report.md").write_text(text)
-    return {"fit": None if fit is None else [float(fit[0]), float(fit[1])],
-            "sizes": {str(k): {"trials": len(v), "converged": sum(c is not None for c, _, _ in v)}
-                      for k, v in per.items()}}
+    return {
+        "fit": None if fit is None else [float(fit[0]), float(fit[1])],
+        "sizes": {str(k): {"trials": len(v), "converged": sum(c is not None for c, _, _ in v)} for k, v in per.items()},
+    }

@@ -22,8 +22,11 @@ STRATEGIES = ("accelerated", "random")
 
 
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
-    return [TrialSpec(NAME, "two-wheeler", strategy=s, seed=seed + k, minutes=minutes, alpha=0.1, epsilon=0.2)
-            for s in STRATEGIES for k in range(trials)]
+    return [
+        TrialSpec(NAME, "two-wheeler", strategy=s, seed=seed + k, minutes=minutes, alpha=0.1, epsilon=0.2)
+        for s in STRATEGIES
+        for k in range(trials)
+    ]
 
 
 def final_velocity(path: Path, last_s: float) -> float:
@@ -35,8 +38,10 @@ def final_velocity(path: Path, last_s: float) -> float:
 def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     last = min(120.0, minutes * 60 / 2)
     by = {s: [final_velocity(p, last) for p in paths if f"-{s}-" in p.name] for s in STRATEGIES}
-    rows = [[s, len(v), f"{np.mean(v) * 100:.2f}" if v else "-",
-             "-" if len(v) < 2 else f"{report.sample_std(v) * 100:.2f}"] for s, v in by.items()]
+    rows = [
+        [s, len(v), f"{np.mean(v) * 100:.2f}" if v else "-", "-" if len(v) < 2 else f"{report.sample_std(v) * 100:.2f}"]
+        for s, v in by.items()
+    ]
     text = report.header(TITLE, command, paths)
     text += f"Mean velocity over the last {last:.0f} s of {minutes:g}-minute trials.\n\n"
     text += report.markdown_table(rows, ["strategy", "trials", "velocity [cm/s]", "std [cm/s]"])

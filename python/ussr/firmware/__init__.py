@@ -7,5 +7,15 @@ generic Cortex-M3 (``build_firmware``, ``ussr compile-controller``), and firmwar
 from .build import TRANSPORTS, Firmware, Target, build_firmware, cached_firmware, find_source, targets
 from .fil import BRIDGE, fil_command, read_stats
 
-__all__ = ["BRIDGE", "TRANSPORTS", "Firmware", "Target", "build_firmware", "cached_firmware", "fil_command",
-           "find_source", "read_stats", "targets"]
+__all__ = [
+    "BRIDGE",
+    "TRANSPORTS",
+    "Firmware",
+    "Target",
+    "build_firmware",
+    "cached_firmware",
+    "fil_command",
+    "find_source",
+    "read_stats",
+    "targets",
+]

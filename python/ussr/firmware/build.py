@@ -31,8 +31,25 @@ _HEAP = ("malloc", "calloc", "realloc", "free")
 _PRINTF = ("vfprintf", "_vfprintf_r", "_svfprintf_r", "_vfiprintf_r")
 _TO_DOUBLE = ("__aeabi_f2d", "__aeabi_i2d", "__aeabi_ui2d", "__aeabi_l2d", "__aeabi_ul2d")  # ARM EABI helpers
 # newlib's system calls, which --specs=nosys.specs stubs out to fail (no operating system)
-_SYSCALLS = ("_open", "_close", "_read", "_write", "_lseek", "_fstat", "_stat", "_isatty", "_link", "_unlink",
-             "_kill", "_getpid", "_fork", "_execve", "_wait", "_times", "_gettimeofday")
+_SYSCALLS = (
+    "_open",
+    "_close",
+    "_read",
+    "_write",
+    "_lseek",
+    "_fstat",
+    "_stat",
+    "_isatty",
+    "_link",
+    "_unlink",
+    "_kill",
+    "_getpid",
+    "_fork",
+    "_execve",
+    "_wait",
+    "_times",
+    "_gettimeofday",
+)
 
 
 @dataclass(frozen=True)
@@ -44,11 +61,11 @@ class Target:
     tool_prefix: str
     debian: str
     cpu: tuple
-    cflags: tuple      # common and target flags, CPU flags excluded
-    ldflags: tuple     # common and target flags, with the linker script
-    sources: tuple     # board sources, relative to the SDK
-    flash: int         # [bytes]
-    ram: int           # [bytes]
+    cflags: tuple  # common and target flags, CPU flags excluded
+    ldflags: tuple  # common and target flags, with the linker script
+    sources: tuple  # board sources, relative to the SDK
+    flash: int  # [bytes]
+    ram: int  # [bytes]
     clock_hz: int
     hex: bool
     warnings: tuple
@@ -59,8 +76,10 @@ class Target:
         exe = self.tool_prefix + name
         path = shutil.which(exe)
         if path is None:
-            raise ControllerError(f"{exe} is not installed, so nothing can be built for the {self.name} "
-                                  f"(Debian: apt-get install {self.debian}; scripts/setup.sh installs it)")
+            raise ControllerError(
+                f"{exe} is not installed, so nothing can be built for the {self.name} "
+                f"(Debian: apt-get install {self.debian}; scripts/setup.sh installs it)"
+            )
         return path
 
 
@@ -77,11 +96,22 @@ def targets() -> dict:
         ldflags = [*common["ldflags"], *t["ldflags"]]
         if "linker_script" in t:
             ldflags += ["-T", str(SDK_DIR / t["linker_script"])]
-        out[name] = Target(name=name, summary=t["summary"], tool_prefix=t["tool_prefix"], debian=t["debian"],
-                           cpu=tuple(t["cpu"]), cflags=tuple(common["cflags"] + t["cflags"]),
-                           ldflags=tuple(ldflags), sources=tuple(t["sources"]), flash=t["flash"],
-                           ram=t["ram"], clock_hz=t["clock_hz"], hex=t["hex"],
-                           warnings=tuple(common["warnings"]), transports=common["transports"])
+        out[name] = Target(
+            name=name,
+            summary=t["summary"],
+            tool_prefix=t["tool_prefix"],
+            debian=t["debian"],
+            cpu=tuple(t["cpu"]),
+            cflags=tuple(common["cflags"] + t["cflags"]),
+            ldflags=tuple(ldflags),
+            sources=tuple(t["sources"]),
+            flash=t["flash"],
+            ram=t["ram"],
+            clock_hz=t["clock_hz"],
+            hex=t["hex"],
+            warnings=tuple(common["warnings"]),
+            transports=common["transports"],
+        )
     return out
 
 
@@ -113,14 +143,23 @@ class Firmware:
 
     def summary(self) -> dict:
         """Everything as plain data (the --json output)."""
+
         def use(used, limit):
-            return {"used": used, "limit": limit,
-                    "percent": None if limit is None else round(100.0 * used / limit, 2)}
-        return {"source": str(self.source), "target": self.target, "transport": self.transport,
-                "elf": str(self.elf), "hex": None if self.hex is None else str(self.hex),
-                "text": self.text, "data": self.data, "bss": self.bss,
-                "flash": use(self.flash, self.flash_limit), "ram": use(self.ram, self.ram_limit),
-                "warnings": list(self.warnings)}
+            return {"used": used, "limit": limit, "percent": None if limit is None else round(100.0 * used / limit, 2)}
+
+        return {
+            "source": str(self.source),
+            "target": self.target,
+            "transport": self.transport,
+            "elf": str(self.elf),
+            "hex": None if self.hex is None else str(self.hex),
+            "text": self.text,
+            "data": self.data,
+            "bss": self.bss,
+            "flash": use(self.flash, self.flash_limit),
+            "ram": use(self.ram, self.ram_limit),
+            "warnings": list(self.warnings),
+        }
 
 
 def find_source(program: str, base_dir: str | os.PathLike = ".") -> Path:
@@ -130,8 +169,9 @@ def find_source(program: str, base_dir: str | os.PathLike = ".") -> Path:
         if bundled.is_file():
             return bundled
         known = ", ".join(sorted(p.stem for p in CONTROLLER_SOURCES.glob("*.c"))) or "none installed"
-        raise ControllerError(f"'{program}' is not a bundled controller with firmware sources ({known}) "
-                              f"and not a .c file")
+        raise ControllerError(
+            f"'{program}' is not a bundled controller with firmware sources ({known}) and not a .c file"
+        )
     path = Path(program)
     if not path.is_absolute():
         path = Path(base_dir) / path
@@ -188,8 +228,7 @@ def _library(t: Target, transport: str, cache: Path) -> Path:
             obj = work / f"{i:02d}-{src.stem}.o"
             proc = _run([cc, *t.cpu, *t.cflags, *_includes(), "-c", src, "-o", obj])
             if proc.returncode != 0:
-                raise ControllerError(f"cannot build the SDK for the {t.name} ({src.name}):\n"
-                                      f"{proc.stderr.strip()}")
+                raise ControllerError(f"cannot build the SDK for the {t.name} ({src.name}):\n{proc.stderr.strip()}")
             return obj
 
         with ThreadPoolExecutor(max_workers=min(4, os.cpu_count() or 1)) as pool:
@@ -244,8 +283,10 @@ def _double_lines(cc: str, t: Target, source: Path) -> list:
 def _link_error(source: Path, t: Target, stderr: str) -> ControllerError:
     hint = ""
     if "undefined reference" in stderr:
-        hint = (f"\n(the {t.name} has no operating system: a controller can use the SDK and the C library "
-                f"of its toolchain, nothing else)")
+        hint = (
+            f"\n(the {t.name} has no operating system: a controller can use the SDK and the C library "
+            f"of its toolchain, nothing else)"
+        )
     return ControllerError(f"cannot link {source} for the {t.name}:\n{stderr.strip()}{hint}")
 
 
@@ -257,30 +298,40 @@ def _portability(t: Target, source: Path, cc: str, obj: Path, elf: Path, compile
         lines = _double_lines(cc, t, source)
         if lines:
             where = ", ".join(str(n) for n in lines[:8]) + (" ..." if len(lines) > 8 else "")
-            warnings.append(f"{source}: line {where}: 'double' is 32 bits on the {t.name} (avr-gcc), the "
-                            f"same as float: code that relies on 64-bit doubles loses precision and differs "
-                            f"from the host build")
+            warnings.append(
+                f"{source}: line {where}: 'double' is 32 bits on the {t.name} (avr-gcc), the "
+                f"same as float: code that relies on 64-bit doubles loses precision and differs "
+                f"from the host build"
+            )
     else:
         called = _symbols(nm, obj, undefined=True)
         doubles = sorted(s for s in called if s.startswith("__aeabi_d") or s in _TO_DOUBLE)
         if doubles:
-            warnings.append(f"{source}: uses double-precision arithmetic ({', '.join(doubles[:4])}), which "
-                            f"the {t.name} has no hardware for: it runs in software, many times slower than "
-                            f"float")
+            warnings.append(
+                f"{source}: uses double-precision arithmetic ({', '.join(doubles[:4])}), which "
+                f"the {t.name} has no hardware for: it runs in software, many times slower than "
+                f"float"
+            )
     linked = _symbols(nm, elf)
     heap = [s for s in _HEAP if s in linked]
     if heap:
-        warnings.append(f"{source}: uses the heap ({', '.join(heap)}): with {t.ram} bytes of RAM shared with "
-                        f"the stack an allocation can fail or fragment at run time; the SDK uses static "
-                        f"buffers only")
+        warnings.append(
+            f"{source}: uses the heap ({', '.join(heap)}): with {t.ram} bytes of RAM shared with "
+            f"the stack an allocation can fail or fragment at run time; the SDK uses static "
+            f"buffers only"
+        )
     syscalls = [s for s in _SYSCALLS if s in linked]
     if syscalls:
-        warnings.append(f"{source}: reaches the C library's system calls ({', '.join(syscalls[:4])}), which "
-                        f"the {t.name} lacks: with no operating system they always fail at run time")
+        warnings.append(
+            f"{source}: reaches the C library's system calls ({', '.join(syscalls[:4])}), which "
+            f"the {t.name} lacks: with no operating system they always fail at run time"
+        )
     if any(s in linked for s in _PRINTF):
         extra = " and avr-libc's default printf prints '?' for %f" if t.tool_prefix == "avr-" else ""
-        warnings.append(f"{source}: uses printf-style formatting, which costs kilobytes of flash{extra}; "
-                        f"ussr_log_int and UssrText format without it")
+        warnings.append(
+            f"{source}: uses printf-style formatting, which costs kilobytes of flash{extra}; "
+            f"ussr_log_int and UssrText format without it"
+        )
     return warnings
 
 
@@ -289,8 +340,9 @@ def _build_host(source: Path, out: Path) -> Firmware:
     if not lib.is_file():
         raise ControllerError(f"the controller SDK is not installed ({lib} is missing); reinstall ussr")
     cc = host_compiler()
-    proc = _run([cc, *HOST_CFLAGS, source, f"-I{SDK_DIR / 'include'}", f"-L{lib.parent}",
-                 "-lussr_controller_host", "-o", out])
+    proc = _run(
+        [cc, *HOST_CFLAGS, source, f"-I{SDK_DIR / 'include'}", f"-L{lib.parent}", "-lussr_controller_host", "-o", out]
+    )
     if proc.returncode != 0:
         raise ControllerError(f"cannot compile {source} for the host:\n{proc.stderr.strip()}")
     size = shutil.which("size")
@@ -299,8 +351,13 @@ def _build_host(source: Path, out: Path) -> Firmware:
     return Firmware(source, "host", "socket", out, None, text, data, bss, None, None, warnings)
 
 
-def build_firmware(source: str | os.PathLike, target: str = "atmega128", out: Optional[os.PathLike] = None,
-                   transport: str = "link", cache: Optional[os.PathLike] = None) -> Firmware:
+def build_firmware(
+    source: str | os.PathLike,
+    target: str = "atmega128",
+    out: Optional[os.PathLike] = None,
+    transport: str = "link",
+    cache: Optional[os.PathLike] = None,
+) -> Firmware:
     """Build a controller for a target ("host" or a key of targets()) and check that it fits.
 
     Args:
@@ -349,25 +406,45 @@ def build_firmware(source: str | os.PathLike, target: str = "atmega128", out: Op
         fw = Firmware(source, target, transport, out, None, text, data, bss, t.flash, t.ram)
         if proc.returncode != 0 or fw.flash > t.flash or fw.ram > t.ram:
             stack = "; the stack needs 1 KiB of it" if "RAM overflow" in proc.stderr else ""
-            raise ControllerError(f"{source} does not fit the {t.name}: flash {fw.flash} of {t.flash} bytes, "
-                                  f"RAM {fw.ram} of {t.ram} bytes (text {text}, data {data}, bss {bss})"
-                                  f"{stack}")
+            raise ControllerError(
+                f"{source} does not fit the {t.name}: flash {fw.flash} of {t.flash} bytes, "
+                f"RAM {fw.ram} of {t.ram} bytes (text {text}, data {data}, bss {bss})"
+                f"{stack}"
+            )
         fw.warnings = _portability(t, source, cc, obj, elf, compiler_output)
         if t.ram - fw.ram < STACK_HEADROOM:
-            fw.warnings.append(f"{source}: static data leaves {t.ram - fw.ram} bytes of the {t.name}'s RAM "
-                               f"for the stack (the bundled learner's stack peaks near 500 bytes)")
+            fw.warnings.append(
+                f"{source}: static data leaves {t.ram - fw.ram} bytes of the {t.name}'s RAM "
+                f"for the stack (the bundled learner's stack peaks near 500 bytes)"
+            )
         os.replace(elf, out)
     if t.hex:
         fw.hex = out.with_suffix(".hex")
-        proc = _run([t.tool("objcopy"), "-O", "ihex", "-R", ".eeprom", "-R", ".fuse", "-R", ".lock",
-                     "-R", ".signature", out, fw.hex])
+        proc = _run(
+            [
+                t.tool("objcopy"),
+                "-O",
+                "ihex",
+                "-R",
+                ".eeprom",
+                "-R",
+                ".fuse",
+                "-R",
+                ".lock",
+                "-R",
+                ".signature",
+                out,
+                fw.hex,
+            ]
+        )
         if proc.returncode != 0:
             raise ControllerError(f"cannot write {fw.hex}: {proc.stderr.strip()}")
     return fw
 
 
-def cached_firmware(source: Path, target: str = "atmega128", transport: str = "link",
-                    cache: Optional[os.PathLike] = None) -> Path:
+def cached_firmware(
+    source: Path, target: str = "atmega128", transport: str = "link", cache: Optional[os.PathLike] = None
+) -> Path:
     """The ELF of a controller for a target, built once per source and SDK library and cached."""
     root = _cache_root(cache)
     t = targets()[target]

@@ -12,16 +12,29 @@ from .build import TRANSPORTS, build_firmware, find_source, targets
 
 def add_compile_parser(sub) -> None:
     """Add the compile-controller subcommand to the ``ussr`` command group."""
-    p = sub.add_parser("compile-controller",
-                       help="build a controller as firmware (or for the host); report its flash and RAM")
+    p = sub.add_parser(
+        "compile-controller", help="build a controller as firmware (or for the host); report its flash and RAM"
+    )
     p.add_argument("source", help="a controller .c file, or the name of a bundled controller (e.g. learner)")
-    p.add_argument("--target", default="atmega128", choices=["host", *targets()],
-                   help="atmega128 (ATRON, default), cortex-m3 (generic ARM, M-TRAN's stand-in) or host")
-    p.add_argument("-o", "--output", default=None,
-                   help="the ELF to write (default: STEM.TARGET.elf here); the Intel HEX goes beside it")
-    p.add_argument("--transport", default="link", choices=TRANSPORTS,
-                   help="link: protocol v1 over the link UART (firmware in the loop, tethered; default); "
-                        "local: the module alone, commands to its drivers (stubs until filled in)")
+    p.add_argument(
+        "--target",
+        default="atmega128",
+        choices=["host", *targets()],
+        help="atmega128 (ATRON, default), cortex-m3 (generic ARM, M-TRAN's stand-in) or host",
+    )
+    p.add_argument(
+        "-o",
+        "--output",
+        default=None,
+        help="the ELF to write (default: STEM.TARGET.elf here); the Intel HEX goes beside it",
+    )
+    p.add_argument(
+        "--transport",
+        default="link",
+        choices=TRANSPORTS,
+        help="link: protocol v1 over the link UART (firmware in the loop, tethered; default); "
+        "local: the module alone, commands to its drivers (stubs until filled in)",
+    )
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(fn=run)
 

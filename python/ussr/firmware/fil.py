@@ -31,8 +31,10 @@ __all__ = ["BRIDGE", "fil_command", "read_stats"]
 def bridge() -> Path:
     """The installed ussr-fil, or a ControllerError saying why there is none."""
     if not BRIDGE.is_file():
-        raise ControllerError("firmware in the loop needs ussr-fil, which this installation lacks: it was "
-                              "built without libsimavr (Debian: libsimavr-dev libelf-dev, then reinstall)")
+        raise ControllerError(
+            "firmware in the loop needs ussr-fil, which this installation lacks: it was "
+            "built without libsimavr (Debian: libsimavr-dev libelf-dev, then reinstall)"
+        )
     return BRIDGE
 
 

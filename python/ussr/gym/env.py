@@ -20,8 +20,12 @@ from ..sim import Simulation
 ACTION_MODES = ("auto", "velocity", "position")
 
 #: connector states in the observation: latched 1, free 0, latch opening or closing 0.5
-CONNECTOR_CODE = {_core.ConnectorState.idle: 0.0, _core.ConnectorState.connecting: 0.5,
-                  _core.ConnectorState.connected: 1.0, _core.ConnectorState.disconnecting: 0.5}
+CONNECTOR_CODE = {
+    _core.ConnectorState.idle: 0.0,
+    _core.ConnectorState.connecting: 0.5,
+    _core.ConnectorState.connected: 1.0,
+    _core.ConnectorState.disconnecting: 0.5,
+}
 
 RewardFn = Callable[["UssrEnv"], float]
 
@@ -61,17 +65,27 @@ class UssrEnv(gymnasium.Env):
 
     metadata: Dict[str, Any] = {"render_modes": []}
 
-    def __init__(self, robot: Union[str, "os.PathLike[str]", _core.Model] = "two-wheeler", *,
-                 robot_params: Optional[Dict[str, Any]] = None, frame_skip: int = 10,
-                 episode_steps: int = 200,
-                 action_mode: str = "auto", reward: Union[str, RewardFn] = "eq5",
-                 max_tilt: Optional[float] = None, render_mode: Optional[str] = None):
+    def __init__(
+        self,
+        robot: Union[str, "os.PathLike[str]", _core.Model] = "two-wheeler",
+        *,
+        robot_params: Optional[Dict[str, Any]] = None,
+        frame_skip: int = 10,
+        episode_steps: int = 200,
+        action_mode: str = "auto",
+        reward: Union[str, RewardFn] = "eq5",
+        max_tilt: Optional[float] = None,
+        render_mode: Optional[str] = None,
+    ):
         if render_mode is not None:
-            raise ValueError(f"render_mode must be None (no render modes; record with env.sim.record(PATH) "
-                             f"or watch with env.sim.view()), got {render_mode!r}")
+            raise ValueError(
+                f"render_mode must be None (no render modes; record with env.sim.record(PATH) "
+                f"or watch with env.sim.view()), got {render_mode!r}"
+            )
         if not (_is_int(frame_skip) and frame_skip >= 1):
-            raise ValueError(f"frame_skip must be an integer >= 1 (physics steps per environment step), "
-                             f"got {frame_skip!r}")
+            raise ValueError(
+                f"frame_skip must be an integer >= 1 (physics steps per environment step), got {frame_skip!r}"
+            )
         if not (_is_int(episode_steps) and episode_steps >= 1):
             raise ValueError(f"episode_steps must be an integer >= 1, got {episode_steps!r}")
         if action_mode not in ACTION_MODES:
@@ -113,13 +127,14 @@ class UssrEnv(gymnasium.Env):
         if not self._joints:
             raise ValueError(f"{self.robot}: the robot has no joints to act with")
         names = [world.module_name(m) for m in range(world.num_modules())]
-        self.joint_names = [names[m] if world.num_joints(m) == 1 else f"{names[m]}.{j}"
-                            for m, j, _, _ in self._joints]
+        self.joint_names = [names[m] if world.num_joints(m) == 1 else f"{names[m]}.{j}" for m, j, _, _ in self._joints]
         nm = world.num_modules()
         self._connectors = [(m, c) for m in range(nm) for c in range(world.num_connectors(m))]
-        self.observation_names = ([f"angle:{n}" for n in self.joint_names]
-                                  + [f"tilt:{names[m]}.{a}" for m in range(nm) for a in "xyz"]
-                                  + [f"connector:{names[m]}.{c}" for m, c in self._connectors])
+        self.observation_names = (
+            [f"angle:{n}" for n in self.joint_names]
+            + [f"tilt:{names[m]}.{a}" for m in range(nm) for a in "xyz"]
+            + [f"connector:{names[m]}.{c}" for m, c in self._connectors]
+        )
         nj, nc = len(self._joints), len(self._connectors)
         low = np.concatenate([np.full(nj, -np.pi), np.full(3 * nm, -1.0), np.zeros(nc)]).astype(np.float32)
         high = np.concatenate([np.full(nj, np.pi), np.full(3 * nm, 1.0), np.ones(nc)]).astype(np.float32)
@@ -144,8 +159,9 @@ class UssrEnv(gymnasium.Env):
         for m in self._behaving:
             self.sim.world.set_behaviour(m, "")
         # the robot's tilt costs as much as the rest of the observation: only measured for max_tilt
-        self.supervisor = RewardSupervisor(self.sim, self.control_period, mode="none",
-                                           track_tilt=self.max_tilt is not None)
+        self.supervisor = RewardSupervisor(
+            self.sim, self.control_period, mode="none", track_tilt=self.max_tilt is not None
+        )
         self.step_start = self.supervisor.last
         self._steps = 0
         self._needs_reset = False
@@ -153,8 +169,7 @@ class UssrEnv(gymnasium.Env):
 
     def step(self, action):
         if self._needs_reset:
-            raise RuntimeError("call reset() before step(), and again after an episode ends "
-                               "(terminated or truncated)")
+            raise RuntimeError("call reset() before step(), and again after an episode ends (terminated or truncated)")
         self._command(self._check_action(action))
         self.sim.step(self.frame_skip)
         self._steps += 1
@@ -177,11 +192,15 @@ class UssrEnv(gymnasium.Env):
         try:
             a = np.asarray(action, dtype=np.float64)
         except (TypeError, ValueError) as e:
-            raise TypeError(f"action must be numbers, one per joint ({len(self._joints)}: "
-                            f"{', '.join(self.joint_names)}), got {action!r}") from e
+            raise TypeError(
+                f"action must be numbers, one per joint ({len(self._joints)}: "
+                f"{', '.join(self.joint_names)}), got {action!r}"
+            ) from e
         if a.shape != self.action_space.shape:
-            raise ValueError(f"action must have shape {self.action_space.shape}, one value in [-1, 1] per "
-                             f"joint ({', '.join(self.joint_names)}), got shape {a.shape}")
+            raise ValueError(
+                f"action must have shape {self.action_space.shape}, one value in [-1, 1] per "
+                f"joint ({', '.join(self.joint_names)}), got shape {a.shape}"
+            )
         bad = [self.joint_names[i] for i in np.flatnonzero(~np.isfinite(a))]
         if bad:
             raise ValueError(f"action is not finite (NaN or infinite) for {', '.join(bad)}: {a.tolist()}")

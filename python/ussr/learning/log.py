@@ -11,8 +11,10 @@ from __future__ import annotations
 import re
 from typing import NamedTuple, Optional
 
-_LINE = re.compile(r"it=(?P<it>\d+) R=(?P<reward>\S+)(?: row=(?P<row>\d+))?(?: joint=(?P<joint>\d+))? "
-                   r"a=(?P<action>\d+) q=(?P<q>\S+)")
+_LINE = re.compile(
+    r"it=(?P<it>\d+) R=(?P<reward>\S+)(?: row=(?P<row>\d+))?(?: joint=(?P<joint>\d+))? "
+    r"a=(?P<action>\d+) q=(?P<q>\S+)"
+)
 
 #: Names of the learner's actions in action mode (Sect. 5.2 of the paper).
 ACTION_NAMES = ("HomeStop", "RightRotate", "LeftRotate")
@@ -23,8 +25,8 @@ REPORT = "learner: "
 class LogLine(NamedTuple):
     iteration: int
     reward: float
-    row: int      # gait-table row (0 in action mode)
-    joint: int    # M-TRAN actuator (0 for ATRON)
+    row: int  # gait-table row (0 in action mode)
+    joint: int  # M-TRAN actuator (0 for ATRON)
     action: int
     q: list
 
@@ -34,5 +36,11 @@ def parse(text: str) -> Optional[LogLine]:
     m = _LINE.match(text)
     if not m:
         return None
-    return LogLine(int(m["it"]), float(m["reward"]), int(m["row"] or 0), int(m["joint"] or 0), int(m["action"]),
-                   [float(x) for x in m["q"].split(",")])
+    return LogLine(
+        int(m["it"]),
+        float(m["reward"]),
+        int(m["row"] or 0),
+        int(m["joint"] or 0),
+        int(m["action"]),
+        [float(x) for x in m["q"].split(",")],
+    )

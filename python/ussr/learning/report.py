@@ -21,16 +21,20 @@ def load_trial(path: Path):
 
     verify_trial_file(path, *trial_checksums(path))
     table = pq.read_table(path)
-    meta = {k.decode()[5:]: json.loads(v.decode()) for k, v in (table.schema.metadata or {}).items()
-            if k.decode().startswith("ussr.")}
+    meta = {
+        k.decode()[5:]: json.loads(v.decode())
+        for k, v in (table.schema.metadata or {}).items()
+        if k.decode().startswith("ussr.")
+    }
     cols = {name: table.column(name).to_pylist() for name in table.column_names}
     return cols, meta
 
 
 def reward_trace(cols) -> tuple[np.ndarray, np.ndarray]:
     """(time [s], reward [m/s]) per iteration."""
-    rows = sorted((it, t, r) for it, t, r, m in zip(cols["iteration"], cols["time"], cols["reward"],
-                                                    cols["module"]) if m == -1)
+    rows = sorted(
+        (it, t, r) for it, t, r, m in zip(cols["iteration"], cols["time"], cols["reward"], cols["module"]) if m == -1
+    )
     return np.array([t for _, t, _ in rows]), np.array([r for _, _, r in rows])
 
 
@@ -72,8 +76,9 @@ def settled(ok: Sequence[bool], hold: Optional[int]) -> Optional[int]:
     return len(ok) - run if hold is None and run else None
 
 
-def settle_time(pref: dict[int, tuple], optimal: set, period: float, hold: Optional[float],
-                start: int = 0) -> Optional[float]:
+def settle_time(
+    pref: dict[int, tuple], optimal: set, period: float, hold: Optional[float], start: int = 0
+) -> Optional[float]:
     """Time [s] from which the preferred controller is one of the optimal ones and stays one for
     `hold` seconds (None: to the end of the trial), counted from iteration `start` on (the end of
     the initialisation phase, whose preferences come from partly initialised estimates)."""
@@ -83,8 +88,9 @@ def settle_time(pref: dict[int, tuple], optimal: set, period: float, hold: Optio
     return None if k is None else its[k] * period
 
 
-def time_to_reach(t: np.ndarray, r: np.ndarray, level: float, smooth: int = 5, start: int = 0,
-                  hold: Optional[int] = 1) -> Optional[float]:
+def time_to_reach(
+    t: np.ndarray, r: np.ndarray, level: float, smooth: int = 5, start: int = 0, hold: Optional[int] = 1
+) -> Optional[float]:
     """Time [s] at which the reward, smoothed over `smooth` iterations, first reaches `level` and
     stays there for `hold` iterations in a row (None: to the end). Rewards before index `start` (the
     initialisation phase) are left out, so no window includes them."""
@@ -100,8 +106,9 @@ def time_to_reach(t: np.ndarray, r: np.ndarray, level: float, smooth: int = 5, s
 def per_minute(traces: list[tuple[np.ndarray, np.ndarray]], minutes: float) -> tuple[np.ndarray, np.ndarray]:
     """(end of each minute, mean over trials of each trial's mean reward in that minute [m/s])."""
     edges = np.arange(0, minutes + 1e-9, 1.0)
-    means = [np.mean([r[(t / 60 > a) & (t / 60 <= b)].mean() for t, r in traces])
-             for a, b in zip(edges[:-1], edges[1:])]
+    means = [
+        np.mean([r[(t / 60 > a) & (t / 60 <= b)].mean() for t, r in traces]) for a, b in zip(edges[:-1], edges[1:])
+    ]
     return edges[1:], np.array(means)
 
 
@@ -111,7 +118,7 @@ def plot_binned(ax, traces: list[np.ndarray], iterations: int, bin_: int, label:
     traces = [r[:iterations] for r in traces if len(r) >= iterations]
     if not traces:
         return
-    v = np.array(traces)[:, :iterations // bin_ * bin_].reshape(len(traces), -1, bin_).mean(axis=2)
+    v = np.array(traces)[:, : iterations // bin_ * bin_].reshape(len(traces), -1, bin_).mean(axis=2)
     x = (np.arange(v.shape[1]) + 1) * bin_
     ax.plot(x, v.mean(axis=0) * 100, label=f"{label} (n = {len(traces)})")
     if len(v) > 1:
@@ -133,8 +140,12 @@ def censor(pref: dict[int, tuple], brief: int = 2) -> dict[int, tuple]:
             j += 1
         runs.append((i, j - i + 1))
         i = j + 1
-    keep = {its[i + k] for n, (i, length) in enumerate(runs)
-            if length > brief or n in (0, len(runs) - 1) for k in range(length)}
+    keep = {
+        its[i + k]
+        for n, (i, length) in enumerate(runs)
+        if length > brief or n in (0, len(runs) - 1)
+        for k in range(length)
+    }
     return {it: c for it, c in pref.items() if it in keep}
 
 
@@ -157,7 +168,7 @@ def sample_std(x) -> float:
 
 
 def mean_std(x, digits: int = 1, scale: float = 1.0) -> str:
-    """"mean +- sample std" for a table; "-" for no values, and the std "-" for one value."""
+    """ "mean +- sample std" for a table; "-" for no values, and the std "-" for one value."""
     x = np.asarray(x, dtype=float) * scale
     if len(x) == 0:
         return "-"
@@ -166,8 +177,10 @@ def mean_std(x, digits: int = 1, scale: float = 1.0) -> str:
 
 
 def machine() -> str:
-    return f"{platform.node()} ({platform.machine()}, {platform.system()} {platform.release()}), " \
-           f"Python {platform.python_version()}"
+    return (
+        f"{platform.node()} ({platform.machine()}, {platform.system()} {platform.release()}), "
+        f"Python {platform.python_version()}"
+    )
 
 
 def provenance(paths) -> str:
@@ -186,8 +199,7 @@ def provenance(paths) -> str:
 def header(title: str, command: str, paths=None) -> str:
     """The report's title, the command, date and machine, and (given the trial files) their provenance."""
     made = provenance(paths) + "\n\n" if paths is not None else ""
-    return (f"# {title}\n\nMade by `{command}` on {datetime.date.today().isoformat()}, "
-            f"machine: {machine()}.\n\n{made}")
+    return f"# {title}\n\nMade by `{command}` on {datetime.date.today().isoformat()}, machine: {machine()}.\n\n{made}"
 
 
 def markdown_table(rows: list[list], head: list[str]) -> str:

@@ -53,8 +53,10 @@ def read_manifest(out: Path) -> dict:
     try:
         m = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError) as e:
-        raise ResultsError(f"{path}: not a readable manifest ({e}); it holds the trials' checksums: restore it, "
-                           f"or move it away to use the trials unchecked") from None
+        raise ResultsError(
+            f"{path}: not a readable manifest ({e}); it holds the trials' checksums: restore it, "
+            f"or move it away to use the trials unchecked"
+        ) from None
     if not isinstance(m, dict) or not isinstance(m.get("checksums", {}), dict):
         raise ResultsError(f"{path}: not a ussr results manifest (expected an object with a 'checksums' object)")
     return m
@@ -68,12 +70,16 @@ def verify_trial_file(path: Path, out: Path, checksums: Optional[dict]) -> None:
     rel = Path(path).resolve().relative_to(Path(out).resolve()).as_posix()
     want = checksums.get(rel)
     if want is None:
-        raise ResultsError(f"{path}: no checksum for it in {Path(out) / 'manifest.json'}: not written by "
-                           f"this results store (move it away, or rerun into a new --out)")
+        raise ResultsError(
+            f"{path}: no checksum for it in {Path(out) / 'manifest.json'}: not written by "
+            f"this results store (move it away, or rerun into a new --out)"
+        )
     got = sha256_file(path)
     if got != want:
-        raise ResultsError(f"{path}: corrupt: its SHA-256 is {got[:16]}..., the manifest stored {want[:16]}... "
-                           f"when it was written; rerun the sweep or experiment into the same --out to redo it")
+        raise ResultsError(
+            f"{path}: corrupt: its SHA-256 is {got[:16]}..., the manifest stored {want[:16]}... "
+            f"when it was written; rerun the sweep or experiment into the same --out to redo it"
+        )
 
 
 _manifests: dict = {}  # manifest path -> ((mtime, size), checksums): a report reads many trials of one
@@ -105,8 +111,13 @@ def versions() -> dict[str, str]:
 
     from .. import _core
 
-    return {"ussr": _core.__version__, "python": platform.python_version(), "pyarrow": pa.__version__,
-            "dask": dask.__version__, "distributed": distributed.__version__}
+    return {
+        "ussr": _core.__version__,
+        "python": platform.python_version(),
+        "pyarrow": pa.__version__,
+        "dask": dask.__version__,
+        "distributed": distributed.__version__,
+    }
 
 
 class ResultStore:
@@ -119,7 +130,7 @@ class ResultStore:
         self.checksums: Optional[dict] = self.manifest.get("checksums")
         self.legacy = self.checksums is None
         self.checksums = dict(self.checksums or {})
-        self.adopted = 0     # trial files without a checksum that were taken as they are
+        self.adopted = 0  # trial files without a checksum that were taken as they are
         self._checked: set[str] = set()  # keys whose file was verified in this run
 
     def path(self, spec: TrialSpec) -> Path:
@@ -153,8 +164,10 @@ class ResultStore:
         diff = [k for k in wanted if k in stored and stored[k] != wanted[k]]
         if diff:
             k = diff[0]
-            raise ResultsError(f"{path} was made with {k} = {stored[k]}, this run asks for {wanted[k]}; "
-                               f"use another --out directory or --replace")
+            raise ResultsError(
+                f"{path} was made with {k} = {stored[k]}, this run asks for {wanted[k]}; "
+                f"use another --out directory or --replace"
+            )
         if want is None:
             self.checksums[rel] = sha256_file(path)
             self.adopted += 1
@@ -226,7 +239,8 @@ class ResultStore:
         raise ResultsError(
             f"{self.out} holds {len(stale)} trials of other settings that would mix with this run's"
             f"{': ' + ', '.join(changes) if changes else ''} (e.g. {examples}). Use another --out directory, "
-            f"or --replace to move them aside into {self.out}/replaced-DATE/")
+            f"or --replace to move them aside into {self.out}/replaced-DATE/"
+        )
 
     def write(self, spec: TrialSpec, table: pa.Table) -> Path:
         path = self.path(spec)
@@ -259,8 +273,7 @@ class ResultStore:
         os.replace(tmp, path)
         return path
 
-    def write_manifest(self, specs: Iterable[TrialSpec], failed: dict[str, str],
-                       sweep: Optional[dict] = None) -> Path:
+    def write_manifest(self, specs: Iterable[TrialSpec], failed: dict[str, str], sweep: Optional[dict] = None) -> Path:
         rows = []
         for s in specs:
             status = "done" if self.path(s).is_file() else ("failed" if s.key in failed else "missing")
@@ -268,9 +281,14 @@ class ResultStore:
             if s.key in failed:
                 row["reason"] = failed[s.key]
             rows.append(row)
-        self.manifest = {"sweep": sweep, "versions": versions(), "updated": time.strftime("%Y-%m-%d %H:%M:%S %Z"),
-                         "machine": f"{platform.node()} {platform.machine()}", "trials": rows,
-                         "failed": [{"key": k, "reason": r} for k, r in failed.items()]}
+        self.manifest = {
+            "sweep": sweep,
+            "versions": versions(),
+            "updated": time.strftime("%Y-%m-%d %H:%M:%S %Z"),
+            "machine": f"{platform.node()} {platform.machine()}",
+            "trials": rows,
+            "failed": [{"key": k, "reason": r} for k, r in failed.items()],
+        }
         return self._save()
 
 
@@ -279,8 +297,9 @@ def sweep_changes(old: Optional[dict], new: Optional[dict]) -> list[str]:
     if not old or not new:
         return []
     new = json.loads(json.dumps(new, default=str))  # tuples as lists, as the manifest has them
-    changes = [f"{k} {old.get(k)!r} -> {new.get(k)!r}" for k in ("experiment", "trials", "seed")
-               if old.get(k) != new.get(k)]
+    changes = [
+        f"{k} {old.get(k)!r} -> {new.get(k)!r}" for k in ("experiment", "trials", "seed") if old.get(k) != new.get(k)
+    ]
     for part in ("fixed", "grid"):
         a, b = old.get(part) or {}, new.get(part) or {}
         for k in sorted(set(a) | set(b)):

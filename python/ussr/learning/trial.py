@@ -31,25 +31,25 @@ class TrialSpec:
     """Everything that defines one trial; its fields are stored with the results."""
 
     experiment: str
-    robot: str                       # bundled robot name or description path, or a generated robot
-    strategy: str = "accelerated"    # normal | accelerated | random
+    robot: str  # bundled robot name or description path, or a generated robot
+    strategy: str = "accelerated"  # normal | accelerated | random
     seed: int = 0
-    minutes: float = 60.0            # simulated time
-    period: float = 7.0              # learning iteration T [s]
+    minutes: float = 60.0  # simulated time
+    period: float = 7.0  # learning iteration T [s]
     alpha: float = 0.1
     epsilon: float = 0.2
-    explore: str = "any"             # any | other: what an exploring pick draws from (learner.c)
-    q0: Optional[tuple] = None       # initial Q values (None: the initialisation phase)
-    disabled_labels: tuple = ()      # modules with one of these labels stay at home
-    fixed: tuple = ()                # ((module name, action), ...): fixed actions, no learning
-    mode: str = "action"             # action | table
-    reward: str = "radio"            # radio | ir (Sect. 5.3)
-    extra: str = ""                  # further learner arguments
-    world_preset: str = ""           # a named world preset (`<world preset>`, e.g. "ussr-ase"); "": the robot's own
-    lose_at: float = 0.0             # Sect. 6.7: at this time [s] the modules labelled lose_label detach (0: never)
+    explore: str = "any"  # any | other: what an exploring pick draws from (learner.c)
+    q0: Optional[tuple] = None  # initial Q values (None: the initialisation phase)
+    disabled_labels: tuple = ()  # modules with one of these labels stay at home
+    fixed: tuple = ()  # ((module name, action), ...): fixed actions, no learning
+    mode: str = "action"  # action | table
+    reward: str = "radio"  # radio | ir (Sect. 5.3)
+    extra: str = ""  # further learner arguments
+    world_preset: str = ""  # a named world preset (`<world preset>`, e.g. "ussr-ase"); "": the robot's own
+    lose_at: float = 0.0  # Sect. 6.7: at this time [s] the modules labelled lose_label detach (0: never)
     lose_label: str = "lost"
-    robot_params: tuple = ()         # ((name, value), ...) of a generated robot, e.g. (("legs", 12),)
-    events: tuple = ()               # ((time [s], kind, target), ...): Sect. 6.6's EVENTS to the learners
+    robot_params: tuple = ()  # ((name, value), ...) of a generated robot, e.g. (("legs", 12),)
+    events: tuple = ()  # ((time [s], kind, target), ...): Sect. 6.6's EVENTS to the learners
     tags: tuple = field(default_factory=tuple)  # experiment-specific (key, value) pairs
 
     @property
@@ -68,14 +68,20 @@ def learner_args(spec: TrialSpec, labels, name: str) -> str:
         q = ["0"] * 3
         q[fixed[name]] = "1"
         return f"strategy=normal alpha=0 epsilon=0 q0={','.join(q)}"
-    args = [f"strategy={spec.strategy}", f"alpha={spec.alpha:g}", f"epsilon={spec.epsilon:g}",
-            f"mode={spec.mode}", f"reward={spec.reward}", f"period_ms={int(round(spec.period * 1000))}"]
+    args = [
+        f"strategy={spec.strategy}",
+        f"alpha={spec.alpha:g}",
+        f"epsilon={spec.epsilon:g}",
+        f"mode={spec.mode}",
+        f"reward={spec.reward}",
+        f"period_ms={int(round(spec.period * 1000))}",
+    ]
     if spec.explore != "any":
         # only when not the learner's default: the argument string has 127 bytes (USSR_MAX_ARGS)
         args.append(f"explore={spec.explore}")
     if spec.q0 is not None:
         args.append("q0=" + ",".join(f"{v:g}" for v in spec.q0))
-    if any(l in spec.disabled_labels for l in labels):
+    if any(label in spec.disabled_labels for label in labels):
         args.append("disabled=1")
     if spec.extra:
         args.append(spec.extra)
@@ -83,9 +89,11 @@ def learner_args(spec: TrialSpec, labels, name: str) -> str:
 
 
 # what the supervisor tells the learners at an event (learner.c): kind -> (message, to whom)
-EVENTS = {"reconfigure": b"C",  # every module: learning stops, the robot does its reconf script, learning goes on
-          "fault": b"F",        # the target modules stop off home and learn no more...
-          "reactivate": b"A"}   # ...until this
+EVENTS = {
+    "reconfigure": b"C",  # every module: learning stops, the robot does its reconf script, learning goes on
+    "fault": b"F",  # the target modules stop off home and learn no more...
+    "reactivate": b"A",
+}  # ...until this
 
 
 def event_targets(model, kind: str, target: str) -> list[int]:
@@ -136,8 +144,13 @@ def parameters_hash(model) -> str:
     p = model.params
     numbers = {k: p.get(k) for k in p.keys()}
     w = model.world
-    numbers.update({f"model.world.{k}": getattr(w, k) for k in dir(w) if not k.startswith("_")
-                    and isinstance(getattr(w, k), (int, float))})
+    numbers.update(
+        {
+            f"model.world.{k}": getattr(w, k)
+            for k in dir(w)
+            if not k.startswith("_") and isinstance(getattr(w, k), (int, float))
+        }
+    )
     numbers["model.world.ground"] = (w.ground.name, w.ground.friction)
     text = json.dumps(numbers, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
@@ -174,8 +187,10 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
         raise RuntimeError(f"trial {spec.key}: controller faults: {faults[:3]}")
     rewards = {k: (t, r) for k, t, r in sup.records}
     tilts = dict(zip((k for k, *_ in sup.records), sup.tilts))
-    cols = {c: [] for c in ("iteration", "time", "reward", "module", "name", "labels", "row", "joint", "action",
-                            "q", "tilt")}
+    cols = {
+        c: []
+        for c in ("iteration", "time", "reward", "module", "name", "labels", "row", "joint", "action", "q", "tilt")
+    }
     for module, text in logs:
         line = learner_log.parse(text)
         if line is None:
@@ -197,19 +212,21 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
     for k, (t, r) in rewards.items():
         for c, v in zip(cols, (k, t, r, -1, "", "", 0, 0, -1, [], tilts.get(k))):
             cols[c].append(v)
-    table = pa.table({
-        "iteration": pa.array(cols["iteration"], pa.int32()),
-        "time": pa.array(cols["time"], pa.float64()),
-        "reward": pa.array(cols["reward"], pa.float64()),
-        "module": pa.array(cols["module"], pa.int16()),
-        "name": pa.array(cols["name"], pa.string()),
-        "labels": pa.array(cols["labels"], pa.string()),
-        "row": pa.array(cols["row"], pa.int8()),
-        "joint": pa.array(cols["joint"], pa.int8()),  # M-TRAN: the actuator whose table the row is
-        "action": pa.array(cols["action"], pa.int8()),
-        "q": pa.array(cols["q"], pa.list_(pa.float32())),
-        "tilt": pa.array(cols["tilt"], pa.float32()),  # the reward rows: the robot's tilt [deg] (fall-over)
-    })
+    table = pa.table(
+        {
+            "iteration": pa.array(cols["iteration"], pa.int32()),
+            "time": pa.array(cols["time"], pa.float64()),
+            "reward": pa.array(cols["reward"], pa.float64()),
+            "module": pa.array(cols["module"], pa.int16()),
+            "name": pa.array(cols["name"], pa.string()),
+            "labels": pa.array(cols["labels"], pa.string()),
+            "row": pa.array(cols["row"], pa.int8()),
+            "joint": pa.array(cols["joint"], pa.int8()),  # M-TRAN: the actuator whose table the row is
+            "action": pa.array(cols["action"], pa.int8()),
+            "q": pa.array(cols["q"], pa.list_(pa.float32())),
+            "tilt": pa.array(cols["tilt"], pa.float32()),  # the reward rows: the robot's tilt [deg] (fall-over)
+        }
+    )
     table = with_setting_columns(table, spec)
     meta = {k: json.dumps(v) for k, v in asdict(spec).items()}
     meta["provenance"] = json.dumps(provenance(model))
@@ -219,10 +236,21 @@ def run_trial(spec: TrialSpec, record: Optional[str] = None) -> pa.Table:
 
 # the spec's settings that become columns of a trial table, so a folder of trials reads as one table
 # (column name: spec field; the reward's mode would clash with the reward column)
-SETTING_COLUMNS = {"experiment": "experiment", "robot": "robot", "strategy": "strategy", "seed": "seed",
-                   "minutes": "minutes", "period": "period", "alpha": "alpha", "epsilon": "epsilon",
-                   "explore": "explore", "mode": "mode", "reward_mode": "reward", "world_preset": "world_preset",
-                   "key": "key"}
+SETTING_COLUMNS = {
+    "experiment": "experiment",
+    "robot": "robot",
+    "strategy": "strategy",
+    "seed": "seed",
+    "minutes": "minutes",
+    "period": "period",
+    "alpha": "alpha",
+    "epsilon": "epsilon",
+    "explore": "explore",
+    "mode": "mode",
+    "reward_mode": "reward",
+    "world_preset": "world_preset",
+    "key": "key",
+}
 
 
 def with_setting_columns(table: pa.Table, spec: TrialSpec) -> pa.Table:
@@ -234,6 +262,10 @@ def with_setting_columns(table: pa.Table, spec: TrialSpec) -> pa.Table:
         if name in table.column_names:
             continue
         typ = pa.string() if isinstance(v, str) else pa.int64() if isinstance(v, int) else pa.float64()
-        table = table.append_column(name, pa.array([v] * table.num_rows, typ).dictionary_encode()
-                                    if typ == pa.string() else pa.array([v] * table.num_rows, typ))
+        table = table.append_column(
+            name,
+            pa.array([v] * table.num_rows, typ).dictionary_encode()
+            if typ == pa.string()
+            else pa.array([v] * table.num_rows, typ),
+        )
     return table

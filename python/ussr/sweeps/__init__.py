@@ -18,13 +18,32 @@ from .backend import RETRIES, Backend, run_specs
 from .spec import Sweep, load_sweep, parse_sweep
 from ..learning.store import ResultsError, ResultStore
 
-__all__ = ["RETRIES", "Backend", "ResultsError", "ResultStore", "Sweep", "load_sweep", "parse_sweep", "run", "summarise"]
+__all__ = [
+    "RETRIES",
+    "Backend",
+    "ResultsError",
+    "ResultStore",
+    "Sweep",
+    "load_sweep",
+    "parse_sweep",
+    "run",
+    "summarise",
+]
 
 
-def run(specs: Iterable[TrialSpec], out: Path, *, scheduler: Optional[str] = None, workers: Optional[int] = None,
-        retries: int = RETRIES, progress: bool = True, sweep: Optional[dict] = None, record: bool = False,
-        on_done: Optional[Callable[[TrialSpec, Path], None]] = None,
-        replace: bool = False) -> tuple[list[Path], dict[str, str]]:
+def run(
+    specs: Iterable[TrialSpec],
+    out: Path,
+    *,
+    scheduler: Optional[str] = None,
+    workers: Optional[int] = None,
+    retries: int = RETRIES,
+    progress: bool = True,
+    sweep: Optional[dict] = None,
+    record: bool = False,
+    on_done: Optional[Callable[[TrialSpec, Path], None]] = None,
+    replace: bool = False,
+) -> tuple[list[Path], dict[str, str]]:
     """Run every spec not yet in the store at `out`; returns the paths of all finished trials (in
     spec order) and {key: reason} of the failed ones. With `record`, each trial is also recorded
     into out/recordings/KEY.rec (docs/recording.md). The manifest is written even on Ctrl-C.
@@ -42,16 +61,17 @@ def run(specs: Iterable[TrialSpec], out: Path, *, scheduler: Optional[str] = Non
     failed: dict[str, str] = {}
     todo = [s for s in specs if not store.is_done(s)]
     if store.adopted:
-        print(f"ussr: warning: {store.adopted} trial files in {store.trials} were written before checksums "
-              f"were stored; they were read whole and are taken as they are, with checksums from now on",
-              file=sys.stderr)
+        print(
+            f"ussr: warning: {store.adopted} trial files in {store.trials} were written before checksums "
+            f"were stored; they were read whole and are taken as they are, with checksums from now on",
+            file=sys.stderr,
+        )
     try:
         if todo:
             with Backend(scheduler, workers=min(workers or os.cpu_count() or 1, len(todo))) as b:
                 if b.dashboard:
                     print(f"ussr: Dask dashboard at {b.dashboard}", file=sys.stderr)
-                failed = run_specs(b, todo, store, progress=progress, retries=retries, on_done=on_done,
-                                   record=record)
+                failed = run_specs(b, todo, store, progress=progress, retries=retries, on_done=on_done, record=record)
     finally:
         store.write_manifest(specs, failed, sweep)
     return [store.path(s) for s in specs if store.path(s).is_file()], failed
@@ -75,8 +95,9 @@ def summarise(sweep: Sweep, paths: list[Path], failed: dict[str, str], command: 
     rows = []
     for point, v in sorted(groups.items(), key=lambda kv: [str(x) for x in kv[0]]):
         sd = report.sample_std(v)  # n - 1; "-" for a single trial
-        rows.append([*[str(x) for x in point], len(v), f"{np.mean(v) * 100:.2f}",
-                     "-" if np.isnan(sd) else f"{sd * 100:.2f}"])
+        rows.append(
+            [*[str(x) for x in point], len(v), f"{np.mean(v) * 100:.2f}", "-" if np.isnan(sd) else f"{sd * 100:.2f}"]
+        )
     text = report.header(f"Sweep {sweep.experiment} ({sweep.source})", command)
     text += report.markdown_table(rows, [*names, "trials", "velocity [cm/s]", "std [cm/s]"])
     if failed:

@@ -63,8 +63,9 @@ class Progress:
         spent = time.perf_counter() - self.start
         left = spent / self.done * (self.total - self.done)
         bar = "#" * int(30 * self.done / self.total)
-        sys.stderr.write(f"\r[{bar:<30}] {self.done}/{self.total} trials, {self.failed} failed, "
-                         f"{left / 60:5.1f} min left")
+        sys.stderr.write(
+            f"\r[{bar:<30}] {self.done}/{self.total} trials, {self.failed} failed, {left / 60:5.1f} min left"
+        )
         if self.done == self.total:
             sys.stderr.write("\n")
         sys.stderr.flush()
@@ -99,9 +100,13 @@ class Backend:
                 raise OSError(f"cannot reach the Dask scheduler at {address}: {e}") from e
         else:
             n = max(1, workers or os.cpu_count() or 1)
-            self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                        dashboard_address=":0" if _has_bokeh() else None,
-                                        silence_logs=logging.ERROR)
+            self.cluster = LocalCluster(
+                n_workers=n,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=":0" if _has_bokeh() else None,
+                silence_logs=logging.ERROR,
+            )
             self.client = Client(self.cluster)
         self._check_workers()
 
@@ -111,12 +116,16 @@ class Backend:
         try:
             found = self.client.run(_worker_version)
         except Exception as e:  # noqa: BLE001 - a worker without ussr cannot run trials
-            raise OSError(f"the Dask workers cannot import ussr ({e}); install ussr {_core.__version__} "
-                          f"in every worker's environment") from e
+            raise OSError(
+                f"the Dask workers cannot import ussr ({e}); install ussr {_core.__version__} "
+                f"in every worker's environment"
+            ) from e
         other = {w: v for w, v in found.items() if v != _core.__version__}
         if other:
-            raise OSError(f"Dask workers run other ussr versions than this one ({_core.__version__}): {other}; "
-                          f"results would not be comparable")
+            raise OSError(
+                f"Dask workers run other ussr versions than this one ({_core.__version__}): {other}; "
+                f"results would not be comparable"
+            )
 
     @property
     def dashboard(self) -> Optional[str]:
@@ -142,9 +151,15 @@ class Backend:
         self.close()
 
 
-def run_specs(backend: Backend, specs: list[TrialSpec], store: ResultStore, progress: bool = True,
-              retries: int = RETRIES, on_done: Optional[Callable[[TrialSpec, "object"], None]] = None,
-              record: bool = False) -> dict[str, str]:
+def run_specs(
+    backend: Backend,
+    specs: list[TrialSpec],
+    store: ResultStore,
+    progress: bool = True,
+    retries: int = RETRIES,
+    on_done: Optional[Callable[[TrialSpec, "object"], None]] = None,
+    record: bool = False,
+) -> dict[str, str]:
     """Run every spec the store does not hold yet; returns {key: reason} of the trials that failed.
     Each finished trial is written to the store as soon as it arrives (with its recording, if
     `record`)."""
@@ -182,8 +197,11 @@ def run_specs(backend: Backend, specs: list[TrialSpec], store: ResultStore, prog
                 table, recording, _ = f.result()
             except KilledWorker as e:
                 if attempts[key] <= retries:
-                    print(f"ussr: a worker died during trial {key}; running it again "
-                          f"(attempt {attempts[key] + 1} of {retries + 1})", file=sys.stderr)
+                    print(
+                        f"ussr: a worker died during trial {key}; running it again "
+                        f"(attempt {attempts[key] + 1} of {retries + 1})",
+                        file=sys.stderr,
+                    )
                     g = submit(spec)
                     running[g.key] = (g, key)
                     pending.add(g)
@@ -205,4 +223,3 @@ def run_specs(backend: Backend, specs: list[TrialSpec], store: ResultStore, prog
         client.cancel([f for f, _ in running.values()])
         raise
     return failed
-

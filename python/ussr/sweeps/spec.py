@@ -52,6 +52,7 @@ def _choice(options):
         if v not in options:
             raise ValueError(f"{name} must be one of {', '.join(options)}, got {v!r}")
         return v
+
     return check
 
 
@@ -108,8 +109,8 @@ class Sweep:
     experiment: str
     trials: int
     seed: int
-    fixed: dict      # parameter -> value, shared by all trials
-    grid: dict       # parameter -> tuple of values
+    fixed: dict  # parameter -> value, shared by all trials
+    grid: dict  # parameter -> tuple of values
     source: str
 
     def trial_specs(self) -> list[TrialSpec]:
@@ -126,8 +127,14 @@ class Sweep:
         return specs
 
     def as_dict(self) -> dict:
-        return {"experiment": self.experiment, "trials": self.trials, "seed": self.seed, "fixed": self.fixed,
-                "grid": self.grid, "source": self.source}
+        return {
+            "experiment": self.experiment,
+            "trials": self.trials,
+            "seed": self.seed,
+            "fixed": self.fixed,
+            "grid": self.grid,
+            "source": self.source,
+        }
 
 
 def _tag(v) -> str:
@@ -161,8 +168,9 @@ def _build(data: dict, source: str) -> Sweep:
     data = dict(data)
     experiment = data.pop("experiment", None)
     if not isinstance(experiment, str) or not _NAME.match(experiment):
-        raise ValueError("'experiment' must be a name of letters, digits, '.', '_' or '-' "
-                         f"(it names the trials), got {experiment!r}")
+        raise ValueError(
+            f"'experiment' must be a name of letters, digits, '.', '_' or '-' (it names the trials), got {experiment!r}"
+        )
     trials = data.pop("trials", 10)
     seed = data.pop("seed", 1)
     for name, v, lo in (("trials", trials, 1), ("seed", seed, 0)):
@@ -195,6 +203,8 @@ def _param(key: str, where: str) -> str:
     name = ALIASES.get(key, key)
     if name not in PARAMETERS:
         known = ", ".join(sorted(set(PARAMETERS) | set(ALIASES)))
-        raise ValueError(f"unknown parameter '{key}'{' in ' + where if where else ''} (known: {known}; "
-                         f"and experiment, trials, seed, [grid])")
+        raise ValueError(
+            f"unknown parameter '{key}'{' in ' + where if where else ''} (known: {known}; "
+            f"and experiment, trials, seed, [grid])"
+        )
     return name

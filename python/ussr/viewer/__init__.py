@@ -6,4 +6,13 @@ from .browser import Browser, find_chromium
 from .page import ViewerError, build_page, write_page
 from .render import Renderer, render_mp4, render_png
 
-__all__ = ["Browser", "Renderer", "ViewerError", "build_page", "find_chromium", "render_mp4", "render_png", "write_page"]
+__all__ = [
+    "Browser",
+    "Renderer",
+    "ViewerError",
+    "build_page",
+    "find_chromium",
+    "render_mp4",
+    "render_png",
+    "write_page",
+]

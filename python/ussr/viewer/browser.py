@@ -66,16 +66,31 @@ class Browser:
             os.dup2(a, 3)
             os.dup2(b, 4)
 
-        args = [exe, "--headless=new", "--remote-debugging-pipe", f"--user-data-dir={self._profile}",
-                "--no-first-run", "--no-default-browser-check", "--disable-extensions", "--disable-sync",
-                "--disable-background-networking", "--disable-component-update", "--disable-dev-shm-usage",
-                "--hide-scrollbars", "--mute-audio", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-                f"--window-size={self.width},{self.height}", "about:blank"]
+        args = [
+            exe,
+            "--headless=new",
+            "--remote-debugging-pipe",
+            f"--user-data-dir={self._profile}",
+            "--no-first-run",
+            "--no-default-browser-check",
+            "--disable-extensions",
+            "--disable-sync",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-dev-shm-usage",
+            "--hide-scrollbars",
+            "--mute-audio",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            f"--window-size={self.width},{self.height}",
+            "about:blank",
+        ]
         if os.geteuid() == 0:
             args.insert(1, "--no-sandbox")  # Chromium refuses to run as root inside its sandbox
         try:
-            self._proc = subprocess.Popen(args, stdin=subprocess.DEVNULL, stdout=self._log, stderr=self._log,
-                                          preexec_fn=wire_fds, close_fds=False)
+            self._proc = subprocess.Popen(
+                args, stdin=subprocess.DEVNULL, stdout=self._log, stderr=self._log, preexec_fn=wire_fds, close_fds=False
+            )
         except OSError as e:
             self._cleanup()
             raise ViewerError(f"cannot start {exe}: {e}") from None
@@ -87,8 +102,11 @@ class Browser:
             self._session = self._call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
             for method in ("Page.enable", "Runtime.enable", "Log.enable"):
                 self._call(method, session=True)
-            self._call("Emulation.setDeviceMetricsOverride", {"width": self.width, "height": self.height,
-                                                              "deviceScaleFactor": 1, "mobile": False}, session=True)
+            self._call(
+                "Emulation.setDeviceMetricsOverride",
+                {"width": self.width, "height": self.height, "deviceScaleFactor": 1, "mobile": False},
+                session=True,
+            )
         except BaseException:
             self.close()
             raise
@@ -119,8 +137,9 @@ class Browser:
         """Keep page errors; queue the other events."""
         method, p = msg.get("method"), msg.get("params", {})
         if method == "Runtime.consoleAPICalled" and p.get("type") in ("error", "assert"):
-            self.errors.append("console: " + " ".join(str(a.get("value", a.get("description", "")))
-                                                       for a in p.get("args", [])))
+            self.errors.append(
+                "console: " + " ".join(str(a.get("value", a.get("description", ""))) for a in p.get("args", []))
+            )
         elif method == "Runtime.exceptionThrown":
             d = p.get("exceptionDetails", {})
             self.errors.append("exception: " + d.get("exception", {}).get("description", d.get("text", "")))
@@ -160,8 +179,11 @@ class Browser:
         try:
             self._log.flush()
             self._log.seek(0)
-            lines = [l for l in self._log.read().decode(errors="replace").splitlines()
-                     if "dbus" not in l and l.strip()]
+            lines = [
+                line
+                for line in self._log.read().decode(errors="replace").splitlines()
+                if "dbus" not in line and line.strip()
+            ]
             return (":\n  " + "\n  ".join(lines[-8:])) if lines else ""
         except (OSError, ValueError):
             return ""
@@ -183,8 +205,18 @@ class Browser:
     def click(self, x: float, y: float) -> None:
         """A left mouse click at (x, y) CSS pixels of the page, as a person's."""
         for kind, buttons in (("mouseMoved", 0), ("mousePressed", 1), ("mouseReleased", 0)):
-            self._call("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left" if kind != "mouseMoved" else "none",
-                                                    "buttons": buttons, "clickCount": 1}, session=True)
+            self._call(
+                "Input.dispatchMouseEvent",
+                {
+                    "type": kind,
+                    "x": x,
+                    "y": y,
+                    "button": "left" if kind != "mouseMoved" else "none",
+                    "buttons": buttons,
+                    "clickCount": 1,
+                },
+                session=True,
+            )
 
     def open_viewer(self, path: os.PathLike, fragment: str = "") -> None:
         """Load a replay page and check that its viewer started."""
@@ -194,8 +226,9 @@ class Browser:
 
     def evaluate(self, expression: str) -> Any:
         """Evaluate a JavaScript expression in the page (awaiting a promise) and return its value."""
-        r = self._call("Runtime.evaluate", {"expression": expression, "returnByValue": True,
-                                            "awaitPromise": True}, session=True)
+        r = self._call(
+            "Runtime.evaluate", {"expression": expression, "returnByValue": True, "awaitPromise": True}, session=True
+        )
         if "exceptionDetails" in r:
             d = r["exceptionDetails"]
             raise ViewerError(f"page script failed: {d.get('exception', {}).get('description', d.get('text'))}")

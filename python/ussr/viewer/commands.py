@@ -77,12 +77,25 @@ def _cmd_render(args: argparse.Namespace) -> int:
     if args.mp4:
         bar = None
         if not args.no_progress and sys.stderr.isatty():
+
             def bar(k: int, n: int) -> None:
                 sys.stderr.write(f"\rframe {k} / {n}")
                 if k == n:
                     sys.stderr.write("\n")
-        render_mp4(rec, args.mp4, args.start, args.end, args.fps, args.speed, w, h, label=not args.no_label,
-                   view=args.view, progress=bar)
+
+        render_mp4(
+            rec,
+            args.mp4,
+            args.start,
+            args.end,
+            args.fps,
+            args.speed,
+            w,
+            h,
+            label=not args.no_label,
+            view=args.view,
+            progress=bar,
+        )
         print(f"{args.mp4}: {len(rec.modules)} modules")
     return 0
 
@@ -109,8 +122,15 @@ def add_subcommands(sub) -> None:
     p.add_argument("--speed", type=float, default=1.0, help="video: simulated seconds per second (default 1)")
     p.add_argument("--size", type=_size, default=(960, 640), help="WIDTHxHEIGHT in pixels (default 960x640)")
     # --camera, as for ussr-run's live view (whose --view turns the view on); --view is its old name
-    p.add_argument("--camera", "--view", dest="view", type=camera_arg, default=None, metavar="AZ,EL[,ZOOM]",
-                   help="camera azimuth and elevation [deg] and zoom (default -120,30,1)")
+    p.add_argument(
+        "--camera",
+        "--view",
+        dest="view",
+        type=camera_arg,
+        default=None,
+        metavar="AZ,EL[,ZOOM]",
+        help="camera azimuth and elevation [deg] and zoom (default -120,30,1)",
+    )
     p.add_argument("--no-label", action="store_true", help="no time label in the picture")
     p.add_argument("--no-progress", action="store_true", help="no progress line while making a video")
     p.add_argument("--legs", type=int, default=None, help="legs of the generated robot 'millipede'")

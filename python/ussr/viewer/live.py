@@ -39,8 +39,8 @@ from .page import ViewerError, page_html
 if TYPE_CHECKING:
     from ..sim import Simulation
 
-LOG_TAIL = 8          # log lines kept per module for its panel
-LOG_OVERLAY = 6       # latest log lines of all modules over the scene
+LOG_TAIL = 8  # log lines kept per module for its panel
+LOG_OVERLAY = 6  # latest log lines of all modules over the scene
 MAX_MESSAGE = 1 << 16  # bytes: a client message is a small JSON object
 MAX_REALTIME = 1000.0
 CONTROL = ("frame", "inspect", "pause", "play", "step", "speed")
@@ -63,37 +63,37 @@ class LiveView:
     """A live view of a Simulation, made by ``sim.view()`` (see there); ``url`` is the page. Shows
     inline in Jupyter. ``close()`` (also done by ``sim.close()``) stops the server."""
 
-    def __init__(self, sim: "Simulation", port: int = 0, paused: bool = False,
-                 open_browser: Optional[bool] = None, camera=None):
+    def __init__(
+        self, sim: "Simulation", port: int = 0, paused: bool = False, open_browser: Optional[bool] = None, camera=None
+    ):
         if not _int(port) or not 0 <= port < 65536:
             raise ViewerError(f"port must be 0 (any free one) to 65535, got {port!r}")
         self.token = secrets.token_urlsafe(18)
         self.paused = bool(paused)
         self.closed = False
         self._lock = threading.Lock()
-        self._steps = 0                     # single steps asked for while paused
-        self._realtime = ("keep",)          # a pace asked for, applied by the simulation loop
+        self._steps = 0  # single steps asked for while paused
+        self._realtime = ("keep",)  # a pace asked for, applied by the simulation loop
         self._inbox: "queue.Queue[tuple]" = queue.Queue()  # server thread -> simulation loop
-        self._want = threading.Event()      # some client waits for a frame
-        self._selected: set = set()         # modules whose panel is open on some page
+        self._want = threading.Event()  # some client waits for a frame
+        self._selected: set = set()  # modules whose panel is open on some page
         self._running = False
         self._dt = sim.dt
         self._connectors = [sim.world.num_connectors(m) for m in range(len(sim.modules))]
         self._names = [m.name for m in sim.modules]
-        self._seen = 0                      # sim.events taken into the log tails
+        self._seen = 0  # sim.events taken into the log tails
         self._faults = 0
         self._tails = [collections.deque(maxlen=LOG_TAIL) for _ in sim.modules]
         self._overlay: collections.deque = collections.deque(maxlen=LOG_OVERLAY)
         self._rate: collections.deque = collections.deque()  # (wall, simulated time) for the readout
         self._page = page_html(self._page_data(sim, camera), live=True)
         self._latest = self._frame(sim, range(len(sim.modules)))
-        self._clients: dict = {}            # websocket -> its selected module (server thread only)
-        self._wanting: set = set()          # websockets waiting for a frame (server thread only)
+        self._clients: dict = {}  # websocket -> its selected module (server thread only)
+        self._wanting: set = set()  # websockets waiting for a frame (server thread only)
         self._loop = asyncio.new_event_loop()
         ready = threading.Event()
         self._error: Optional[BaseException] = None
-        self._thread = threading.Thread(target=self._serve_forever, args=(port, ready), name="ussr-live",
-                                        daemon=True)
+        self._thread = threading.Thread(target=self._serve_forever, args=(port, ready), name="ussr-live", daemon=True)
         self._thread.start()
         ready.wait(30)
         if self._error is not None or not hasattr(self, "port"):
@@ -113,8 +113,10 @@ class LiveView:
     def _repr_html_(self) -> str:
         """Jupyter: the live page in an iframe, with its address."""
         url = html.escape(self.url, quote=True)
-        return (f'<iframe src="{url}" width="100%" height="640" style="border:1px solid #ccd" '
-                f'title="ussr live view"></iframe><div><a href="{url}" target="_blank">{url}</a></div>')
+        return (
+            f'<iframe src="{url}" width="100%" height="640" style="border:1px solid #ccd" '
+            f'title="ussr live view"></iframe><div><a href="{url}" target="_blank">{url}</a></div>'
+        )
 
     # ---- page data (simulation thread) -----------------------------------------------------------
 
@@ -124,19 +126,37 @@ class LiveView:
         w, comm = sim.world, sim.model.comm
         return {
             "title": f"{Path(sim.model.source or 'model').name}, seed {sim.seed}",
-            "fps": round(1.0 / max(sim.dt, 0.02), 6), "t0": 0.0, "frames": 1, "parts": w.num_parts_total(),
+            "fps": round(1.0 / max(sim.dt, 0.02), 6),
+            "t0": 0.0,
+            "frames": 1,
+            "parts": w.num_parts_total(),
             "modules": [{k: m[k] for k in ("name", "kind", "type", "parts", "connectors")} for m in modules],
-            "shapes": shapes, "terrain": terrain_table(sim.model),
-            "time": _b64([0.0], "<f8"), "pos": _b64(w.part_positions, "<f4"),
-            "quat": _b64(np.rint(w.part_quaternions * QUAT_SCALE), "<i2"), "quat_scale": QUAT_SCALE,
-            "message_time": _b64([0.0], "<f8"), "messages": _b64([0, 0, 0], "<i4"),
-            "connections": {"initial": [], "changes": []}, "actions": [], "action_names": list(ACTION_NAMES),
-            "rewards": [], "reward_source": None, "faults": [], "logs": [],
-            "live": {"dt": sim.dt, "ir_range": comm.ir_range, "ir_cone_deg": comm.ir_cone_deg,
-                     "max_force": MAX_PUSH_FORCE, "max_push_duration": MAX_PUSH_DURATION,
-                     "controllers": [bool(sim.host is not None and sim.host.has_controller(m))
-                                     for m in range(len(sim.modules))],
-                     "camera": list(camera) if camera else None},
+            "shapes": shapes,
+            "terrain": terrain_table(sim.model),
+            "time": _b64([0.0], "<f8"),
+            "pos": _b64(w.part_positions, "<f4"),
+            "quat": _b64(np.rint(w.part_quaternions * QUAT_SCALE), "<i2"),
+            "quat_scale": QUAT_SCALE,
+            "message_time": _b64([0.0], "<f8"),
+            "messages": _b64([0, 0, 0], "<i4"),
+            "connections": {"initial": [], "changes": []},
+            "actions": [],
+            "action_names": list(ACTION_NAMES),
+            "rewards": [],
+            "reward_source": None,
+            "faults": [],
+            "logs": [],
+            "live": {
+                "dt": sim.dt,
+                "ir_range": comm.ir_range,
+                "ir_cone_deg": comm.ir_cone_deg,
+                "max_force": MAX_PUSH_FORCE,
+                "max_push_duration": MAX_PUSH_DURATION,
+                "controllers": [
+                    bool(sim.host is not None and sim.host.has_controller(m)) for m in range(len(sim.modules))
+                ],
+                "camera": list(camera) if camera else None,
+            },
         }
 
     # ---- simulation thread ---------------------------------------------------------------------
@@ -211,7 +231,7 @@ class LiveView:
     def _take_events(self, sim: "Simulation") -> None:
         """Controller log lines and faults since the last call, into the tails the page shows."""
         events = sim.events
-        for e in events[self._seen:]:
+        for e in events[self._seen :]:
             if e.fault:
                 self._faults += 1
             elif e.text and 0 <= e.module < len(self._tails) and e.kind.name == "log":
@@ -241,15 +261,28 @@ class LiveView:
         partners = {}
         for a, ca, b, cb in conns:
             partners[(a, ca)], partners[(b, cb)] = [b, cb], [a, ca]
-        return json.dumps({
-            "type": "frame", "t": sim.time, "step": int(round(sim.time / sim.dt)), "running": self._running,
-            "paused": paused, "steps_pending": steps, "realtime": sim.realtime,
-            "rtf": None if rtf is None or not math.isfinite(rtf) else round(rtf, 3),
-            "pos": _b64(w.part_positions, "<f4"), "quat": _b64(np.rint(w.part_quaternions * QUAT_SCALE), "<i2"),
-            "connections": conns, "states": states, "packets": packets, "faults": self._faults,
-            "logs": list(self._overlay), "steering": len(sim.steering),
-            "modules": {str(m): self._detail(sim, m, partners) for m in details},
-        }, separators=(",", ":"))
+        return json.dumps(
+            {
+                "type": "frame",
+                "t": sim.time,
+                "step": int(round(sim.time / sim.dt)),
+                "running": self._running,
+                "paused": paused,
+                "steps_pending": steps,
+                "realtime": sim.realtime,
+                "rtf": None if rtf is None or not math.isfinite(rtf) else round(rtf, 3),
+                "pos": _b64(w.part_positions, "<f4"),
+                "quat": _b64(np.rint(w.part_quaternions * QUAT_SCALE), "<i2"),
+                "connections": conns,
+                "states": states,
+                "packets": packets,
+                "faults": self._faults,
+                "logs": list(self._overlay),
+                "steering": len(sim.steering),
+                "modules": {str(m): self._detail(sim, m, partners) for m in details},
+            },
+            separators=(",", ":"),
+        )
 
     def _detail(self, sim: "Simulation", m: int, partners: dict) -> dict:
         """What the page's panel shows about module m."""
@@ -257,14 +290,19 @@ class LiveView:
         host = sim.host
         k = host.counters(m) if host is not None and host.has_controller(m) else None
         return {
-            "name": h.name, "type": d.type, "family": "M-TRAN" if w.module_kind(m).name == "mtran" else "ATRON",
-            "controller": h.controller or None, "alive": bool(h.controller_alive),
+            "name": h.name,
+            "type": d.type,
+            "family": "M-TRAN" if w.module_kind(m).name == "mtran" else "ATRON",
+            "controller": h.controller or None,
+            "alive": bool(h.controller_alive),
             "turns": host.turns(m) if k is not None else None,
             "joints": [round(math.degrees(w.joint_angle(m, j)), 2) for j in range(w.num_joints(m))],
             "joint_modes": [w.joint_mode(m, j).name for j in range(w.num_joints(m))],
             "position": [round(float(v), 4) for v in w.module_pose(m).pos],
-            "connectors": [{"male": bool(w.is_male(m, c)), "state": w.connector_state(m, c).name,
-                            "partner": partners.get((m, c))} for c in range(self._connectors[m])],
+            "connectors": [
+                {"male": bool(w.is_male(m, c)), "state": w.connector_state(m, c).name, "partner": partners.get((m, c))}
+                for c in range(self._connectors[m])
+            ],
             "counters": None if k is None else {"sent": k.sent, "received": k.received, "dropped": k.dropped},
             "log": list(self._tails[m]),
         }
@@ -292,8 +330,9 @@ class LiveView:
         from websockets.asyncio.server import serve
 
         self._stop = self._loop.create_future()
-        async with serve(self._session, "127.0.0.1", port, process_request=self._http, max_size=MAX_MESSAGE,
-                         ping_interval=None) as server:
+        async with serve(
+            self._session, "127.0.0.1", port, process_request=self._http, max_size=MAX_MESSAGE, ping_interval=None
+        ) as server:
             self.port = server.sockets[0].getsockname()[1]
             ready.set()
             await self._stop
@@ -356,15 +395,18 @@ class LiveView:
 
     def _broadcast_state(self) -> None:
         with self._lock:
-            msg = json.dumps({"type": "state", "paused": self.paused, "steps_pending": self._steps,
-                              "running": self._running})
+            msg = json.dumps(
+                {"type": "state", "paused": self.paused, "steps_pending": self._steps, "running": self._running}
+            )
         for ws in list(self._clients):
             self._loop.create_task(self._send(ws, msg))
 
     def _on_message(self, ws, raw) -> None:
         """One client message, checked; anything wrong gets an error reply and nothing else."""
+
         def error(text: str) -> None:
             self._reply(ws, {"type": "error", "message": text})
+
         try:
             msg = json.loads(raw)
         except (ValueError, TypeError) as e:
@@ -401,18 +443,29 @@ class LiveView:
             self._broadcast_state()
         elif action == "speed":
             f = msg.get("realtime")
-            if f is not None and (isinstance(f, bool) or not isinstance(f, (int, float)) or not math.isfinite(f)
-                                  or not 0 < f <= MAX_REALTIME):
-                return error(f"'realtime' must be a factor in (0, {MAX_REALTIME:g}] or null (as fast as "
-                             f"possible), got {f!r}")
+            if f is not None and (
+                isinstance(f, bool)
+                or not isinstance(f, (int, float))
+                or not math.isfinite(f)
+                or not 0 < f <= MAX_REALTIME
+            ):
+                return error(
+                    f"'realtime' must be a factor in (0, {MAX_REALTIME:g}] or null (as fast as possible), got {f!r}"
+                )
             with self._lock:
                 self._realtime = (None if f is None else float(f),)
             self._inbox.put(("wake",))
         else:  # a steering action: checked in full and applied by the simulation loop
             self._inbox.put(("steer", ws, msg))
             if not self._running:
-                self._reply(ws, {"type": "queued", "action": action,
-                                 "message": f"{action}: applied when the simulation runs again"})
+                self._reply(
+                    ws,
+                    {
+                        "type": "queued",
+                        "action": action,
+                        "message": f"{action}: applied when the simulation runs again",
+                    },
+                )
 
     # ---- lifetime --------------------------------------------------------------------------------
 

@@ -33,8 +33,10 @@ def _three_scripts() -> list[str]:
     for name in THREE_FILES:
         path = Path(os.environ.get("USSR_THREE_DIR", THREE_DIR)) / name
         if not path.is_file():
-            raise ViewerError(f"three.js not found ({path}): install it with 'apt-get install libjs-three' "
-                              f"(or set USSR_THREE_DIR to a directory holding {name})")
+            raise ViewerError(
+                f"three.js not found ({path}): install it with 'apt-get install libjs-three' "
+                f"(or set USSR_THREE_DIR to a directory holding {name})"
+            )
         scripts.append(path.read_text(encoding="utf-8"))
     return scripts
 
@@ -77,8 +79,10 @@ def page_data(rec: Recording, start: Optional[float] = None, end: Optional[float
     desc = h.get("description", {}).get("source") or "recording"
     return {
         "title": f"{Path(desc).name}, seed {h.get('seed')}",
-        "fps": rec.fps, "t0": t0,
-        "frames": last - first + 1, "parts": int(rec.part_pos.shape[1]),
+        "fps": rec.fps,
+        "t0": t0,
+        "frames": last - first + 1,
+        "parts": int(rec.part_pos.shape[1]),
         "modules": [{k: m[k] for k in ("name", "kind", "type", "parts", "connectors")} for m in rec.modules],
         "shapes": h["shapes"],
         "terrain": rec.terrain,
@@ -89,11 +93,14 @@ def page_data(rec: Recording, start: Optional[float] = None, end: Optional[float
         # packets of all modules since the recording started, sampled every simulated second
         "message_time": _b64(rec.message_time - t0, "<f8"),
         "messages": _b64(rec.messages.sum(axis=1), "<i4"),
-        "connections": {"initial": [list(c) for c in sorted(rec.connections_at(t0))],
-                        "changes": [c for c in rec.events["connections"] if t0 < c[0] <= t1]},
+        "connections": {
+            "initial": [list(c) for c in sorted(rec.connections_at(t0))],
+            "changes": [c for c in rec.events["connections"] if t0 < c[0] <= t1],
+        },
         "actions": actions,
         "action_names": None if table_mode else list(ACTION_NAMES),
-        "rewards": [r for r in rewards if t0 <= r[0] <= t1], "reward_source": reward_source,
+        "rewards": [r for r in rewards if t0 <= r[0] <= t1],
+        "reward_source": reward_source,
         "faults": sorted(f[0] for f in rec.events["faults"]),  # times of controller faults
         # the controllers' log lines in the shown stretch, at their times (module index, text)
         "logs": sorted([t - t0, int(m), str(text)[:LOG_CHARS]] for t, m, text in rec.events["logs"] if t0 <= t <= t1),
@@ -102,8 +109,7 @@ def page_data(rec: Recording, start: Optional[float] = None, end: Optional[float
 
 # Characters that could end or comment out the data's script element (<, >, &: "</script>", "<!--"),
 # or end a JavaScript line (U+2028/2029), as JSON escapes: the data parses back the same.
-_SCRIPT_SAFE = {ord("<"): "\\u003c", ord(">"): "\\u003e", ord("&"): "\\u0026",
-                0x2028: "\\u2028", 0x2029: "\\u2029"}
+_SCRIPT_SAFE = {ord("<"): "\\u003c", ord(">"): "\\u003e", ord("&"): "\\u0026", 0x2028: "\\u2028", 0x2029: "\\u2029"}
 
 
 def script_json(data) -> str:
@@ -127,15 +133,16 @@ def page_html(data: dict, live: bool = False) -> str:
     fields = {
         "TITLE": html.escape(f"ussr {'live' if live else 'replay'}: {data['title']}"),
         "DATA": script_json(data),
-        "SCRIPTS": "\n".join(_embed_script(s) for s in (*_three_scripts(), *((HERE / n).read_text("utf-8") for n in scripts))),
+        "SCRIPTS": "\n".join(
+            _embed_script(s) for s in (*_three_scripts(), *((HERE / n).read_text("utf-8") for n in scripts))
+        ),
     }
     template = (HERE / "template.html").read_text(encoding="utf-8")
     # one pass over the template, so nothing substituted is substituted again
     return re.sub(r"\{\{(\w+)\}\}", lambda m: fields[m.group(1)], template)
 
 
-def write_page(rec: Recording, out: os.PathLike, start: Optional[float] = None,
-               end: Optional[float] = None) -> Path:
+def write_page(rec: Recording, out: os.PathLike, start: Optional[float] = None, end: Optional[float] = None) -> Path:
     """Write the replay page to `out` and return its path."""
     out = Path(out)
     out.write_text(build_page(rec, start, end), encoding="utf-8")

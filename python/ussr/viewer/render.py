@@ -61,8 +61,15 @@ def _check_time(rec: Recording, t: float, what: str) -> float:
     return t
 
 
-def render_png(rec: Recording, out: os.PathLike, t: Optional[float] = None, width: int = 960, height: int = 640,
-               label: bool = True, view: Optional[tuple] = None) -> Path:
+def render_png(
+    rec: Recording,
+    out: os.PathLike,
+    t: Optional[float] = None,
+    width: int = 960,
+    height: int = 640,
+    label: bool = True,
+    view: Optional[tuple] = None,
+) -> Path:
     """Write a PNG picture of the recording at simulated time t (default: the first frame); `view` is the
     camera's (azimuth, elevation[, zoom]) in degrees."""
     t = float(rec.time[0]) if t is None else _check_time(rec, float(t), "--time")
@@ -73,10 +80,19 @@ def render_png(rec: Recording, out: os.PathLike, t: Optional[float] = None, widt
     return out
 
 
-def render_mp4(rec: Recording, out: os.PathLike, start: Optional[float] = None, end: Optional[float] = None,
-               fps: Optional[float] = None, speed: float = 1.0, width: int = 960, height: int = 640,
-               label: bool = True, view: Optional[tuple] = None,
-               progress: Optional[Callable[[int, int], None]] = None) -> Path:
+def render_mp4(
+    rec: Recording,
+    out: os.PathLike,
+    start: Optional[float] = None,
+    end: Optional[float] = None,
+    fps: Optional[float] = None,
+    speed: float = 1.0,
+    width: int = 960,
+    height: int = 640,
+    label: bool = True,
+    view: Optional[tuple] = None,
+    progress: Optional[Callable[[int, int], None]] = None,
+) -> Path:
     """Write an H.264 MP4 of the recording from start to end (simulated seconds; default: all of it),
     `fps` video frames per second (default: the recording's) at `speed` simulated seconds per second."""
     ffmpeg = shutil.which(os.environ.get("USSR_FFMPEG", "ffmpeg"))
@@ -91,9 +107,30 @@ def render_mp4(rec: Recording, out: os.PathLike, start: Optional[float] = None, 
         raise ViewerError(f"--end ({end:g} s) must be after --start ({start:g} s)")
     n = int((end - start) / speed * fps + 1e-9) + 1
     out = Path(out)
-    cmd = [ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "image2pipe", "-c:v", "png",
-           "-framerate", f"{fps:g}", "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
-           "-pix_fmt", "yuv420p", "-movflags", "+faststart", str(out)]
+    cmd = [
+        ffmpeg,
+        "-hide_banner",
+        "-loglevel",
+        "error",
+        "-y",
+        "-f",
+        "image2pipe",
+        "-c:v",
+        "png",
+        "-framerate",
+        f"{fps:g}",
+        "-i",
+        "-",
+        "-vf",
+        "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+        "-c:v",
+        "libx264",
+        "-pix_fmt",
+        "yuv420p",
+        "-movflags",
+        "+faststart",
+        str(out),
+    ]
     with Renderer(rec, width, height, label, view, start, end) as r:
         enc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         try:

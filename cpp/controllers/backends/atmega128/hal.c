@@ -25,8 +25,8 @@
 
 static volatile uint8_t rx_buf[RX_SIZE];
 static volatile uint8_t rx_head, rx_tail;
-static uint8_t tx_pending;         /* a link byte went out since the last drain */
-static uint8_t console_pending;    /* a console byte went out */
+static uint8_t tx_pending;      /* a link byte went out since the last drain */
+static uint8_t console_pending; /* a console byte went out */
 static volatile uint32_t millis;
 
 /* a byte arrived: into the ring, or (ring full) left in the UART until there is room */

@@ -42,26 +42,26 @@ USSR_NORETURN void board_halt(uint8_t code);
 
 /** What the sensor drivers read at one instant (the TICK sensor block, protocol.h). */
 typedef struct {
-  float angle[2];          /* joint angles [rad]; ATRON uses joint 0 only */
-  float speed[2];          /* joint speeds [rad/s] */
-  uint8_t rotating;        /* bit j: joint j moves under a command */
-  uint8_t connected;       /* bit c: connector c is latched to a neighbour */
-  uint8_t latch_moving;    /* bit c: connector c's latch is opening or closing */
-  uint8_t nearby;          /* bit c: a neighbour's connector is within reach of c */
-  int8_t tilt[3];          /* tilt of the x, y, z axes above the horizontal [deg] */
-  uint8_t proximity[8];    /* per connector, 0 nothing .. 255 touching */
+  float angle[2];       /* joint angles [rad]; ATRON uses joint 0 only */
+  float speed[2];       /* joint speeds [rad/s] */
+  uint8_t rotating;     /* bit j: joint j moves under a command */
+  uint8_t connected;    /* bit c: connector c is latched to a neighbour */
+  uint8_t latch_moving; /* bit c: connector c's latch is opening or closing */
+  uint8_t nearby;       /* bit c: a neighbour's connector is within reach of c */
+  int8_t tilt[3];       /* tilt of the x, y, z axes above the horizontal [deg] */
+  uint8_t proximity[8]; /* per connector, 0 nothing .. 255 touching */
 } BoardSensors;
 
 /** Who this module is (the WELCOME facts a simulator would give). */
 typedef struct {
-  uint16_t module_id;      /* this module's index in the robot */
-  uint16_t module_count;   /* modules in the robot */
-  uint32_t seed;           /* random seed (0: none known) */
-  uint8_t family;          /* USSR_FAMILY_ATRON or USSR_FAMILY_MTRAN */
-  uint8_t connectors;      /* connector count (IR channels) */
-  uint8_t joints;          /* joint count */
-  const char* name;        /* module name (at most USSR_MAX_NAME bytes used) */
-  const char* args;        /* controller arguments (at most USSR_MAX_ARGS bytes used) */
+  uint16_t module_id;    /* this module's index in the robot */
+  uint16_t module_count; /* modules in the robot */
+  uint32_t seed;         /* random seed (0: none known) */
+  uint8_t family;        /* USSR_FAMILY_ATRON or USSR_FAMILY_MTRAN */
+  uint8_t connectors;    /* connector count (IR channels) */
+  uint8_t joints;        /* joint count */
+  const char* name;      /* module name (at most USSR_MAX_NAME bytes used) */
+  const char* args;      /* controller arguments (at most USSR_MAX_ARGS bytes used) */
 } BoardIdentity;
 
 /// Start the drivers (motor, latches, IR, sensors).

@@ -25,8 +25,8 @@
 #define USSR_BOARD_ARGS ""
 #endif
 
-static BoardSensors now;  /* what the stub sensors report */
-static float speed[2];    /* continuous speed per joint (0: holding a position) */
+static BoardSensors now; /* what the stub sensors report */
+static float speed[2];   /* continuous speed per joint (0: holding a position) */
 
 void board_drivers_init(void) {
   /* REAL DRIVER: power up the motor driver, latch motors, IR transceivers and the tilt sensor;
@@ -61,8 +61,10 @@ void board_joint_rotate_continuous(uint8_t j, float fraction) {
   /* REAL DRIVER: run joint j's motor at fraction of its top speed (ATRON: 2 pi / 6 rad/s) */
   if (j >= 2) return;
   speed[j] = fraction;
-  if (fraction != 0.0f) now.rotating |= (uint8_t)(1u << j);
-  else now.rotating &= (uint8_t)~(1u << j);
+  if (fraction != 0.0f)
+    now.rotating |= (uint8_t)(1u << j);
+  else
+    now.rotating &= (uint8_t)~(1u << j);
 }
 
 void board_joint_stop(uint8_t j) {
@@ -74,8 +76,10 @@ void board_latch(uint8_t c, uint8_t close) {
   /* REAL DRIVER: drive connector c's hooks (ATRON: male connectors 0, 2, 4, 6 only); report
    * latch_moving until the end switches say it is done */
   if (c >= 8) return;
-  if (close) now.connected |= (uint8_t)(1u << c);
-  else now.connected &= (uint8_t)~(1u << c);
+  if (close)
+    now.connected |= (uint8_t)(1u << c);
+  else
+    now.connected &= (uint8_t)~(1u << c);
 }
 
 void board_send(uint8_t channel, const uint8_t* data, uint8_t size) {

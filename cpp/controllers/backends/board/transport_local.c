@@ -1,9 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /* The SDK transport of a module that runs on its own: this file plays the simulator's part of
- * the protocol on the MCU, through the protocol's codec. Frames the SDK writes are executed as they complete (commands go to
- * the drivers, LOG to the console); what the SDK reads is made here: WELCOME from the board's
- * identity, and after each SLEEP a TICK from the ms clock and the sensor drivers, followed by
- * the packets the drivers received. The controller source does not change. */
+ * the protocol on the MCU, through the protocol's codec. Frames the SDK writes are executed as they complete (commands
+ * go to the drivers, LOG to the console); what the SDK reads is made here: WELCOME from the board's identity, and after
+ * each SLEEP a TICK from the ms clock and the sensor drivers, followed by the packets the drivers received. The
+ * controller source does not change. */
 #include "board.h"
 #include "protocol.h"
 #include "ussr/ussr.h"
@@ -130,10 +130,14 @@ static void make_packet(void) {
 void ussr_transport_read(uint8_t* data, uint16_t n) {
   while (n--) {
     if (in_pos == in_len) {
-      if (packets_due) make_packet();
-      else if (state == SEND_WELCOME) make_welcome(), state = SLEEPING, wake = 0, wake_flags = 0;
-      else if (state == SLEEPING) make_tick();
-      else misuse();
+      if (packets_due)
+        make_packet();
+      else if (state == SEND_WELCOME)
+        make_welcome(), state = SLEEPING, wake = 0, wake_flags = 0;
+      else if (state == SLEEPING)
+        make_tick();
+      else
+        misuse();
     }
     *data++ = in[in_pos++];
   }
@@ -146,25 +150,43 @@ static void execute(void) {
   UssrMessage m;
   if (ussr_decode_message(out + 2, (uint16_t)(out_len - 2), &m) != USSR_OK) misuse();
   switch (m.op) {
-    case USSR_OP_HELLO: state = SEND_WELCOME; break;
-    case USSR_OP_SLEEP: wake = m.u.sleep.wake, wake_flags = m.u.sleep.flags; break;
-    case USSR_OP_ROTATE_TO: board_joint_rotate_to(m.u.rotate_to.joint, m.u.rotate_to.angle, m.u.rotate_to.dir); break;
+    case USSR_OP_HELLO:
+      state = SEND_WELCOME;
+      break;
+    case USSR_OP_SLEEP:
+      wake = m.u.sleep.wake, wake_flags = m.u.sleep.flags;
+      break;
+    case USSR_OP_ROTATE_TO:
+      board_joint_rotate_to(m.u.rotate_to.joint, m.u.rotate_to.angle, m.u.rotate_to.dir);
+      break;
     case USSR_OP_ROTATE_CONTINUOUS:
       board_joint_rotate_continuous(m.u.rotate_continuous.joint, m.u.rotate_continuous.speed);
       break;
-    case USSR_OP_STOP: board_joint_stop(m.u.value); break;
-    case USSR_OP_CONNECT: board_latch(m.u.value, 1); break;
-    case USSR_OP_DISCONNECT: board_latch(m.u.value, 0); break;
-    case USSR_OP_SEND: board_send(m.u.packet.channel, m.u.packet.data, m.u.packet.size); break;
+    case USSR_OP_STOP:
+      board_joint_stop(m.u.value);
+      break;
+    case USSR_OP_CONNECT:
+      board_latch(m.u.value, 1);
+      break;
+    case USSR_OP_DISCONNECT:
+      board_latch(m.u.value, 0);
+      break;
+    case USSR_OP_SEND:
+      board_send(m.u.packet.channel, m.u.packet.data, m.u.packet.size);
+      break;
     case USSR_OP_LOG:
       /* the text ends the frame (at out + 4); out has room for its NUL */
       out[4 + m.u.text.size] = 0;
       board_console_write((const char*)out + 4);
       board_console_write("\n");
       break;
-    case USSR_OP_SENSE: sense = m.u.value; break;
-    case USSR_OP_BYE: break; /* ussr_transport_exit follows */
-    default: misuse();       /* a frame the simulator sends */
+    case USSR_OP_SENSE:
+      sense = m.u.value;
+      break;
+    case USSR_OP_BYE:
+      break; /* ussr_transport_exit follows */
+    default:
+      misuse(); /* a frame the simulator sends */
   }
 }
 

@@ -72,9 +72,9 @@ static void irq_on(void) { __asm__ __volatile__("cpsie i" ::: "memory"); }
 void board_init(void) {
   irq_off();
   rx_head = rx_tail = 0, tx_pending = console_pending = 0;
-  RCC_APB2ENR |= (1u << 2) | (1u << 14); /* GPIOA, USART1 */
-  RCC_APB1ENR |= (1u << 17);             /* USART2 */
-  GPIOA_CRH = (GPIOA_CRH & ~0xF0u) | 0xB0u; /* PA9: alternate push-pull output */
+  RCC_APB2ENR |= (1u << 2) | (1u << 14);      /* GPIOA, USART1 */
+  RCC_APB1ENR |= (1u << 17);                  /* USART2 */
+  GPIOA_CRH = (GPIOA_CRH & ~0xF0u) | 0xB0u;   /* PA9: alternate push-pull output */
   GPIOA_CRL = (GPIOA_CRL & ~0xF00u) | 0xB00u; /* PA2: alternate push-pull output */
   USART_BRR(USART1_BASE) = (uint32_t)((F_CPU + USSR_BOARD_BAUD / 2u) / USSR_BOARD_BAUD);
   USART_BRR(USART2_BASE) = (uint32_t)((F_CPU + USSR_BOARD_BAUD / 2u) / USSR_BOARD_BAUD);

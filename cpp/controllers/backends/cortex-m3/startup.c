@@ -28,8 +28,21 @@ typedef void (*Vector)(void);
 
 /* the table: initial stack pointer, then handlers (0: reserved, or an IRQ the HAL never enables) */
 __attribute__((section(".isr_vector"), used)) static const Vector vectors[16 + 43] = {
-    (Vector)(uintptr_t)&_estack, Reset_Handler, Default_Handler, Default_Handler, /* NMI, HardFault */
-    Default_Handler, Default_Handler, Default_Handler, 0, 0, 0, 0,                /* MemManage .. */
-    Default_Handler, Default_Handler, 0, Default_Handler, SysTick_Handler,        /* SVC .. SysTick */
+    (Vector)(uintptr_t)&_estack,
+    Reset_Handler,
+    Default_Handler,
+    Default_Handler, /* NMI, HardFault */
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    0,
+    0,
+    0,
+    0, /* MemManage .. */
+    Default_Handler,
+    Default_Handler,
+    0,
+    Default_Handler,
+    SysTick_Handler, /* SVC .. SysTick */
     [16 + IRQ_USART1] = USART1_IRQHandler,
 };

@@ -178,10 +178,11 @@ uint16_t ussr_transport_open(void) {
   uint16_t module = module_from_env();
   if (fd >= 0) close(fd);
   fd = -1, wlen = 0, rpos = rlen = 0;
-  if (!spec || !*spec)
-    setup_error("USSR_SOCKET is not set (expected unix:/path, /path or tcp:HOST:PORT)", 0);
-  if (!strncmp(spec, "tcp:", 4)) fd = open_tcp(spec, spec + 4);
-  else fd = open_unix(spec, strncmp(spec, "unix:", 5) ? spec : spec + 5);
+  if (!spec || !*spec) setup_error("USSR_SOCKET is not set (expected unix:/path, /path or tcp:HOST:PORT)", 0);
+  if (!strncmp(spec, "tcp:", 4))
+    fd = open_tcp(spec, spec + 4);
+  else
+    fd = open_unix(spec, strncmp(spec, "unix:", 5) ? spec : spec + 5);
   no_sigpipe(fd);
   return module;
 }
@@ -195,8 +196,7 @@ void ussr_transport_flush(void) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       if (exiting) break; /* already on the way out: drop the rest */
-      if (n == 0 || errno == EPIPE || errno == ECONNRESET)
-        link_lost("the simulator closed the connection", 0);
+      if (n == 0 || errno == EPIPE || errno == ECONNRESET) link_lost("the simulator closed the connection", 0);
       link_lost("writing to the simulator failed", errno);
     }
     off += (size_t)n;

@@ -16,7 +16,7 @@
 extern "C" {
 #endif
 
-#define ATRON_CONNECTORS 8  /* connectors 0..3 on the north hemisphere, 4..7 on the south */
+#define ATRON_CONNECTORS 8 /* connectors 0..3 on the north hemisphere, 4..7 on the south */
 
 /* ---- centre joint: commands --------------------------------------------------------------- */
 

@@ -17,9 +17,9 @@
 extern "C" {
 #endif
 
-#define MTRAN_CONNECTORS 6  /* connectors 0..2 on the north block (male), 3..5 on the south block (female) */
-#define MTRAN_JOINTS 2      /* joint 0 turns the north block, joint 1 the south block */
-#define MTRAN_LIMIT_DEG 90  /* each joint's range: -90..90 degrees from straight */
+#define MTRAN_CONNECTORS 6 /* connectors 0..2 on the north block (male), 3..5 on the south block (female) */
+#define MTRAN_JOINTS 2     /* joint 0 turns the north block, joint 1 the south block */
+#define MTRAN_LIMIT_DEG 90 /* each joint's range: -90..90 degrees from straight */
 
 /* ---- joints: commands ------------------------------------------------------------------- */
 

@@ -23,26 +23,26 @@ extern "C" {
 #endif
 
 #define USSR_RECONF_MAX_STEPS 32
-#define USSR_RECONF_MESSAGE 'K'        /* the step counter: 'K' u8 step */
-#define USSR_RECONF_SETTLE_MS 4000u    /* after the start, before step 0: every joint is home by then */
-#define USSR_RECONF_STEP_TIMEOUT_MS 120000u  /* a step not done by then fails the reconfiguration */
+#define USSR_RECONF_MESSAGE 'K'             /* the step counter: 'K' u8 step */
+#define USSR_RECONF_SETTLE_MS 4000u         /* after the start, before step 0: every joint is home by then */
+#define USSR_RECONF_STEP_TIMEOUT_MS 120000u /* a step not done by then fails the reconfiguration */
 
 /* what ussr_reconf_poll returns */
 enum { USSR_RECONF_IDLE = 0, USSR_RECONF_RUNNING = 1, USSR_RECONF_DONE = 2, USSR_RECONF_FAILED = 3 };
 
 typedef struct {
-  uint8_t module;  /* who does it (ussr_module_id) */
-  char op;         /* 'o' open latch, 'c' close latch, 't' turn to, 'r' a quarter turn */
-  int16_t arg;     /* connector, or the angle [degrees] */
+  uint8_t module; /* who does it (ussr_module_id) */
+  char op;        /* 'o' open latch, 'c' close latch, 't' turn to, 'r' a quarter turn */
+  int16_t arg;    /* connector, or the angle [degrees] */
 } UssrReconfStep;
 
 typedef struct {
   UssrReconfStep steps[USSR_RECONF_MAX_STEPS];
-  uint8_t n;         /* number of steps */
-  uint8_t step;      /* the step the robot is at, as far as this module knows (n: all done) */
+  uint8_t n;    /* number of steps */
+  uint8_t step; /* the step the robot is at, as far as this module knows (n: all done) */
   uint8_t started, acting, forward, failed;
-  uint8_t from;      /* the channel the newest step came in on (not sent back there); 255: none */
-  uint32_t since;    /* when the start came or the current action began [ms] */
+  uint8_t from;   /* the channel the newest step came in on (not sent back there); 255: none */
+  uint32_t since; /* when the start came or the current action began [ms] */
 } UssrReconf;
 
 /// Load a script into r (not started); returns the number of steps, or USSR_E_ARG (nothing loaded)

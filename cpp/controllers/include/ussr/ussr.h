@@ -19,19 +19,19 @@ extern "C" {
 
 /* USSR_OK (0) and the codec's errors (-1..-7) come from protocol.h */
 typedef enum {
-  USSR_E_ARG = -10,           /* an argument is out of range (connector, speed, pointer) */
-  USSR_E_SIZE = -11,          /* a packet or text is too long */
-  USSR_E_NO_NEIGHBOUR = -12,  /* no other connector is within reach of that IR channel */
-  USSR_E_CLOSED = -13,        /* there is no session with the simulator */
-  USSR_E_REFUSED = -14,       /* the simulator refused the session (REFUSE) */
-  USSR_E_VERSION = -15,       /* the simulator speaks another protocol version */
-  USSR_E_BUSY = -16,          /* not allowed inside the message handler */
-  USSR_E_TIMEOUT = -17,       /* the deadline passed before the awaited condition */
-  USSR_E_FAMILY = -18         /* the call does not fit this module's family */
+  USSR_E_ARG = -10,          /* an argument is out of range (connector, speed, pointer) */
+  USSR_E_SIZE = -11,         /* a packet or text is too long */
+  USSR_E_NO_NEIGHBOUR = -12, /* no other connector is within reach of that IR channel */
+  USSR_E_CLOSED = -13,       /* there is no session with the simulator */
+  USSR_E_REFUSED = -14,      /* the simulator refused the session (REFUSE) */
+  USSR_E_VERSION = -15,      /* the simulator speaks another protocol version */
+  USSR_E_BUSY = -16,         /* not allowed inside the message handler */
+  USSR_E_TIMEOUT = -17,      /* the deadline passed before the awaited condition */
+  USSR_E_FAMILY = -18        /* the call does not fit this module's family */
 } UssrError;
 
-#define USSR_FOREVER 0xFFFFFFFFu  /* a time [ms] that never comes: no deadline */
-#define USSR_WOKEN 1              /* a wait returned early because the handler called ussr_wake */
+#define USSR_FOREVER 0xFFFFFFFFu /* a time [ms] that never comes: no deadline */
+#define USSR_WOKEN 1             /* a wait returned early because the handler called ussr_wake */
 
 /* ---- session ----------------------------------------------------------------------------- */
 
@@ -109,9 +109,9 @@ int8_t ussr_log_int(const char* label, int32_t value);
 
 /** A text under construction in a caller-owned buffer, always NUL-terminated; cut when full. */
 typedef struct {
-  char* buf;     /* buffer start */
-  uint8_t size;  /* capacity including the NUL [bytes] */
-  uint8_t len;   /* characters written so far */
+  char* buf;    /* buffer start */
+  uint8_t size; /* capacity including the NUL [bytes] */
+  uint8_t len;  /* characters written so far */
 } UssrText;
 
 /// Start an empty text in size bytes at buf (size >= 1).

@@ -17,9 +17,9 @@ constexpr int kMaxPacket = 128;
 
 /// A packet waiting in a receive buffer.
 struct Packet {
-  int channel = 0;                ///< Receiving connector, or kRadioChannel.
-  int from = -1;                  ///< Sending module, -1 for the supervisor.
-  double time = 0;                ///< Arrival time [s].
+  int channel = 0;  ///< Receiving connector, or kRadioChannel.
+  int from = -1;    ///< Sending module, -1 for the supervisor.
+  double time = 0;  ///< Arrival time [s].
   std::vector<std::uint8_t> data;
 };
 

@@ -59,15 +59,14 @@ std::string cat(const A&... a) {
 }  // namespace ussr
 
 /// Throw std::invalid_argument with the condition text and the offending values unless cond holds.
-#define USSR_THROW_UNLESS(cond, ...)                                                  \
-  do {                                                                                \
-    if (!(cond)) throw std::invalid_argument(::ussr::cat(__VA_ARGS__));               \
+#define USSR_THROW_UNLESS(cond, ...)                                    \
+  do {                                                                  \
+    if (!(cond)) throw std::invalid_argument(::ussr::cat(__VA_ARGS__)); \
   } while (0)
 
 /// Throw std::out_of_range unless 0 <= index < size.
-#define USSR_CHECK_INDEX(index, size, what)                                               \
-  do {                                                                                    \
-    if ((index) < 0 || (index) >= (size))                                                 \
-      throw std::out_of_range(::ussr::cat(what, " index ", (index), " out of range [0, ", \
-                                          (size), ")"));                                  \
+#define USSR_CHECK_INDEX(index, size, what)                                                              \
+  do {                                                                                                   \
+    if ((index) < 0 || (index) >= (size))                                                                \
+      throw std::out_of_range(::ussr::cat(what, " index ", (index), " out of range [0, ", (size), ")")); \
   } while (0)

@@ -14,7 +14,7 @@ namespace ussr {
 
 /// Settings of a controller host.
 struct HostConfig {
-  std::string endpoint;          ///< "unix:/path" (or a bare path) or "tcp:HOST:PORT" (PORT 0 picks one).
+  std::string endpoint;  ///< "unix:/path" (or a bare path) or "tcp:HOST:PORT" (PORT 0 picks one).
   /// CPU time a controller the host started may use to answer one tick [s] (wall time for an
   /// external controller, whose CPU time the host cannot see).
   double turn_timeout = 5.0;
@@ -26,29 +26,30 @@ struct HostConfig {
 
 /// What happened to a controller (reported, not printed).
 enum class HostEventKind {
-  log,       ///< The controller logged a line.
-  connected, ///< The controller said hello.
-  exited,    ///< The controller process ended or closed its socket; its module goes limp.
-  hung,      ///< No answer within the turn timeout; killed; its module goes limp.
-  protocol,  ///< A malformed, truncated, oversized or invalid frame; cut off; its module goes limp.
-  refused,   ///< A connection was refused at hello (wrong version or module).
+  log,        ///< The controller logged a line.
+  connected,  ///< The controller said hello.
+  exited,     ///< The controller process ended or closed its socket; its module goes limp.
+  hung,       ///< No answer within the turn timeout; killed; its module goes limp.
+  protocol,   ///< A malformed, truncated, oversized or invalid frame; cut off; its module goes limp.
+  refused,    ///< A connection was refused at hello (wrong version or module).
 };
 
 /// One event, in simulated-time order.
 struct HostEvent {
-  double time = 0;    ///< Simulated time [s].
-  int module = -1;    ///< Module index, -1 if none.
+  double time = 0;  ///< Simulated time [s].
+  int module = -1;  ///< Module index, -1 if none.
   HostEventKind kind = HostEventKind::log;
   std::string text;
-  bool fault() const { return kind == HostEventKind::exited || kind == HostEventKind::hung ||
-                              kind == HostEventKind::protocol; }
+  bool fault() const {
+    return kind == HostEventKind::exited || kind == HostEventKind::hung || kind == HostEventKind::protocol;
+  }
 };
 
 /// Wall time the host spent outside World::step since it started [s] (profiling).
 struct HostTimings {
-  double controllers = 0;   ///< Turns: ticks out, waiting for the controllers, their commands applied.
-  double comm = 0;          ///< The communication model between steps (IR and radio deliveries).
-  std::int64_t turns = 0;   ///< Controller turns, all modules.
+  double controllers = 0;  ///< Turns: ticks out, waiting for the controllers, their commands applied.
+  double comm = 0;         ///< The communication model between steps (IR and radio deliveries).
+  std::int64_t turns = 0;  ///< Controller turns, all modules.
 };
 
 /// Runs the controllers of a world's modules in lockstep; owns the Comm model.

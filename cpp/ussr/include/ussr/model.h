@@ -26,19 +26,19 @@ struct SourceRef {
 
 /// One module of a robot as described (not its runtime state).
 struct ModuleDef {
-  std::string name;              ///< Unique within the model.
-  std::string type = "ATRON";    ///< Module type string, e.g. "ATRON realistic".
-  bool legacy_type = false;      ///< Type string came from a USSR file (plain "ATRON" = USSR default motor).
-  std::string robot;             ///< Name of the robot block it belongs to.
-  Pose pose;                     ///< Module centre in world coordinates.
-  double joint_angle = 0.0;      ///< Initial angle of joint 0 [rad] (ATRON: the centre joint).
-  double joint_angle_1 = 0.0;    ///< Initial angle of joint 1 [rad] (M-TRAN: the south block's joint).
+  std::string name;            ///< Unique within the model.
+  std::string type = "ATRON";  ///< Module type string, e.g. "ATRON realistic".
+  bool legacy_type = false;    ///< Type string came from a USSR file (plain "ATRON" = USSR default motor).
+  std::string robot;           ///< Name of the robot block it belongs to.
+  Pose pose;                   ///< Module centre in world coordinates.
+  double joint_angle = 0.0;    ///< Initial angle of joint 0 [rad] (ATRON: the centre joint).
+  double joint_angle_1 = 0.0;  ///< Initial angle of joint 1 [rad] (M-TRAN: the south block's joint).
   std::vector<std::string> labels;
-  std::string behaviour;         ///< Built-in behaviour spec ("" = idle), e.g. "spin 1".
-  std::string pin;               ///< "" or the part fixed to the world: "north" or "south".
-  std::string controller;        ///< "" (none), a bundled controller name, an executable or a .c file.
-  std::string controller_args;   ///< Arguments handed to the controller ("key=value ...").
-  std::vector<double> ir_loss;   ///< Receive loss per IR channel (empty: CommConfig::ir_loss; one value: all).
+  std::string behaviour;        ///< Built-in behaviour spec ("" = idle), e.g. "spin 1".
+  std::string pin;              ///< "" or the part fixed to the world: "north" or "south".
+  std::string controller;       ///< "" (none), a bundled controller name, an executable or a .c file.
+  std::string controller_args;  ///< Arguments handed to the controller ("key=value ...").
+  std::vector<double> ir_loss;  ///< Receive loss per IR channel (empty: CommConfig::ir_loss; one value: all).
   SourceRef where;
 };
 
@@ -60,13 +60,14 @@ enum class TerrainShape {
 /// One static piece of terrain: it collides with module parts but never moves.
 struct TerrainPiece {
   TerrainShape shape = TerrainShape::box;
-  std::string element;           ///< Element that made it: box, slope, steps or heightfield ("" if built in code).
-  std::string name;              ///< Name given in the description ("" if none).
-  Pose pose;                     ///< Centre of the box or wedge; a height field's footprint centre at height 0 [m].
-  Eigen::Vector3d size = Eigen::Vector3d::Ones();  ///< Extents along the local axes [m] (height field: x, y, thickness).
-  int rows = 0, cols = 0;        ///< Height field samples along local -y and +x.
-  std::vector<double> heights;   ///< Height field [rows x cols], row-major, above the pose's z [m].
-  Material material;             ///< Surface against module parts (friction).
+  std::string element;  ///< Element that made it: box, slope, steps or heightfield ("" if built in code).
+  std::string name;     ///< Name given in the description ("" if none).
+  Pose pose;            ///< Centre of the box or wedge; a height field's footprint centre at height 0 [m].
+  Eigen::Vector3d size =
+      Eigen::Vector3d::Ones();  ///< Extents along the local axes [m] (height field: x, y, thickness).
+  int rows = 0, cols = 0;       ///< Height field samples along local -y and +x.
+  std::vector<double> heights;  ///< Height field [rows x cols], row-major, above the pose's z [m].
+  Material material;            ///< Surface against module parts (friction).
   SourceRef where;
 };
 

@@ -41,12 +41,12 @@ struct MtranParams : JointServoParams, ConnectorParams {
 /// A parsed module type string such as "ATRON realistic rubberRing".
 struct ModuleType {
   ModuleKind kind = ModuleKind::atron;
-  std::string text;                 ///< The type string as written.
-  std::vector<std::string> words;   ///< Variant words after the family name.
-  AtronParams atron;                ///< ATRON parameters after applying the variant words.
-  MtranParams mtran;                ///< M-TRAN parameters (kind == mtran).
-  bool radio = false;               ///< Has a radio (channel 8).
-  bool half_duplex = false;         ///< IR receivers refuse packets while sending.
+  std::string text;                ///< The type string as written.
+  std::vector<std::string> words;  ///< Variant words after the family name.
+  AtronParams atron;               ///< ATRON parameters after applying the variant words.
+  MtranParams mtran;               ///< M-TRAN parameters (kind == mtran).
+  bool radio = false;              ///< Has a radio (channel 8).
+  bool half_duplex = false;        ///< IR receivers refuse packets while sending.
 };
 
 /// Parse a type string with default_parameters(); throws std::invalid_argument listing the known types

@@ -13,14 +13,14 @@ namespace ussr {
 
 /// The fields an ATRON variant word sets on top of the base parameters.
 struct AtronVariant {
-  std::string word;                                  ///< Variant word, e.g. "super".
-  std::vector<std::pair<std::string, double>> set;   ///< (AtronParams field, value) in file order.
+  std::string word;                                 ///< Variant word, e.g. "super".
+  std::vector<std::pair<std::string, double>> set;  ///< (AtronParams field, value) in file order.
 };
 
 /// A named set of world settings (`<world preset="...">`), e.g. USSR's settings of the paper's runs.
 struct WorldPreset {
-  std::string name;                                  ///< Preset name, e.g. "ussr-ase".
-  std::vector<std::pair<std::string, double>> set;   ///< (WorldConfig field, value) in file order.
+  std::string name;                                 ///< Preset name, e.g. "ussr-ase".
+  std::vector<std::pair<std::string, double>> set;  ///< (WorldConfig field, value) in file order.
 };
 
 /// Every calibrated number the models use; plain data, cheap to copy.

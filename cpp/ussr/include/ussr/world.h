@@ -41,10 +41,10 @@ struct PartShape {
 
 /// Where a connector sits on its part, in the part frame.
 struct ConnectorGeometry {
-  int part = 0;                                        ///< Part of the module that carries it.
-  Eigen::Vector3d pos = Eigen::Vector3d::Zero();       ///< Position [m].
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();   ///< Outward direction (unit).
-  bool male = false;                                   ///< True for male (active) connectors.
+  int part = 0;                                       ///< Part of the module that carries it.
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();      ///< Position [m].
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  ///< Outward direction (unit).
+  bool male = false;                                  ///< True for male (active) connectors.
 };
 
 /// A latch that closed or opened, as seen at the first kept frame after it.
@@ -56,29 +56,29 @@ struct ConnectionChange {
 
 /// Copies of the state kept inside World::step for recordings; parts and joints in module order.
 struct Frames {
-  std::vector<double> time;        ///< [frames] simulated time [s].
-  std::vector<float> part_pos;     ///< [frames x parts x 3] part frame positions [m].
-  std::vector<float> part_quat;    ///< [frames x parts x 4] part orientations (w, x, y, z).
-  std::vector<float> joint_angle;  ///< [frames x joints] joint angles [rad].
+  std::vector<double> time;                          ///< [frames] simulated time [s].
+  std::vector<float> part_pos;                       ///< [frames x parts x 3] part frame positions [m].
+  std::vector<float> part_quat;                      ///< [frames x parts x 4] part orientations (w, x, y, z).
+  std::vector<float> joint_angle;                    ///< [frames x joints] joint angles [rad].
   std::vector<ConnectionChange> connection_changes;  ///< In time order.
 };
 
 /// Counters kept by the world (warnings are counted, not printed).
 struct WorldStats {
-  std::int64_t steps = 0;          ///< Physics steps since reset.
-  int bodies = 0;                  ///< ODE bodies now (clusters of rigidly connected parts).
-  int joints = 0;                  ///< ODE hinge, fixed and pin joints now.
-  int contacts = 0;                ///< Contact joints in the last step.
-  std::int64_t contacts_total = 0; ///< Contact joints since reset.
-  std::int64_t ode_messages = 0;   ///< ODE warnings (dMessage) since reset.
-  int connects = 0;                ///< Latches closed since reset (initial ones not counted).
-  int disconnects = 0;             ///< Latches opened since reset.
-  int connect_failures = 0;        ///< Connect attempts that ended unaligned.
-  int reclusters = 0;              ///< Times the rigid clusters were rebuilt.
-  std::int64_t brake_steps = 0;    ///< Joint-steps in which a motor's braking rule engaged, since reset.
-  int islands_direct = 0;          ///< Islands the direct solver solved in the last step.
-  int islands_iterative = 0;       ///< Islands QuickStep solved in the last step.
-  int max_island_rows = 0;         ///< Constraint rows of the largest island in the last step.
+  std::int64_t steps = 0;           ///< Physics steps since reset.
+  int bodies = 0;                   ///< ODE bodies now (clusters of rigidly connected parts).
+  int joints = 0;                   ///< ODE hinge, fixed and pin joints now.
+  int contacts = 0;                 ///< Contact joints in the last step.
+  std::int64_t contacts_total = 0;  ///< Contact joints since reset.
+  std::int64_t ode_messages = 0;    ///< ODE warnings (dMessage) since reset.
+  int connects = 0;                 ///< Latches closed since reset (initial ones not counted).
+  int disconnects = 0;              ///< Latches opened since reset.
+  int connect_failures = 0;         ///< Connect attempts that ended unaligned.
+  int reclusters = 0;               ///< Times the rigid clusters were rebuilt.
+  std::int64_t brake_steps = 0;     ///< Joint-steps in which a motor's braking rule engaged, since reset.
+  int islands_direct = 0;           ///< Islands the direct solver solved in the last step.
+  int islands_iterative = 0;        ///< Islands QuickStep solved in the last step.
+  int max_island_rows = 0;          ///< Constraint rows of the largest island in the last step.
 };
 
 /// Wall time spent in World::step since reset [s], by stage (profiling; never part of the state).
@@ -156,7 +156,8 @@ class World {
   bool is_rotating(int m, int j = 0) const;
   /// Move the joint to an angle [rad] (any value, wrapped; clamped into a limited joint's range), then hold it.
   void rotate_to(int m, double angle, Direction dir = Direction::shortest, int j = 0);
-  /// Rotate continuously at a fraction of the maximum speed, in [-1, 1] (a limited joint stops at the end of its range).
+  /// Rotate continuously at a fraction of the maximum speed, in [-1, 1] (a limited joint stops at the end of its
+  /// range).
   void rotate_continuous(int m, double speed, int j = 0);
   /// Stop and hold the joint where it is.
   void stop(int m, int j = 0);
@@ -211,11 +212,11 @@ class World {
   /// Flat state arrays, refreshed after every step() call; views stay valid for the World's life.
   /// Part rows are in module order, parts of a module consecutive.
   int num_parts_total() const;
-  const double* part_positions() const;  ///< [parts x 3] [m]
-  const double* part_quaternions() const;///< [parts x 4] (w, x, y, z)
-  const double* module_positions() const;///< [modules x 3] [m]
+  const double* part_positions() const;    ///< [parts x 3] [m]
+  const double* part_quaternions() const;  ///< [parts x 4] (w, x, y, z)
+  const double* module_positions() const;  ///< [modules x 3] [m]
   int num_joints_total() const;
-  const double* joint_angles() const;    ///< [joints] [rad]
+  const double* joint_angles() const;  ///< [joints] [rad]
 
   struct Impl;
   /// Internal: the implementation, for the bare-ODE benchmark only.
