@@ -24,8 +24,9 @@ MODULES_PER_PAIR = 5
 def _check_legs(legs) -> int:
     if isinstance(legs, bool) or not isinstance(legs, int):
         raise ValueError(f"millipede: legs must be an integer, got {legs!r}")
-    if legs not in MILLIPEDE_LEGS:
-        raise ValueError(f"millipede: legs must be a multiple of 4 from 4 to 36 (paper Sect. 6.8), got {legs}")
+    # the paper's sizes (MILLIPEDE_LEGS) and the 6 legs of its Fig. 21
+    if legs % 2 or not MILLIPEDE_LEGS[0] <= legs <= MILLIPEDE_LEGS[-1]:
+        raise ValueError(f"millipede: legs must be an even number from 4 to 36 (paper Sect. 6.8), got {legs}")
     return legs
 
 

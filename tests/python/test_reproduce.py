@@ -31,7 +31,7 @@ def test_sections_run_into_one_tree_with_an_index_and_resume(tmp_path, monkeypat
     (tmp_path / "two-wheeler" / "figures" / "fig.png").write_bytes(b"\x89PNG")
     rep.reproduce(tmp_path, quick=True, only=["6.0"], workers=1, progress=False)
     assert '<img src="two-wheeler/figures/fig.png"' in (tmp_path / "index.html").read_text()
-    assert json.loads((tmp_path / "index.json").read_text())["6.0"]["trials"] == 6
+    assert json.loads((tmp_path / "index.json").read_text())["two-wheeler"]["trials"] == 6
 
 
 def test_every_section_of_the_paper_has_its_experiment():
@@ -44,6 +44,7 @@ def test_every_section_of_the_paper_has_its_experiment():
         ("6.6", "reconfiguration"),
         ("6.7", "module-loss"),
         ("6.8", "scalability"),
+        ("6.8", "signal-to-noise"),
     ]
 
 

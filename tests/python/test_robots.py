@@ -236,7 +236,7 @@ def test_millipede_of_the_figure_has_40_modules_and_walks():
         assert sim.center_of_mass[0] - x0 > 0.2  # towards +x, as millipede_cells documents
 
 
-@pytest.mark.parametrize("legs", [0, 2, 6, 10, 35, 40, -4, 3.5, True, "8", None])
+@pytest.mark.parametrize("legs", [0, 2, 7, 35, 38, 40, -4, 3.5, True, "8", None])
 def test_millipede_bad_legs(legs):
     with pytest.raises(ValueError, match="millipede: legs must be"):
         ussr.millipede(legs=legs)
@@ -259,8 +259,8 @@ def test_cli_runs_a_millipede():
 @pytest.mark.parametrize(
     "args, words",
     [
-        (("millipede", "--legs", "6"), "multiple of 4 from 4 to 36"),
-        (("millipede", "--legs", "40"), "multiple of 4 from 4 to 36"),
+        (("millipede", "--legs", "7"), "even number from 4 to 36"),
+        (("millipede", "--legs", "40"), "even number from 4 to 36"),
         (("snake", "--legs", "8"), "applies only to the generated robots"),
     ],
 )

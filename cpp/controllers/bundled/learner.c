@@ -30,7 +30,9 @@
  * 'C' (and the step counter 'K', reconfig.h): learning stops, the modules do the script's steps, then
  * learning goes on with the Q values it had, each module's home now the quadrant its joint is at;
  * fault 'F': the joint turns fault_deg from home, holds there and learns no more until reactivate
- * 'A' (Sect. 6.6). Logs one line per iteration (per table row in
+ * 'A' (Sect. 6.6); reverse 'V' (action mode): the two rotations swap estimates and a turning joint
+ * turns the other way (Sect. 6.8's regressing controller, Fig. 21, on modules with fixed actions).
+ * Logs one line per iteration (per table row in
  * table mode; M-TRAN adds the actuator): "it=K R=reward [row=r [joint=j]] a=action q=Q0,Q1,..." */
 #include "ussr/learning.h"
 #include "ussr/atron.h"
@@ -56,7 +58,7 @@ static int8_t plan_dir = 0;
 
 /* what the handler tells the main loop */
 static uint8_t pending = 0, paused = 0, resumed = 0, learning_state = 1, detach = 0;
-static uint8_t reconf_go = 0, fault_go = 0, reactivate_go = 0;
+static uint8_t reconf_go = 0, fault_go = 0, reactivate_go = 0, reverse_go = 0;
 static UssrReconf reconf;
 static uint16_t iteration = 0;
 static float reward = 0.0f;
@@ -96,6 +98,8 @@ static void on_message(uint8_t channel, const uint8_t* data, uint8_t size) {
     fault_go = 1;
   } else if (size == 1 && data[0] == 'A') {
     reactivate_go = 1;
+  } else if (size == 1 && data[0] == 'V') {
+    reverse_go = 1;
   } else if (!mtran && ussr_reconf_handle(&reconf, channel, data, size)) {
     /* woken by the helper when the step is newer */
     return;
@@ -311,6 +315,17 @@ int main(void) {
       reactivate_go = 0;
       if (faulty) faulty = 0, resumed = 1, ussr_log("learner: reactivated");
     }
+    if (reverse_go && !table_mode) {
+      UssrLearner* l = &learners[0];
+      float q = l->q[RIGHT_ROTATE];
+      l->q[RIGHT_ROTATE] = l->q[LEFT_ROTATE], l->q[LEFT_ROTATE] = q;
+      if (l->current != HOME_STOP) {
+        l->current = l->current == RIGHT_ROTATE ? LEFT_ROTATE : RIGHT_ROTATE;
+        if (!faulty && !paused) start_action(l->current);
+      }
+      ussr_log("learner: reversed");
+    }
+    reverse_go = 0;
     if (faulty) {
       pending = 0;
       ussr_delay_until(wake);

@@ -123,10 +123,10 @@ def reproduce(
                 name, out / name, quick=quick, workers=workers, scheduler=scheduler, progress=progress, command=command
             )
             row.update(r, build=_core.build_id, finished=datetime.now(timezone.utc).isoformat(timespec="seconds"))
-            done[section] = row
+            done[name] = row  # by experiment: a section may have several (6.8: Figs. 20 and 21)
             # after each section, so an interrupted run keeps what it finished
             index_json.write_text(json.dumps(json_safe(done), indent=1, default=str, allow_nan=False))
-        rows.append(done.get(section, row))
+        rows.append(done.get(name, row))
     _write_index(out, rows, quick, command)
     return rows
 

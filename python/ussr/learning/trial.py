@@ -92,8 +92,9 @@ def learner_args(spec: TrialSpec, labels, name: str) -> str:
 EVENTS = {
     "reconfigure": b"C",  # every module: learning stops, the robot does its reconf script, learning goes on
     "fault": b"F",  # the target modules stop off home and learn no more...
-    "reactivate": b"A",
-}  # ...until this
+    "reactivate": b"A",  # ...until this
+    "reverse": b"V",  # the target modules' two rotations swap (Sect. 6.8's regressing controller)
+}
 
 
 def event_targets(model, kind: str, target: str) -> list[int]:
