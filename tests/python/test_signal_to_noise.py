@@ -9,7 +9,7 @@ import pytest
 
 from conftest import run_cli
 from ussr.experiments import EXPERIMENTS, signal_to_noise as snr
-from ussr.learning.trial import HOME_STOP, LEFT_ROTATE, RIGHT_ROTATE, event_targets
+from ussr.learning.trial import HOME_STOP, LEFT_ROTATE, RIGHT_ROTATE, event_targets, learner_args
 from ussr.robots import load
 from ussr.sim import Simulation
 
@@ -39,8 +39,9 @@ def test_a_reversed_module_turns_the_other_way_and_keeps_its_new_preference():
 def test_the_schedule_reverses_half_the_hips_at_iteration_ends():
     assert EXPERIMENTS["signal-to-noise"] is snr
     full = snr.specs(**snr.FULL, seed=1)
-    assert [dict(s.robot_params)["legs"] for s in full[: len(snr.LEGS)]] == [4, 6, 8, 12, 16, 20, 24, 28, 32, 36]
-    s = next(s for s in full if dict(s.robot_params)["legs"] == 20)
+    regressing = [s for s in full if s.strategy == "fixed"]
+    assert [dict(s.robot_params)["legs"] for s in regressing[: len(snr.LEGS)]] == [4, 6, 8, 12, 16, 20, 24, 28, 32, 36]
+    s = next(s for s in regressing if dict(s.robot_params)["legs"] == 20)
     n = snr.segment_iterations(snr.FULL["minutes"])
     assert n == 29  # 200 s of 7-s iterations
     assert [at for at, _, _ in s.events] == [(i + 1) * n * 7.0 for i in range(10)]
@@ -54,6 +55,11 @@ def test_the_schedule_reverses_half_the_hips_at_iteration_ends():
     assert snr.reversal_order(20, 1) == hips and snr.reversal_order(20, 2) != hips
     model = load("millipede", legs=20)
     assert all(len(event_targets(model, "reverse", h)) == 1 for h in hips)
+    # beside each, the same controller with every module exploring as Sect. 6.8's learners do
+    e = next(x for x in full if x.strategy == "exploring" and x.robot_params == s.robot_params and x.seed == 1)
+    assert e.fixed == s.fixed and not e.events and e.minutes * 60 == pytest.approx(3 * n * 7.0)
+    assert learner_args(e, ["leg"], "hip_3_r") == "strategy=normal alpha=0 epsilon=0.2 q0=0,1,0"
+    assert learner_args(s, ["leg"], "hip_3_r") == "strategy=normal alpha=0 epsilon=0 q0=0,1,0"
 
 
 def test_segments_leave_out_each_transient_and_measure_signal_and_noise():
@@ -74,5 +80,6 @@ def test_the_quick_run_slows_the_millipede_down(tmp_path):
     four = json.loads(r.stdout.splitlines()[-1])["summary"]["4"]
     assert four["best"] > 0.03 and four["stopped"] < four["best"] / 5, four
     assert four["snr"] > 3, four
+    assert four["exploring"] < four["best"] and four["exploring_noise"] > four["noise"], four
     assert "| 4 | 10 | 1 |" in (tmp_path / "report.md").read_text()
     assert (tmp_path / "figures" / "fig21_signal_to_noise.png").stat().st_size > 10_000

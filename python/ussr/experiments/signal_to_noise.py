@@ -15,6 +15,12 @@ physics or in the learning. From the segments: the signal, the mean change in ve
 more hip reverses, against the noise, the sample std of the per-iteration reward within a segment
 (the difference a hip must detect between its actions, against what it sees from one iteration to
 the next).
+
+What a learning hip sees is noisier still: the other modules explore. So each size also runs the
+best-known controller with every module exploring as the learners of Sect. 6.8 do (a random action
+with probability EXPLORE, the greedy one otherwise), without reversals, for EXPLORE_SEGMENTS
+segments: its velocity is the best a converged learner can show while it keeps exploring, and its
+std the noise against which a hip must detect its action's signal.
 """
 
 from __future__ import annotations
@@ -39,6 +45,8 @@ LEGS = tuple(sorted({6, *MILLIPEDE_LEGS}))  # the paper's 6 and 20 legs and ever
 QUICK_LEGS = (4,)
 FIGURE_LEGS = (6, 20)  # the paper's Fig. 21
 SKIP = 1  # iterations left out at the start of a segment (the reversal's transient)
+EXPLORE = 0.2  # 1 - epsilon 0.8, the learners' of Sect. 6.8
+EXPLORE_SEGMENTS = 3
 
 
 def segment_iterations(minutes: float) -> int:
@@ -72,17 +80,25 @@ def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[T
         for legs in QUICK_LEGS if quick else LEGS:
             order = reversal_order(legs, seed + k)
             events = tuple(((i + 1) * n * PERIOD, "reverse", hip) for i, hip in enumerate(order))
+            common = dict(seed=seed + k, period=PERIOD, fixed=fixed_actions(legs), robot_params=(("legs", legs),))
             out.append(
                 TrialSpec(
                     NAME,
                     "millipede",
-                    strategy="normal",
-                    seed=seed + k,
+                    strategy="fixed",
                     minutes=(len(order) + 1) * n * PERIOD / 60,
-                    period=PERIOD,
-                    fixed=fixed_actions(legs),
-                    robot_params=(("legs", legs),),
                     events=events,
+                    **common,
+                )
+            )
+            out.append(
+                TrialSpec(
+                    NAME,
+                    "millipede",
+                    strategy="exploring",
+                    minutes=EXPLORE_SEGMENTS * n * PERIOD / 60,
+                    fixed_epsilon=EXPLORE,
+                    **common,
                 )
             )
     return out
@@ -121,18 +137,23 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    per, traces = {}, {}  # legs -> [trial figures]; legs -> (t, r, events) of its first trial
+    per, traces, exploring = {}, {}, {}  # legs -> [trial figures]; (t, r, events) of its first trial; [(v, std)]
     for p in sorted(paths):
         cols, meta = report.load_trial(p)
         legs = dict(meta["robot_params"])["legs"]
-        events = [float(at) for at, _, _ in meta["events"]]
         t, r = report.reward_trace(cols)
+        if meta["strategy"] == "exploring":
+            r = r[SKIP:]
+            exploring.setdefault(legs, []).append((float(r.mean()), report.sample_std(r)))
+            continue
+        events = [float(at) for at, _, _ in meta["events"]]
         per.setdefault(legs, []).append(trial_figures(segments(t, r, events)))
         traces.setdefault(legs, (t, r, events))
     sizes = sorted(per)
     rows = []
     for legs in sizes:
-        f = per[legs]
+        f, e = per[legs], exploring.get(legs, [])
+        signal = np.mean([x["signal"] for x in f])
         rows.append(
             [
                 legs,
@@ -143,6 +164,9 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
                 report.mean_std([x["signal"] for x in f], 3, 100.0),
                 report.mean_std([x["noise"] for x in f], 3, 100.0),
                 report.mean_std([x["snr"] for x in f], 2),
+                report.mean_std([v for v, _ in e], 2, 100.0),
+                report.mean_std([s for _, s in e], 3, 100.0),
+                f"{signal / np.mean([s for _, s in e]):.2f}" if e else "-",
             ]
         )
     figs = out / "figures"
@@ -159,7 +183,15 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         ax.set_title(f"{legs} legs ({legs // 2 * MODULES_PER_PAIR} modules): a hip reverses at each line", fontsize=9)
     ax = axes[-1]
     n = [k // 2 * MODULES_PER_PAIR for k in sizes]
-    ax.errorbar(n, [np.mean([x["snr"] for x in per[k]]) for k in sizes], fmt="o-", label="signal / noise")
+    ax.plot(n, [np.mean([x["snr"] for x in per[k]]) for k in sizes], "o-", label="noise: the physics")
+    ex = [k for k in sizes if k in exploring]
+    ax.plot(
+        [k // 2 * MODULES_PER_PAIR for k in ex],
+        [np.mean([x["signal"] for x in per[k]]) / np.mean([s for _, s in exploring[k]]) for k in ex],
+        "s-",
+        label=f"noise: every module exploring ({EXPLORE:g})",
+    )
+    ax.legend(fontsize=8)
     ax.set_xlabel("modules")
     ax.set_ylabel("signal / noise [-]")
     ax.axhline(1.0, color="grey", lw=0.5)
@@ -175,7 +207,10 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         f"until half of them have. Per trial: the velocity of the first segment (best known) and of the "
         f"last (half reversed), the signal (mean drop in velocity per reversed hip), the noise (sample std of "
         f"the per-iteration reward within a segment, pooled; the first {SKIP} iteration of each segment left "
-        f"out) and their ratio; mean +- sample std over trials.\n\n"
+        f"out) and their ratio; mean +- sample std over trials. Exploring: the best-known controller with "
+        f"every module taking a random action with probability {EXPLORE:g} (as the learners do), "
+        f"{EXPLORE_SEGMENTS * segment_iterations(minutes)} iterations: its velocity, its per-iteration std, and "
+        f"the signal against that std.\n\n"
     )
     text += report.markdown_table(
         rows,
@@ -188,11 +223,19 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
             "signal [cm/s]",
             "noise [cm/s]",
             "signal / noise",
+            "exploring [cm/s]",
+            "noise, exploring [cm/s]",
+            "signal / noise, exploring",
         ],
     )
     text += "\nFigure: figures/fig21_signal_to_noise.png\n"
     (out / "report.md").write_text(text)
-    return {
+    summary = {
         str(k): {key: float(np.mean([x[key] for x in per[k]])) for key in ("best", "stopped", "signal", "noise", "snr")}
         for k in sizes
     }
+    for k, e in exploring.items():
+        summary.setdefault(str(k), {}).update(
+            exploring=float(np.mean([v for v, _ in e])), exploring_noise=float(np.mean([s for _, s in e]))
+        )
+    return summary

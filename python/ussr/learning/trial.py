@@ -42,6 +42,7 @@ class TrialSpec:
     q0: Optional[tuple] = None  # initial Q values (None: the initialisation phase)
     disabled_labels: tuple = ()  # modules with one of these labels stay at home
     fixed: tuple = ()  # ((module name, action), ...): fixed actions, no learning
+    fixed_epsilon: float = 0.0  # how often a fixed module explores a random action instead (Sect. 6.8)
     mode: str = "action"  # action | table
     reward: str = "radio"  # radio | ir (Sect. 5.3)
     extra: str = ""  # further learner arguments
@@ -64,10 +65,10 @@ class TrialSpec:
 def learner_args(spec: TrialSpec, labels, name: str) -> str:
     fixed = dict(spec.fixed)
     if name in fixed:
-        # a fixed action: greedy (epsilon 0) on an estimate that never moves (alpha 0)
+        # a fixed action: greedy (epsilon 0 unless asked) on an estimate that never moves (alpha 0)
         q = ["0"] * 3
         q[fixed[name]] = "1"
-        return f"strategy=normal alpha=0 epsilon=0 q0={','.join(q)}"
+        return f"strategy=normal alpha=0 epsilon={spec.fixed_epsilon:g} q0={','.join(q)}"
     args = [
         f"strategy={spec.strategy}",
         f"alpha={spec.alpha:g}",
