@@ -194,6 +194,7 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     ax.legend(fontsize=8)
     ax.set_xlabel("modules")
     ax.set_ylabel("signal / noise [-]")
+    ax.set_yscale("log")  # the ratios span two decades
     ax.axhline(1.0, color="grey", lw=0.5)
     ax.set_title("velocity change per reversed hip / iteration noise", fontsize=9)
     fig.tight_layout()
