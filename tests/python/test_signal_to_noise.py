@@ -55,6 +55,8 @@ def test_the_schedule_reverses_half_the_hips_at_iteration_ends():
     assert snr.reversal_order(20, 1) == hips and snr.reversal_order(20, 2) != hips
     model = load("millipede", legs=20)
     assert all(len(event_targets(model, "reverse", h)) == 1 for h in hips)
+    big = next(x for x in regressing if dict(x.robot_params)["legs"] == 36)
+    assert len(big.events) == snr.MAX_REVERSALS == 10  # not 18: enough for the signal, and cheaper
     # beside each, the same controller with every module exploring as Sect. 6.8's learners do
     e = next(x for x in full if x.strategy == "exploring" and x.robot_params == s.robot_params and x.seed == 1)
     assert e.fixed == s.fixed and not e.events and e.minutes * 60 == pytest.approx(3 * n * 7.0)

@@ -704,9 +704,15 @@ def gait_convergence(params=None) -> Measurement:
 MILLIPEDE_LEGS = 16  # 40 modules, about 290 rows: above direct_max_rows, so QuickStep is what is checked
 
 
-def millipede_velocity(params=None, mirror: bool = False, legs: int = MILLIPEDE_LEGS) -> float:
+MILLIPEDE_PERIODS = 10  # 0.5 QuickStep iterations per row walked 3 periods well, then the hips fell behind and jammed
+
+
+def millipede_velocity(
+    params=None, mirror: bool = False, legs: int = MILLIPEDE_LEGS, periods: int = MILLIPEDE_PERIODS
+) -> float:
     """The Sect. 6.8 millipede walking with its hips turning (left hips one way, right hips the
-    other; `mirror`: all the other way), walker processes, T = 7 s: mean speed over 3 periods [m/s]."""
+    other; `mirror`: all the other way), walker processes, T = 7 s: mean speed over `periods`
+    periods after the first [m/s]."""
     from ..robots import load
 
     model = load("millipede", legs=legs)
@@ -719,9 +725,9 @@ def millipede_velocity(params=None, mirror: bool = False, legs: int = MILLIPEDE_
     with Simulation(model, seed=1) as sim:
         sim.run(7.0)
         c0 = sim.center_of_mass
-        sim.run(21.0)
+        sim.run(7.0 * periods)
         d = sim.center_of_mass[:2] - c0[:2]
-    return math.sqrt(d[0] * d[0] + d[1] * d[1]) / 21.0
+    return math.sqrt(d[0] * d[0] + d[1] * d[1]) / (7.0 * periods)
 
 
 def millipede_convergence(params=None) -> Measurement:

@@ -6,7 +6,8 @@ RightRotate, which walks the generated millipede towards +x; spines and feet Hom
 learns. Every SEGMENT seconds one more hip, in an order drawn from the trial's seed, reverses its
 action (the learner's 'V' message), "which causes the robot to slow down its movement until it is
 almost fully stopped": we stop when half the hips are reversed, since beyond that the robot would
-speed up again backwards, and the reward (Eq. 5) is the displacement's length, not its sign.
+speed up again backwards, and the reward (Eq. 5) is the displacement's length, not its sign; on
+robots of more than 20 legs after MAX_REVERSALS, which the signal needs and which bounds the cost.
 
 The paper shows one run each of a 6- and a 20-legged millipede. We run every size of the scalability
 experiment as well, because the first segment is the best-known controller's velocity, which tells
@@ -45,6 +46,7 @@ LEGS = tuple(sorted({6, *MILLIPEDE_LEGS}))  # the paper's 6 and 20 legs and ever
 QUICK_LEGS = (4,)
 FIGURE_LEGS = (6, 20)  # the paper's Fig. 21
 SKIP = 1  # iterations left out at the start of a segment (the reversal's transient)
+MAX_REVERSALS = 10  # half of the paper's 20-legged robot's hips
 EXPLORE = 0.2  # 1 - epsilon 0.8, the learners' of Sect. 6.8
 EXPLORE_SEGMENTS = 3
 
@@ -67,10 +69,10 @@ def fixed_actions(legs: int) -> tuple:
 
 
 def reversal_order(legs: int, seed: int) -> list[str]:
-    """The hips that reverse, in order: half of them, drawn from the seed."""
+    """The hips that reverse, in order: half of them (at most MAX_REVERSALS), drawn from the seed."""
     hips = [name for name, _, labels in millipede_cells(legs // 2) if "hip" in labels.split()]
     rng = np.random.default_rng(seed)
-    return [hips[i] for i in rng.permutation(len(hips))[: legs // 2]]
+    return [hips[i] for i in rng.permutation(len(hips))[: min(legs // 2, MAX_REVERSALS)]]
 
 
 def specs(trials: int, minutes: float, seed: int, quick: bool = False) -> list[TrialSpec]:
@@ -205,8 +207,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     text += (
         f"The best-known controller (every hip turning its side's way, nothing learning) on generated "
         f"millipedes; every {segment_iterations(minutes)} iterations of {PERIOD:g} s one more hip reverses, "
-        f"until half of them have. Per trial: the velocity of the first segment (best known) and of the "
-        f"last (half reversed), the signal (mean drop in velocity per reversed hip), the noise (sample std of "
+        f"until half of them (at most {MAX_REVERSALS}) have. Per trial: the velocity of the first segment (best known) and of the "
+        f"last, the signal (mean drop in velocity per reversed hip), the noise (sample std of "
         f"the per-iteration reward within a segment, pooled; the first {SKIP} iteration of each segment left "
         f"out) and their ratio; mean +- sample std over trials. Exploring: the best-known controller with "
         f"every module taking a random action with probability {EXPLORE:g} (as the learners do), "
@@ -220,7 +222,7 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
             "modules",
             "trials",
             "best known [cm/s]",
-            "half reversed [cm/s]",
+            "last segment [cm/s]",
             "signal [cm/s]",
             "noise [cm/s]",
             "signal / noise",
