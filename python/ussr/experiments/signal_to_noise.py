@@ -39,7 +39,7 @@ TITLE = "Sect. 6.8: the regressing controller, signal against noise (Fig. 21)"
 SECTION = ("6.8", "divergence: signal against noise (Fig. 21)")  # (section, title) in `ussr reproduce`
 PERIOD = 7.0  # s, the learning iteration of Sect. 6.8 (the reward's window)
 SEGMENT = 200.0  # s between reversals (the paper's)
-# --minutes is the time between reversals; a trial lasts (legs / 2 + 1) segments
+# --minutes is the time between reversals; a trial lasts one segment more than it has reversals
 FULL = {"trials": 3, "minutes": SEGMENT / 60}
 QUICK = {"trials": 1, "minutes": 4 * PERIOD / 60}
 LEGS = tuple(sorted({6, *MILLIPEDE_LEGS}))  # the paper's 6 and 20 legs and every size of Fig. 20
