@@ -236,6 +236,25 @@ def test_millipede_of_the_figure_has_40_modules_and_walks():
         assert sim.center_of_mass[0] - x0 > 0.2  # towards +x, as millipede_cells documents
 
 
+def test_a_long_millipede_keeps_its_gait_in_step():
+    """The 40-module millipede (about 290 rows: QuickStep) walking its best-known gait, one full hip
+    turn per 7 s period by walker processes: every period ends with every hip home and moves it as far.
+    At 0.5 iterations per row the hips fell behind from period 8 and the robot jammed (decisions.md)."""
+    model = ussr.millipede(legs=16)
+    for m in model.modules:
+        act = ("left" if m.name.endswith("_l") else "right") if m.name.startswith("hip_") else "home"
+        m.controller, m.controller_args = "walker", f"action={act} period_ms=7000"
+    hips = [m.name for m in model.modules if m.name.startswith("hip_")]
+    steps = []
+    with ussr.Simulation(model, seed=1) as sim:
+        for _ in range(12):
+            x0 = sim.center_of_mass[0]
+            sim.run(7.0)
+            steps.append(sim.center_of_mass[0] - x0)
+            assert max(abs(math.degrees(sim.module(h).joint_angle)) for h in hips) < 2.0, len(steps)
+    assert min(steps) > 0.95 * max(steps) and min(steps) > 0.3, steps  # about 39 cm per period
+
+
 @pytest.mark.parametrize("legs", [0, 2, 7, 35, 38, 40, -4, 3.5, True, "8", None])
 def test_millipede_bad_legs(legs):
     with pytest.raises(ValueError, match="millipede: legs must be"):
