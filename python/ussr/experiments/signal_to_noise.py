@@ -207,8 +207,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     text += (
         f"The best-known controller (every hip turning its side's way, nothing learning) on generated "
         f"millipedes; every {segment_iterations(minutes)} iterations of {PERIOD:g} s one more hip reverses, "
-        f"until half of them (at most {MAX_REVERSALS}) have. Per trial: the velocity of the first segment (best known) and of the "
-        f"last, the signal (mean drop in velocity per reversed hip), the noise (sample std of "
+        f"until half of them (at most {MAX_REVERSALS}) have. Per trial: the velocity of the first segment "
+        f"(best known) and of the last, the signal (mean drop in velocity per reversed hip), the noise (sample std of "
         f"the per-iteration reward within a segment, pooled; the first {SKIP} iteration of each segment left "
         f"out) and their ratio; mean +- sample std over trials. Exploring: the best-known controller with "
         f"every module taking a random action with probability {EXPLORE:g} (as the learners do), "
