@@ -125,6 +125,7 @@ def trial_figures(segs: list[np.ndarray]) -> dict:
     signal = float(np.mean(-np.diff(means))) if len(means) > 1 else float("nan")
     return {
         "best": float(means[0]),
+        "one_reversed": float(means[1]) if len(means) > 1 else float("nan"),
         "stopped": float(means[-1]),
         "signal": signal,
         "noise": noise,
@@ -162,6 +163,7 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
                 legs // 2 * MODULES_PER_PAIR,
                 len(f),
                 report.mean_std([x["best"] for x in f], 2, 100.0),
+                report.mean_std([x["one_reversed"] for x in f], 2, 100.0),
                 report.mean_std([x["stopped"] for x in f], 2, 100.0),
                 report.mean_std([x["signal"] for x in f], 3, 100.0),
                 report.mean_std([x["noise"] for x in f], 3, 100.0),
@@ -208,8 +210,8 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         f"The best-known controller (every hip turning its side's way, nothing learning) on generated "
         f"millipedes; every {segment_iterations(minutes)} iterations of {PERIOD:g} s one more hip reverses, "
         f"until half of them (at most {MAX_REVERSALS}) have. Per trial: the velocity of the first segment "
-        f"(best known) and of the last, the signal (mean drop in velocity per reversed hip), the noise (sample std of "
-        f"the per-iteration reward within a segment, pooled; the first {SKIP} iteration of each segment left "
+        f"(best known), of the second (one hip reversed) and of the last, the signal (mean drop in velocity "
+        f"per reversed hip), the noise (sample std of the per-iteration reward within a segment, pooled; the first {SKIP} iteration of each segment left "
         f"out) and their ratio; mean +- sample std over trials. Exploring: the best-known controller with "
         f"every module taking a random action with probability {EXPLORE:g} (as the learners do), "
         f"{EXPLORE_SEGMENTS * segment_iterations(minutes)} iterations: its velocity, its per-iteration std, and "
@@ -222,6 +224,7 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
             "modules",
             "trials",
             "best known [cm/s]",
+            "one hip reversed [cm/s]",
             "last segment [cm/s]",
             "signal [cm/s]",
             "noise [cm/s]",
@@ -234,7 +237,10 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
     text += "\nFigure: figures/fig21_signal_to_noise.png\n"
     (out / "report.md").write_text(text)
     summary = {
-        str(k): {key: float(np.mean([x[key] for x in per[k]])) for key in ("best", "stopped", "signal", "noise", "snr")}
+        str(k): {
+            key: float(np.mean([x[key] for x in per[k]]))
+            for key in ("best", "one_reversed", "stopped", "signal", "noise", "snr")
+        }
         for k in sizes
     }
     for k, e in exploring.items():
