@@ -211,11 +211,11 @@ def analyse(out: Path, paths: list[Path], minutes: float, command: str) -> dict:
         f"millipedes; every {segment_iterations(minutes)} iterations of {PERIOD:g} s one more hip reverses, "
         f"until half of them (at most {MAX_REVERSALS}) have. Per trial: the velocity of the first segment "
         f"(best known), of the second (one hip reversed) and of the last, the signal (mean drop in velocity "
-        f"per reversed hip), the noise (sample std of the per-iteration reward within a segment, pooled; the first {SKIP} iteration of each segment left "
-        f"out) and their ratio; mean +- sample std over trials. Exploring: the best-known controller with "
-        f"every module taking a random action with probability {EXPLORE:g} (as the learners do), "
-        f"{EXPLORE_SEGMENTS * segment_iterations(minutes)} iterations: its velocity, its per-iteration std, and "
-        f"the signal against that std.\n\n"
+        f"per reversed hip), the noise (sample std of the per-iteration reward within a segment, pooled; "
+        f"the first {SKIP} iteration of each segment left out) and their ratio; mean +- sample std over "
+        f"trials. Exploring: the best-known controller with every module taking a random action with "
+        f"probability {EXPLORE:g} (as the learners do), {EXPLORE_SEGMENTS * segment_iterations(minutes)} "
+        f"iterations: its velocity, its per-iteration std, and the signal against that std.\n\n"
     )
     text += report.markdown_table(
         rows,
